@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(discern VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+
+option(DISCERN_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(DISCERN_BUILD_APPS "Build the discern command-line program" ON)
+option(DISCERN_BUILD_BENCHMARKS "Build the benchmark runners" ON)
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(ZLIB REQUIRED)
+find_package(SuiteSparse REQUIRED COMPONENTS KLU AMD COLAMD BTF)
+find_package(Threads REQUIRED)
+
+# Each folder is one library target; dependencies point one way:
+# core <- lp <- milp <- abstraction, discrimination <- apps.
+add_subdirectory(core)
+add_subdirectory(lp)
+
+if(DISCERN_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(DISCERN_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(DISCERN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(cmake/DiscernInstall.cmake)

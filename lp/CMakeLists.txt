@@ -1,0 +1,5 @@
+file(GLOB DISCERN_LP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(discern_lp ${DISCERN_LP_SOURCES})
+add_library(discern::lp ALIAS discern_lp)
+target_link_libraries(discern_lp PUBLIC discern_core PRIVATE SuiteSparse::KLU)
+target_compile_options(discern_lp PRIVATE -Wall -Wextra)

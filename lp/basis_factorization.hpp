@@ -1,0 +1,61 @@
+#pragma once
+/// \file basis_factorization.hpp
+/// LU factorization of the simplex basis B and its updates between refactorizations.
+///
+/// The variables of the computational form are the n columns of A followed by the m logicals:
+/// variable j < n is column j of A, variable n + i is the unit column e_i. B is m x m; its k-th
+/// column is the column of variable basic[k].
+///
+/// \code
+///   BasisFactorization f;
+///   f.setMatrix(a);                    // a: m x n CSC, kept by reference
+///   std::vector<int> basic = ...;      // m variable indices
+///   f.factorize(basic);                // may swap dependent columns for logicals
+///   std::vector<double> col = ...;     // a_q, dense size m
+///   f.ftranForUpdate(col);             // col = B^{-1} a_q, and remembers what update() needs
+///   f.update(r);                       // column at position r leaves, q enters
+///   std::vector<double> e_r(m, 0.0); e_r[r] = 1.0;
+///   f.btran(e_r);                      // e_r = B^{-T} e_r  (row r of B^{-1})
+/// \endcode
+#include <memory>
+#include <vector>
+
+#include "core/sparse_matrix.hpp"
+
+namespace discern::lp {
+
+class BasisFactorization {
+ public:
+  BasisFactorization();
+  ~BasisFactorization();
+  BasisFactorization(const BasisFactorization&) = delete;
+  BasisFactorization& operator=(const BasisFactorization&) = delete;
+
+  /// The structural matrix; must outlive this object (or the next setMatrix call).
+  void setMatrix(const core::SparseMatrix& a);
+
+  /// Fresh factorization of B. If B is (numerically) singular, the dependent columns are replaced
+  /// by logicals of rows no basic column covers: `basic` is changed in place. Returns the number
+  /// of replacements (0 when B was nonsingular).
+  int factorize(std::vector<int>& basic);
+
+  /// FTRAN: rhs := B^{-1} rhs (dense, size m).
+  void ftran(std::vector<double>& rhs) const;
+  /// FTRAN of the entering column; also keeps what the next update() needs.
+  void ftranForUpdate(std::vector<double>& rhs);
+  /// BTRAN: rhs := B^{-T} rhs (dense, size m).
+  void btran(std::vector<double>& rhs) const;
+
+  /// Replaces the column at basis position `pos` by the column last passed to ftranForUpdate().
+  /// Returns false if the update is numerically unsafe; the caller must then refactorize.
+  bool update(int pos);
+
+  int updatesSinceFactorization() const;
+  int size() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace discern::lp

@@ -1,0 +1,33 @@
+#pragma once
+/// \file lp_options.hpp
+/// Every tolerance and switch of the LP engine, in one plain struct (no literals in the loops).
+#include <cstdint>
+#include <limits>
+
+namespace discern::lp {
+
+enum class DualPricing { SteepestEdge, Devex, Dantzig };
+
+struct Options {
+  // Tolerances (on the scaled problem).
+  double primal_feasibility_tol = 1e-7;  ///< |bound violation| allowed for a basic variable
+  double dual_feasibility_tol = 1e-7;    ///< reduced-cost sign violation allowed
+  double pivot_tol = 1e-7;               ///< smallest |alpha| accepted as a pivot
+  double harris_relax = 0.5;             ///< Harris pass 1 bound relaxation, times the feasibility tol
+  double zero_tol = 1e-12;               ///< entries below this are treated as zero in work vectors
+  double refactor_growth = 1e-6;         ///< residual check that triggers refactorization
+
+  // Limits.
+  double time_limit = std::numeric_limits<double>::infinity();  ///< seconds
+  std::int64_t iteration_limit = std::numeric_limits<std::int64_t>::max();
+
+  // Algorithmic choices.
+  DualPricing pricing = DualPricing::SteepestEdge;
+  bool scale = true;          ///< geometric-mean scaling then equilibration
+  bool presolve = true;       ///< removes singletons, empty and fixed parts (not used for warm starts)
+  bool perturb_costs = true;  ///< cost perturbation against dual degeneracy, removed at the end
+  int refactor_interval = 100;  ///< basis updates between fresh factorizations
+  std::uint64_t seed = 1;       ///< for the perturbation
+};
+
+}  // namespace discern::lp
