@@ -1,0 +1,291 @@
+#include "lp/dual_simplex.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/log.hpp"
+#include <cstdio>
+#include <cstdlib>
+
+namespace discern::lp {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+/// Floor for a DSE weight: keeps a pricing ratio finite after a bad update.
+constexpr double kMinWeight = 1e-12;
+/// Relative disagreement between alpha_rq from the row (BTRAN) and from the column (FTRAN)
+/// beyond which the factorization is considered inaccurate (HiGHS uses a similar test).
+constexpr double kPivotAgreement = 1e-7;
+}  // namespace
+
+DualSimplex::DualSimplex(SimplexState& state, const Options& options, SolveBudget& budget)
+    : s_(state), opt_(options), budget_(budget) {}
+
+// ---- CHUZR: dual steepest edge pricing --------------------------------------------------------
+// Pick the basic variable maximizing infeasibility^2 / w_r, where w_r = ||e_r^T B^{-1}||^2
+// (Forrest & Goldfarb 1992, "steepest edge simplex algorithms for linear programming").
+int DualSimplex::chooseRow() const {
+  const double tol = opt_.primal_feasibility_tol;
+  int best = -1;
+  double best_score = 0.0;
+  for (int r = 0; r < s_.m; ++r) {
+    const int v = s_.basic[r];
+    double infeas = 0.0;
+    if (s_.x[v] < s_.lower[v] - tol) infeas = s_.lower[v] - s_.x[v];
+    else if (s_.x[v] > s_.upper[v] + tol) infeas = s_.x[v] - s_.upper[v];
+    else continue;
+    const double w = opt_.pricing == DualPricing::Dantzig ? 1.0 : weights_[r];
+    const double score = infeas * infeas / w;
+    if (score > best_score) {
+      best_score = score;
+      best = r;
+    }
+  }
+  return best;
+}
+
+// ---- CHUZC ------------------------------------------------------------------------------------
+// delta > 0: the leaving variable is above its upper bound and the dual step is theta = +t;
+// delta < 0: below its lower bound, theta = -t. With g_j = sign(delta) * alpha_rj, the reduced
+// costs move as d_j - t g_j; j at its lower bound (d_j >= 0) binds when g_j > 0, at its upper
+// bound (d_j <= 0) when g_j < 0, a free one whenever g_j != 0.
+int DualSimplex::chooseColumn(int /*r*/, double delta) {
+  const double sign = delta > 0 ? 1.0 : -1.0;
+  candidates_.clear();
+  for (int v = 0; v < s_.n + s_.m; ++v) {
+    if (s_.position[v] >= 0 || s_.isFixed(v)) continue;
+    const double alpha = alpha_row_[v];
+    if (std::abs(alpha) < opt_.pivot_tol) continue;
+    const double g = sign * alpha;
+    double dist;
+    if (s_.isFree(v)) dist = std::abs(s_.d[v]);
+    else if (s_.at[v] == NonbasicAt::Lower) {
+      if (g <= 0) continue;
+      dist = s_.d[v];
+    } else {
+      if (g >= 0) continue;
+      dist = -s_.d[v];
+    }
+    const double range = s_.isBoxed(v) ? s_.upper[v] - s_.lower[v] : kInf;
+    candidates_.push_back({v, dist, std::abs(g), range});
+  }
+  boundFlippingRatioTest(candidates_, std::abs(delta), opt_.dual_feasibility_tol,
+                         opt_.primal_feasibility_tol, ratio_);
+  return ratio_.entering < 0 ? -1 : candidates_[ratio_.entering].var;
+}
+
+// The flipped variables jump to their other bound: x_B -= B^{-1} sum_j a_j dx_j.
+void DualSimplex::applyFlips() {
+  if (ratio_.flips.empty()) return;
+  std::fill(work_.begin(), work_.end(), 0.0);
+  for (int k : ratio_.flips) {
+    const int v = candidates_[k].var;
+    const double old_value = s_.x[v];
+    s_.at[v] = s_.at[v] == NonbasicAt::Lower ? NonbasicAt::Upper : NonbasicAt::Lower;
+    s_.x[v] = s_.boundValue(v);
+    s_.addColumn(v, s_.x[v] - old_value, work_);
+  }
+  s_.factor.ftran(work_);
+  for (int k = 0; k < s_.m; ++k) s_.x[s_.basic[k]] -= work_[k];
+}
+
+// Dual steepest edge update ("dual algorithm II" of Forrest & Goldfarb 1992):
+//   w_r' = w_r / alpha_rq^2,
+//   w_i' = w_i - 2 (alpha_iq / alpha_rq) tau_i + (alpha_iq / alpha_rq)^2 w_r,  tau = B^{-1} rho_r.
+void DualSimplex::updateWeights(int r, double alpha_rq) {
+  if (opt_.pricing == DualPricing::Dantzig) return;
+  const double w_r = weights_[r];
+  if (opt_.pricing == DualPricing::SteepestEdge) {
+    work_ = rho_;
+    s_.factor.ftran(work_);
+    for (int i = 0; i < s_.m; ++i) {
+      if (i == r || column_[i] == 0.0) continue;
+      const double ratio = column_[i] / alpha_rq;
+      weights_[i] = std::max(weights_[i] - 2.0 * ratio * work_[i] + ratio * ratio * w_r,
+                             std::max(kMinWeight, ratio * ratio));
+    }
+  } else {  // Devex-style approximation: only the growth term.
+    for (int i = 0; i < s_.m; ++i) {
+      if (i == r || column_[i] == 0.0) continue;
+      const double ratio = column_[i] / alpha_rq;
+      weights_[i] = std::max(weights_[i], ratio * ratio * w_r);
+    }
+  }
+  weights_[r] = std::max(w_r / (alpha_rq * alpha_rq), kMinWeight);
+}
+
+void DualSimplex::shiftCostsToDualFeasible() {
+  const double tol = opt_.dual_feasibility_tol;
+  for (int v = 0; v < s_.n + s_.m; ++v) {
+    if (s_.position[v] >= 0 || s_.isBoxed(v)) continue;
+    if (s_.dualInfeasibility(v) > tol) {
+      s_.cost[v] -= s_.d[v];
+      s_.d[v] = 0.0;
+    }
+  }
+}
+
+void DualSimplex::refactorAndRecompute() {
+  if (s_.refactorize() > 0) weights_.assign(s_.m, 1.0);
+  s_.computeDuals();
+  s_.flipBoxedToDualFeasible(opt_.dual_feasibility_tol);
+  shiftCostsToDualFeasible();
+  s_.placeNonbasicAtBounds();
+  s_.computePrimal();
+}
+
+SimplexOutcome DualSimplex::runPhase2() {
+  const int m = s_.m;
+  const int nv = s_.n + s_.m;
+  rho_.assign(m, 0.0);
+  column_.assign(m, 0.0);
+  work_.assign(m, 0.0);
+  alpha_row_.assign(nv, 0.0);
+  if (static_cast<int>(weights_.size()) != m) weights_.assign(m, 1.0);
+
+  refactorAndRecompute();
+  bool fresh = true;  // factorization fresh since the last numerical check
+  while (true) {
+    if (budget_.iterations >= budget_.iteration_limit) return SimplexOutcome::IterationLimit;
+    if ((budget_.iterations & 31) == 0 && budget_.elapsed() > budget_.time_limit)
+      return SimplexOutcome::TimeLimit;
+    if (s_.updates_since_refactor >= opt_.refactor_interval) {
+      refactorAndRecompute();
+      fresh = true;
+    }
+
+    const int r = chooseRow();
+    if (r < 0) {
+      if (!fresh) {  // confirm optimality on fresh values
+        refactorAndRecompute();
+        fresh = true;
+        continue;
+      }
+      return SimplexOutcome::Optimal;
+    }
+    const int leaving = s_.basic[r];
+    const double x_r = s_.x[leaving];
+    const double delta = x_r < s_.lower[leaving] ? x_r - s_.lower[leaving] : x_r - s_.upper[leaving];
+
+    s_.pivotRow(r, rho_, alpha_row_, opt_.zero_tol);
+    if (opt_.pricing == DualPricing::SteepestEdge) {
+      double norm2 = 0.0;
+      for (double v : rho_) norm2 += v * v;
+      weights_[r] = norm2;  // the exact weight comes for free with rho_r
+    }
+
+    const int q = chooseColumn(r, delta);
+    if (getenv("DDBG")) { fprintf(stderr, "it %lld r=%d leaving=%d x=%g [%g,%g] delta=%g q=%d ncand=%zu flips=%zu\n", (long long)budget_.iterations, r, leaving, x_r, s_.lower[leaving], s_.upper[leaving], delta, q, candidates_.size(), ratio_.flips.size());
+      for (int v=0; v<s_.n+s_.m; ++v) if (s_.position[v]<0) fprintf(stderr, "   nb %d at=%d x=%g [%g,%g] d=%g alpha=%g\n", v, (int)s_.at[v], s_.x[v], s_.lower[v], s_.upper[v], s_.d[v], alpha_row_[v]); }
+    if (q < 0) {
+      if (!fresh) {
+        refactorAndRecompute();
+        fresh = true;
+        continue;
+      }
+      // Dual unbounded: no nonbasic move can bring x_r back toward its bound. Every point in
+      // the bounds then has x_r + sum_j alpha_rj x_j < 0 (delta > 0) or > 0 (delta < 0), while
+      // rho^T [A I] v = 0 must hold; y = sign(delta) rho is the Farkas certificate of
+      // lp_result.hpp (lower(y) > upper(A^T y)).
+      farkas_ = rho_;
+      if (delta < 0)
+        for (double& v : farkas_) v = -v;
+      return SimplexOutcome::Infeasible;
+    }
+
+    // FTRAN of the entering column and a numerical check against the pivot row.
+    std::fill(column_.begin(), column_.end(), 0.0);
+    s_.addColumn(q, 1.0, column_);
+    s_.factor.ftranForUpdate(column_);
+    const double alpha_rq = column_[r];
+    const double alpha_row = alpha_row_[q];
+    if (std::abs(alpha_rq - alpha_row) > kPivotAgreement * (1.0 + std::abs(alpha_row)) ||
+        std::abs(alpha_rq) < opt_.pivot_tol) {
+      if (!fresh) {
+        refactorAndRecompute();
+        fresh = true;
+        continue;
+      }
+      if (std::abs(alpha_rq) < opt_.pivot_tol) return SimplexOutcome::NumericalTrouble;
+    }
+
+    // Dual update: theta_d = d_q / alpha_rq; a d_q of the wrong sign (inside Harris' tolerance)
+    // is shifted to zero first, so the dual objective never decreases.
+    if (candidates_[ratio_.entering].dist < 0.0) {
+      s_.cost[q] -= s_.d[q];
+      s_.d[q] = 0.0;
+    }
+    const double theta_d = s_.d[q] / alpha_row;
+    if (theta_d != 0.0) {
+      for (int v = 0; v < nv; ++v) {
+        if (s_.position[v] < 0 && alpha_row_[v] != 0.0) s_.d[v] -= theta_d * alpha_row_[v];
+      }
+    }
+    s_.d[q] = 0.0;
+    s_.d[leaving] = -theta_d;
+
+    // Primal update: bound flips, then the step that puts the leaving variable on its bound.
+    applyFlips();
+    const double bound = delta > 0 ? s_.upper[leaving] : s_.lower[leaving];
+    const double theta_p = (s_.x[leaving] - bound) / alpha_rq;
+    for (int k = 0; k < m; ++k) {
+      if (column_[k] != 0.0) s_.x[s_.basic[k]] -= theta_p * column_[k];
+    }
+    s_.x[q] += theta_p;
+
+    updateWeights(r, alpha_rq);
+
+    // Basis change.
+    s_.position[leaving] = -1;
+    s_.at[leaving] = delta > 0 && !s_.isFixed(leaving) ? NonbasicAt::Upper : NonbasicAt::Lower;
+    s_.x[leaving] = bound;
+    s_.basic[r] = q;
+    s_.position[q] = r;
+    ++budget_.iterations;
+    fresh = false;
+    if (!s_.factor.update(r)) {
+      refactorAndRecompute();
+      fresh = true;
+    } else {
+      ++s_.updates_since_refactor;
+    }
+    if (core::logEnabled(core::LogLevel::Debug) && budget_.iterations % 1000 == 0) {
+      double sum = 0.0;
+      s_.maxPrimalInfeasibility(&sum);
+      core::logf(core::LogLevel::Debug, "dual it %lld  obj %.10e  sum pinf %.3e",
+                 static_cast<long long>(budget_.iterations), s_.objective(s_.cost), sum);
+    }
+  }
+}
+
+std::vector<double> DualSimplex::farkasRow() const { return farkas_; }
+
+SimplexOutcome DualSimplex::runPhase1() {
+  const std::vector<double> lower = s_.lower, upper = s_.upper;
+  const int nv = s_.n + s_.m;
+  for (int v = 0; v < nv; ++v) {
+    const bool lo = std::isfinite(lower[v]), up = std::isfinite(upper[v]);
+    if (lo && up) s_.lower[v] = s_.upper[v] = 0.0;
+    else if (lo) s_.lower[v] = 0.0, s_.upper[v] = 1.0;
+    else if (up) s_.lower[v] = -1.0, s_.upper[v] = 0.0;
+    else s_.lower[v] = -1000.0, s_.upper[v] = 1000.0;
+  }
+  // Nonbasic free variables sit at 0 in the original; in the box they start at a bound.
+  for (int v = 0; v < nv; ++v)
+    if (s_.position[v] < 0 && s_.at[v] == NonbasicAt::Zero) s_.at[v] = NonbasicAt::Lower;
+  weights_.clear();
+  SimplexOutcome out = runPhase2();
+  s_.lower = lower;
+  s_.upper = upper;
+  weights_.clear();
+  // The auxiliary problem is feasible (0 is in every box): "infeasible" is numerical failure.
+  if (out == SimplexOutcome::Infeasible) return SimplexOutcome::NumericalTrouble;
+  if (out != SimplexOutcome::Optimal) return out;
+  s_.computeDuals();
+  s_.placeNonbasicAtBounds();
+  return s_.maxDualInfeasibility(true) <= opt_.dual_feasibility_tol ? SimplexOutcome::Optimal
+                                                                     : SimplexOutcome::Unbounded;
+}
+
+}  // namespace discern::lp

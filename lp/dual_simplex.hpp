@@ -1,0 +1,81 @@
+#pragma once
+/// \file dual_simplex.hpp
+/// The bounded dual simplex method (phase 2), and its phase 1 by the auxiliary problem.
+///
+/// One iteration (Koberstein 2005, Alg. 7; HiGHS HEkkDual):
+///   CHUZR  pick a primal infeasible basic variable r by dual steepest edge pricing;
+///   BTRAN  rho_r = B^{-T} e_r;
+///   PRICE  alpha_r = rho_r^T [A I] over the nonbasic variables;
+///   CHUZC  bound flipping ratio test with Harris' tolerance picks the entering q;
+///   FTRAN  alpha_q = B^{-1} a_q (and a second FTRAN for the flipped bounds, a third for DSE);
+///   update the duals, the primal values, the edge weights and the factorization.
+///
+/// Phase 1 (Koberstein Sec. 4.4, after Fourer 1994): solve the auxiliary problem with the same
+/// phase 2, where every variable gets a small box (boxed and fixed: [0,0]; lower bound only:
+/// [0,1]; upper only: [-1,0]; free: [-1000,1000]). In it every basis is dual feasible after bound
+/// flips; its optimum is 0 exactly when the original problem is dual feasible, and then the final
+/// basis is dual feasible for the original bounds.
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
+#include "lp/bound_flipping_ratio_test.hpp"
+#include "lp/lp_options.hpp"
+#include "lp/simplex_state.hpp"
+
+namespace discern::lp {
+
+enum class SimplexOutcome { Optimal, Infeasible, Unbounded, IterationLimit, TimeLimit, NumericalTrouble };
+
+/// Clock and iteration budget shared by all phases of one solve.
+struct SolveBudget {
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  double time_limit = 0.0;
+  std::int64_t iteration_limit = 0;
+  std::int64_t iterations = 0;
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+};
+
+class DualSimplex {
+ public:
+  DualSimplex(SimplexState& state, const Options& options, SolveBudget& budget);
+
+  /// Phase 2 from the current basis. Requires dual feasibility up to bound flips of boxed
+  /// variables (non-boxed dual infeasibilities are removed by cost shifting).
+  SimplexOutcome runPhase2();
+  /// Phase 1: returns Optimal when the basis is now dual feasible for the original bounds,
+  /// Unbounded when the problem is dual infeasible (so the primal is infeasible or unbounded).
+  SimplexOutcome runPhase1();
+
+  /// After runPhase2 returned Infeasible: row multipliers y (Farkas) of the scaled problem with
+  /// lower(y) > upper(A^T y) (see lp_result.hpp).
+  std::vector<double> farkasRow() const;
+
+  /// Forget the edge weights (after a change of basis from outside).
+  void resetWeights() { weights_.clear(); }
+
+ private:
+  int chooseRow() const;                       // CHUZR
+  int chooseColumn(int r, double delta);       // CHUZC (bound flipping ratio test)
+  void applyFlips();                           // primal update of flipped bounds
+  void updateWeights(int r, double alpha_rq);  // dual steepest edge (Forrest & Goldfarb 1992)
+  void refactorAndRecompute();
+  void shiftCostsToDualFeasible();
+
+  SimplexState& s_;
+  const Options& opt_;
+  SolveBudget& budget_;
+
+  std::vector<double> weights_;  ///< DSE weights ||e_r^T B^{-1}||^2 per basis position
+  std::vector<double> rho_;      ///< row r of B^{-1}
+  std::vector<double> alpha_row_;///< pivot row over all n + m variables
+  std::vector<double> column_;   ///< B^{-1} a_q
+  std::vector<double> work_;     ///< scratch of size m
+  std::vector<RatioCandidate> candidates_;
+  RatioTestResult ratio_;
+  std::vector<double> farkas_;
+};
+
+}  // namespace discern::lp

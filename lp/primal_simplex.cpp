@@ -1,0 +1,186 @@
+#include "lp/primal_simplex.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace discern::lp {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+PrimalSimplex::PrimalSimplex(SimplexState& state, const Options& options, SolveBudget& budget)
+    : s_(state), opt_(options), budget_(budget) {}
+
+// Devex pricing: the dual infeasible nonbasic q maximizing d_q^2 / w_q.
+int PrimalSimplex::choosePricing() const {
+  int best = -1;
+  double best_score = 0.0;
+  for (int v = 0; v < s_.n + s_.m; ++v) {
+    const double infeas = s_.dualInfeasibility(v);
+    if (infeas <= opt_.dual_feasibility_tol) continue;
+    const double score = infeas * infeas / devex_[v];
+    if (score > best_score) {
+      best_score = score;
+      best = v;
+    }
+  }
+  return best;
+}
+
+// Harris' two-pass ratio test (Harris 1973). x_B(t) = x_B - t * direction * alpha_q.
+// Pass 1 finds the largest step with every basic variable inside its bounds relaxed by the
+// feasibility tolerance; pass 2 takes, among the rows that block within that step, the one with
+// the largest |alpha_iq|. Returns the leaving position, or -1 when the entering variable's own
+// bound (flip = true) or nothing (step = inf: unbounded) limits the step.
+int PrimalSimplex::chooseRow(int q, double direction, double& step, bool& flip) const {
+  const double tol = opt_.primal_feasibility_tol;
+  double theta_max = kInf;
+  for (int i = 0; i < s_.m; ++i) {
+    const double g = direction * column_[i];
+    if (std::abs(g) < opt_.pivot_tol) continue;
+    const int v = s_.basic[i];
+    if (g > 0 && std::isfinite(s_.lower[v])) theta_max = std::min(theta_max, (s_.x[v] - s_.lower[v] + tol) / g);
+    if (g < 0 && std::isfinite(s_.upper[v])) theta_max = std::min(theta_max, (s_.x[v] - s_.upper[v] - tol) / g);
+  }
+  const double range = s_.isBoxed(q) ? s_.upper[q] - s_.lower[q] : kInf;
+  flip = false;
+  if (range <= theta_max) {
+    step = range;
+    flip = std::isfinite(range);
+    return -1;
+  }
+  if (!std::isfinite(theta_max)) {
+    step = kInf;
+    return -1;
+  }
+  int best = -1;
+  double best_alpha = 0.0;
+  for (int i = 0; i < s_.m; ++i) {
+    const double g = direction * column_[i];
+    if (std::abs(g) < opt_.pivot_tol) continue;
+    const int v = s_.basic[i];
+    double ratio;
+    if (g > 0 && std::isfinite(s_.lower[v])) ratio = (s_.x[v] - s_.lower[v]) / g;
+    else if (g < 0 && std::isfinite(s_.upper[v])) ratio = (s_.x[v] - s_.upper[v]) / g;
+    else continue;
+    if (ratio <= theta_max && std::abs(g) > best_alpha) {
+      best_alpha = std::abs(g);
+      best = i;
+    }
+  }
+  const int v = s_.basic[best];
+  const double g = direction * column_[best];
+  step = std::max(0.0, g > 0 ? (s_.x[v] - s_.lower[v]) / g : (s_.x[v] - s_.upper[v]) / g);
+  return best;
+}
+
+// Devex reference weights (Forrest & Goldfarb 1992, Sec. 3): w_j = max(w_j, (alpha_rj/alpha_rq)^2 w_q).
+void PrimalSimplex::updateDevexWeights(int q, int leaving, double alpha_rq) {
+  const double w_q = devex_[q];
+  for (int v = 0; v < s_.n + s_.m; ++v) {
+    if (s_.position[v] >= 0 || alpha_row_[v] == 0.0) continue;
+    const double ratio = alpha_row_[v] / alpha_rq;
+    devex_[v] = std::max(devex_[v], ratio * ratio * w_q);
+  }
+  devex_[leaving] = std::max(w_q / (alpha_rq * alpha_rq), 1.0);
+}
+
+SimplexOutcome PrimalSimplex::run() {
+  const int m = s_.m;
+  const int nv = s_.n + s_.m;
+  column_.assign(m, 0.0);
+  rho_.assign(m, 0.0);
+  alpha_row_.assign(nv, 0.0);
+  devex_.assign(nv, 1.0);
+  s_.refactorize();
+  s_.placeNonbasicAtBounds();
+  s_.computePrimal();
+  s_.computeDuals();
+  bool fresh = true;
+  while (true) {
+    if (budget_.iterations >= budget_.iteration_limit) return SimplexOutcome::IterationLimit;
+    if ((budget_.iterations & 31) == 0 && budget_.elapsed() > budget_.time_limit)
+      return SimplexOutcome::TimeLimit;
+    if (s_.updates_since_refactor >= opt_.refactor_interval) {
+      s_.refactorize();
+      s_.computePrimal();
+      s_.computeDuals();
+      fresh = true;
+    }
+    const int q = choosePricing();
+    if (q < 0) {
+      if (!fresh) {
+        s_.refactorize();
+        s_.computePrimal();
+        s_.computeDuals();
+        fresh = true;
+        continue;
+      }
+      return SimplexOutcome::Optimal;
+    }
+    const double direction = s_.d[q] < 0 ? 1.0 : -1.0;
+    std::fill(column_.begin(), column_.end(), 0.0);
+    s_.addColumn(q, 1.0, column_);
+    s_.factor.ftranForUpdate(column_);
+
+    double step;
+    bool flip;
+    const int r = chooseRow(q, direction, step, flip);
+    if (r < 0 && !flip) {
+      if (!fresh) {
+        s_.refactorize();
+        s_.computePrimal();
+        s_.computeDuals();
+        fresh = true;
+        continue;
+      }
+      // Unbounded: the ray moves q by `direction` and the basic variables by -direction * alpha_q.
+      ray_.assign(s_.n, 0.0);
+      if (q < s_.n) ray_[q] = direction;
+      for (int k = 0; k < m; ++k)
+        if (s_.basic[k] < s_.n) ray_[s_.basic[k]] = -direction * column_[k];
+      return SimplexOutcome::Unbounded;
+    }
+    // Primal update.
+    for (int k = 0; k < m; ++k)
+      if (column_[k] != 0.0) s_.x[s_.basic[k]] -= step * direction * column_[k];
+    s_.x[q] += step * direction;
+    ++budget_.iterations;
+    fresh = false;
+    if (flip) {
+      s_.at[q] = s_.at[q] == NonbasicAt::Lower ? NonbasicAt::Upper : NonbasicAt::Lower;
+      s_.x[q] = s_.boundValue(q);
+      continue;
+    }
+    // Basis change: BTRAN + PRICE for the dual update d_j -= theta_d alpha_rj.
+    const int leaving = s_.basic[r];
+    const double alpha_rq = column_[r];
+    s_.pivotRow(r, rho_, alpha_row_, opt_.zero_tol);
+    const double theta_d = s_.d[q] / alpha_rq;
+    for (int v = 0; v < nv; ++v)
+      if (s_.position[v] < 0 && alpha_row_[v] != 0.0) s_.d[v] -= theta_d * alpha_row_[v];
+    s_.d[q] = 0.0;
+    s_.d[leaving] = -theta_d;
+    updateDevexWeights(q, leaving, alpha_rq);
+
+    const double g = direction * alpha_rq;
+    s_.position[leaving] = -1;
+    s_.at[leaving] = (g > 0 || s_.isFixed(leaving)) ? NonbasicAt::Lower : NonbasicAt::Upper;
+    if (!std::isfinite(s_.boundValue(leaving))) s_.at[leaving] = NonbasicAt::Zero;
+    s_.x[leaving] = s_.boundValue(leaving);
+    s_.basic[r] = q;
+    s_.position[q] = r;
+    if (!s_.factor.update(r)) {
+      s_.refactorize();
+      s_.computePrimal();
+      s_.computeDuals();
+      fresh = true;
+    } else {
+      ++s_.updates_since_refactor;
+    }
+  }
+}
+
+}  // namespace discern::lp

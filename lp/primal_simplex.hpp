@@ -1,0 +1,43 @@
+#pragma once
+/// \file primal_simplex.hpp
+/// The bounded primal simplex method, phase 2: from a primal feasible basis to an optimal one.
+/// Used after the dual simplex to remove the cost perturbation and shifts (clean-up), after an
+/// objective change on a primal feasible basis, and to find a primal ray of an unbounded LP.
+///
+/// One iteration (Maros 2003, Ch. 9; Koberstein 2005, Sec. 5):
+///   pricing    pick a dual infeasible nonbasic q by Devex (Forrest & Goldfarb 1992);
+///   FTRAN      alpha_q = B^{-1} a_q;
+///   CHUZR      Harris two-pass ratio test over the basic variables, and q's own bound flip;
+///   update     primal values; if a basic variable leaves, BTRAN + PRICE for the dual update.
+#include <vector>
+
+#include "lp/dual_simplex.hpp"
+#include "lp/simplex_state.hpp"
+
+namespace discern::lp {
+
+class PrimalSimplex {
+ public:
+  PrimalSimplex(SimplexState& state, const Options& options, SolveBudget& budget);
+
+  /// Requires a primal feasible basis (within tolerance). Returns Optimal, Unbounded (with a
+  /// ray, see primalRay()), or a limit / NumericalTrouble.
+  SimplexOutcome run();
+
+  /// After Unbounded: the direction over the n structural variables of the scaled problem.
+  const std::vector<double>& primalRay() const { return ray_; }
+
+ private:
+  int choosePricing() const;
+  int chooseRow(int q, double direction, double& step, bool& flip) const;
+  void updateDevexWeights(int q, int leaving, double alpha_rq);
+
+  SimplexState& s_;
+  const Options& opt_;
+  SolveBudget& budget_;
+  std::vector<double> devex_;  ///< Devex reference weights per variable
+  std::vector<double> column_, rho_, alpha_row_;
+  std::vector<double> ray_;
+};
+
+}  // namespace discern::lp

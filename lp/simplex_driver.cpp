@@ -1,0 +1,116 @@
+#include "lp/simplex_driver.hpp"
+
+#include <cmath>
+#include <random>
+
+#include "core/log.hpp"
+#include "lp/primal_simplex.hpp"
+
+namespace discern::lp {
+
+namespace {
+/// Relative size of the cost perturbation (HiGHS uses 5e-7 as its base).
+constexpr double kPerturbationBase = 5e-7;
+/// Rounds of (dual phase 2, primal clean-up) before giving up.
+constexpr int kMaxRounds = 4;
+
+// Dual infeasible problem: infeasible or unbounded. With zero costs every basis is dual feasible,
+// so a dual phase 2 decides primal feasibility; a primal feasible basis then goes to the primal
+// simplex on the true costs, which ends in a ray (or an optimum, if phase 1 was misled).
+SimplexRun decideDualInfeasible(SimplexState& s, const Options& opt, SolveBudget& budget) {
+  SimplexRun run;
+  s.cost.assign(s.numVariables(), 0.0);
+  DualSimplex dual(s, opt, budget);
+  SimplexOutcome o = dual.runPhase2();
+  if (o == SimplexOutcome::Infeasible) {
+    run.outcome = o;
+    run.farkas_row = dual.farkasRow();
+    s.cost = s.original_cost;
+    return run;
+  }
+  s.cost = s.original_cost;
+  if (o != SimplexOutcome::Optimal) {
+    run.outcome = o;
+    return run;
+  }
+  PrimalSimplex primal(s, opt, budget);
+  run.outcome = primal.run();
+  if (run.outcome == SimplexOutcome::Unbounded) run.primal_ray = primal.primalRay();
+  return run;
+}
+}  // namespace
+
+void perturbCosts(SimplexState& s, const Options& opt) {
+  std::mt19937_64 rng(opt.seed);
+  std::uniform_real_distribution<double> unit(1.0, 2.0);
+  double max_cost = 0.0;
+  for (int j = 0; j < s.n; ++j) max_cost = std::max(max_cost, std::abs(s.cost[j]));
+  const double base = kPerturbationBase * std::min(1.0, std::max(max_cost, 1e-3)) ;
+  for (int j = 0; j < s.n; ++j) {
+    if (s.isFixed(j) || s.isFree(j)) continue;
+    const double amount = base * (1.0 + std::abs(s.cost[j])) * unit(rng);
+    const bool lo = std::isfinite(s.lower[j]), up = std::isfinite(s.upper[j]);
+    double sign;
+    if (lo && !up) sign = 1.0;
+    else if (up && !lo) sign = -1.0;
+    else sign = (s.position[j] < 0 && s.at[j] == NonbasicAt::Upper) ? -1.0 : 1.0;
+    s.cost[j] += sign * amount;
+  }
+}
+
+SimplexRun runSimplex(SimplexState& s, const Options& opt, SolveBudget& budget) {
+  SimplexRun run;
+  DualSimplex dual(s, opt, budget);
+  s.cost = s.original_cost;
+  s.refactorize();
+  s.placeNonbasicAtBounds();
+  s.computeDuals();
+  if (s.maxDualInfeasibility(true) > opt.dual_feasibility_tol) {
+    const SimplexOutcome o = dual.runPhase1();
+    core::logf(core::LogLevel::Debug, "dual phase 1: outcome %d after %lld iterations",
+               static_cast<int>(o), static_cast<long long>(budget.iterations));
+    if (o == SimplexOutcome::Unbounded) return decideDualInfeasible(s, opt, budget);
+    if (o != SimplexOutcome::Optimal) {
+      run.outcome = o;
+      return run;
+    }
+  }
+  for (int round = 0; round < kMaxRounds; ++round) {
+    if (opt.perturb_costs && round == 0) perturbCosts(s, opt);
+    SimplexOutcome o = dual.runPhase2();
+    if (o == SimplexOutcome::Infeasible) {
+      run.outcome = o;
+      run.farkas_row = dual.farkasRow();
+      s.cost = s.original_cost;
+      return run;
+    }
+    if (o != SimplexOutcome::Optimal) {
+      s.cost = s.original_cost;
+      run.outcome = o;
+      return run;
+    }
+    // Clean-up: the true costs, then the primal simplex from this primal feasible basis.
+    s.cost = s.original_cost;
+    PrimalSimplex primal(s, opt, budget);
+    o = primal.run();
+    if (o == SimplexOutcome::Unbounded) {  // cannot happen in exact arithmetic after dual phase 2
+      run.outcome = o;
+      run.primal_ray = primal.primalRay();
+      return run;
+    }
+    if (o != SimplexOutcome::Optimal) {
+      run.outcome = o;
+      return run;
+    }
+    // Primal simplex ends on fresh values; accept if still primal feasible.
+    if (s.maxPrimalInfeasibility() <= opt.primal_feasibility_tol) {
+      run.outcome = SimplexOutcome::Optimal;
+      return run;
+    }
+    dual.resetWeights();
+  }
+  run.outcome = SimplexOutcome::NumericalTrouble;
+  return run;
+}
+
+}  // namespace discern::lp

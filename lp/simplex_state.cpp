@@ -1,0 +1,256 @@
+#include "lp/simplex_state.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace discern::lp {
+
+void SimplexState::load(const LpProblem& p) {
+  m = p.numRows();
+  n = p.numCols();
+  a = p.a;
+  a_rows = a.transposed();
+  const int nv = n + m;
+  lower.resize(nv);
+  upper.resize(nv);
+  cost.assign(nv, 0.0);
+  for (int j = 0; j < n; ++j) {
+    lower[j] = p.col_lower[j];
+    upper[j] = p.col_upper[j];
+    cost[j] = p.cost[j];
+  }
+  // The logical s_i = -(A x)_i: row_lower <= (A x)_i <= row_upper  <=>  -row_upper <= s_i <= -row_lower.
+  for (int i = 0; i < m; ++i) {
+    lower[n + i] = -p.row_upper[i];
+    upper[n + i] = -p.row_lower[i];
+  }
+  original_cost = cost;
+  offset = p.offset;
+  x.assign(nv, 0.0);
+  d.assign(nv, 0.0);
+  factor.setMatrix(a);
+  setSlackBasis();
+}
+
+bool SimplexState::isBoxed(int v) const {
+  return std::isfinite(lower[v]) && std::isfinite(upper[v]);
+}
+bool SimplexState::isFree(int v) const {
+  return !std::isfinite(lower[v]) && !std::isfinite(upper[v]);
+}
+
+double SimplexState::boundValue(int v) const {
+  switch (at[v]) {
+    case NonbasicAt::Lower: return lower[v];
+    case NonbasicAt::Upper: return upper[v];
+    case NonbasicAt::Zero: return 0.0;
+  }
+  return 0.0;
+}
+
+namespace {
+/// The natural bound of a nonbasic variable: a finite lower one, else a finite upper one, else 0.
+NonbasicAt naturalBound(double lo, double up) {
+  if (std::isfinite(lo)) return NonbasicAt::Lower;
+  if (std::isfinite(up)) return NonbasicAt::Upper;
+  return NonbasicAt::Zero;
+}
+}  // namespace
+
+void SimplexState::setSlackBasis() {
+  const int nv = n + m;
+  basic.resize(m);
+  position.assign(nv, -1);
+  at.assign(nv, NonbasicAt::Lower);
+  for (int j = 0; j < n; ++j) at[j] = naturalBound(lower[j], upper[j]);
+  for (int i = 0; i < m; ++i) {
+    basic[i] = n + i;
+    position[n + i] = i;
+  }
+  updates_since_refactor = 0;
+}
+
+void SimplexState::setBasis(const Basis& b) {
+  const int nv = n + m;
+  position.assign(nv, -1);
+  at.assign(nv, NonbasicAt::Lower);
+  basic.clear();
+  auto place = [&](int v, BasisStatus s) {
+    if (s == BasisStatus::Basic && static_cast<int>(basic.size()) < m) {
+      position[v] = static_cast<int>(basic.size());
+      basic.push_back(v);
+      return;
+    }
+    NonbasicAt where = naturalBound(lower[v], upper[v]);
+    if (s == BasisStatus::AtUpper && std::isfinite(upper[v])) where = NonbasicAt::Upper;
+    if (s == BasisStatus::AtLower && std::isfinite(lower[v])) where = NonbasicAt::Lower;
+    at[v] = where;
+  };
+  // Logicals first among the basic ones is irrelevant; keep the model order.
+  for (int j = 0; j < n; ++j) place(j, j < static_cast<int>(b.columns.size()) ? b.columns[j] : BasisStatus::AtLower);
+  // Row statuses speak of the activity; the logical s_i = -activity sits at the opposite bound.
+  for (int i = 0; i < m; ++i) {
+    BasisStatus st = i < static_cast<int>(b.rows.size()) ? b.rows[i] : BasisStatus::Basic;
+    if (st == BasisStatus::AtLower) st = BasisStatus::AtUpper;
+    else if (st == BasisStatus::AtUpper) st = BasisStatus::AtLower;
+    place(n + i, st);
+  }
+  // Too few basic variables: fill with logicals of rows (the factorization repairs dependence).
+  for (int i = 0; i < m && static_cast<int>(basic.size()) < m; ++i) {
+    if (position[n + i] >= 0) continue;
+    position[n + i] = static_cast<int>(basic.size());
+    basic.push_back(n + i);
+  }
+  updates_since_refactor = 0;
+}
+
+Basis SimplexState::exportBasis() const {
+  Basis b;
+  b.columns.resize(n);
+  b.rows.resize(m);
+  auto status = [&](int v) {
+    if (position[v] >= 0) return BasisStatus::Basic;
+    switch (at[v]) {
+      case NonbasicAt::Lower: return BasisStatus::AtLower;
+      case NonbasicAt::Upper: return BasisStatus::AtUpper;
+      case NonbasicAt::Zero: return BasisStatus::Free;
+    }
+    return BasisStatus::AtLower;
+  };
+  for (int j = 0; j < n; ++j) b.columns[j] = status(j);
+  // Row status in terms of the row activity: the logical at its upper bound -row_lower means
+  // the activity sits at row_lower.
+  for (int i = 0; i < m; ++i) {
+    BasisStatus s = status(n + i);
+    if (s == BasisStatus::AtLower) s = BasisStatus::AtUpper;
+    else if (s == BasisStatus::AtUpper) s = BasisStatus::AtLower;
+    b.rows[i] = s;
+  }
+  return b;
+}
+
+int SimplexState::refactorize() {
+  std::vector<int> before = basic;
+  const int swaps = factor.factorize(basic);
+  if (swaps > 0) {
+    // Variables that left the basis become nonbasic at their natural bound.
+    for (int k = 0; k < m; ++k) {
+      if (basic[k] == before[k]) continue;
+      const int out = before[k];
+      position[out] = -1;
+      at[out] = naturalBound(lower[out], upper[out]);
+      x[out] = boundValue(out);
+    }
+    for (int k = 0; k < m; ++k) position[basic[k]] = k;
+  }
+  updates_since_refactor = 0;
+  return swaps;
+}
+
+void SimplexState::placeNonbasicAtBounds() {
+  for (int v = 0; v < n + m; ++v) {
+    if (position[v] >= 0) continue;
+    // A bound may have become infinite (bound changes between solves): fall back.
+    if (at[v] == NonbasicAt::Lower && !std::isfinite(lower[v])) at[v] = naturalBound(lower[v], upper[v]);
+    if (at[v] == NonbasicAt::Upper && !std::isfinite(upper[v])) at[v] = naturalBound(lower[v], upper[v]);
+    if (at[v] == NonbasicAt::Zero && !isFree(v)) at[v] = naturalBound(lower[v], upper[v]);
+    x[v] = boundValue(v);
+  }
+}
+
+void SimplexState::flipBoxedToDualFeasible(double tol) {
+  for (int v = 0; v < n + m; ++v) {
+    if (position[v] >= 0 || !isBoxed(v)) continue;
+    if (at[v] == NonbasicAt::Lower && d[v] < -tol) at[v] = NonbasicAt::Upper;
+    else if (at[v] == NonbasicAt::Upper && d[v] > tol) at[v] = NonbasicAt::Lower;
+    x[v] = boundValue(v);
+  }
+}
+
+void SimplexState::computePrimal() {
+  std::vector<double> rhs(m, 0.0);
+  for (int v = 0; v < n + m; ++v) {
+    if (position[v] >= 0 || x[v] == 0.0) continue;
+    addColumn(v, -x[v], rhs);
+  }
+  factor.ftran(rhs);
+  for (int k = 0; k < m; ++k) x[basic[k]] = rhs[k];
+}
+
+std::vector<double> SimplexState::rowDuals() const {
+  std::vector<double> y(m);
+  for (int k = 0; k < m; ++k) y[k] = cost[basic[k]];
+  factor.btran(y);
+  return y;
+}
+
+void SimplexState::computeDuals() {
+  const std::vector<double> y = rowDuals();
+  for (int j = 0; j < n; ++j) d[j] = position[j] >= 0 ? 0.0 : cost[j] - a.columnDot(j, y);
+  for (int i = 0; i < m; ++i) d[n + i] = position[n + i] >= 0 ? 0.0 : cost[n + i] - y[i];
+}
+
+double SimplexState::maxPrimalInfeasibility(double* sum) const {
+  double worst = 0.0, total = 0.0;
+  for (int k = 0; k < m; ++k) {
+    const int v = basic[k];
+    const double inf = std::max(lower[v] - x[v], x[v] - upper[v]);
+    if (inf > 0) {
+      worst = std::max(worst, inf);
+      total += inf;
+    }
+  }
+  if (sum) *sum = total;
+  return worst;
+}
+
+double SimplexState::dualInfeasibility(int v) const {
+  if (position[v] >= 0 || isFixed(v)) return 0.0;
+  if (isFree(v)) return std::abs(d[v]);
+  if (at[v] == NonbasicAt::Lower) return std::max(0.0, -d[v]);
+  if (at[v] == NonbasicAt::Upper) return std::max(0.0, d[v]);
+  return std::abs(d[v]);
+}
+
+double SimplexState::maxDualInfeasibility(bool boxed_ok) const {
+  double worst = 0.0;
+  for (int v = 0; v < n + m; ++v) {
+    if (boxed_ok && isBoxed(v)) continue;
+    worst = std::max(worst, dualInfeasibility(v));
+  }
+  return worst;
+}
+
+double SimplexState::objective(const std::vector<double>& c) const {
+  double obj = offset;
+  for (int j = 0; j < n; ++j) obj += c[j] * x[j];
+  return obj;
+}
+
+void SimplexState::addColumn(int v, double scale, std::vector<double>& out) const {
+  if (v >= n) {
+    out[v - n] += scale;
+    return;
+  }
+  for (int k = a.start[v]; k < a.start[v + 1]; ++k) out[a.index[k]] += scale * a.value[k];
+}
+
+double SimplexState::columnDot(int v, const std::vector<double>& rho) const {
+  return v >= n ? rho[v - n] : a.columnDot(v, rho);
+}
+
+void SimplexState::pivotRow(int r, std::vector<double>& rho, std::vector<double>& alpha,
+                            double zero_tol) const {
+  std::fill(rho.begin(), rho.end(), 0.0);
+  rho[r] = 1.0;
+  factor.btran(rho);
+  std::fill(alpha.begin(), alpha.end(), 0.0);
+  for (int i = 0; i < m; ++i) {
+    const double ri = rho[i];
+    if (std::abs(ri) <= zero_tol) continue;
+    for (int k = a_rows.start[i]; k < a_rows.start[i + 1]; ++k) alpha[a_rows.index[k]] += ri * a_rows.value[k];
+    alpha[n + i] = ri;
+  }
+}
+
+}  // namespace discern::lp
