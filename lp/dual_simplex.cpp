@@ -53,9 +53,9 @@ int DualSimplex::chooseRow() const {
 int DualSimplex::chooseColumn(int /*r*/, double delta) {
   const double sign = delta > 0 ? 1.0 : -1.0;
   candidates_.clear();
-  for (int v = 0; v < s_.n + s_.m; ++v) {
+  for (int v : alpha_row_.index) {
     if (s_.position[v] >= 0 || s_.isFixed(v)) continue;
-    const double alpha = alpha_row_[v];
+    const double alpha = alpha_row_.value[v];
     if (std::abs(alpha) < opt_.pivot_tol) continue;
     const double g = sign * alpha;
     double dist;
@@ -141,7 +141,7 @@ SimplexOutcome DualSimplex::runPhase2() {
   rho_.assign(m, 0.0);
   column_.assign(m, 0.0);
   work_.assign(m, 0.0);
-  alpha_row_.assign(nv, 0.0);
+  alpha_row_.resize(nv);
   if (static_cast<int>(weights_.size()) != m) weights_.assign(m, 1.0);
 
   refactorAndRecompute();
@@ -177,7 +177,7 @@ SimplexOutcome DualSimplex::runPhase2() {
 
     const int q = chooseColumn(r, delta);
     if (getenv("DDBG")) { fprintf(stderr, "it %lld r=%d leaving=%d x=%g [%g,%g] delta=%g q=%d ncand=%zu flips=%zu\n", (long long)budget_.iterations, r, leaving, x_r, s_.lower[leaving], s_.upper[leaving], delta, q, candidates_.size(), ratio_.flips.size());
-      for (int v=0; v<s_.n+s_.m; ++v) if (s_.position[v]<0) fprintf(stderr, "   nb %d at=%d x=%g [%g,%g] d=%g alpha=%g\n", v, (int)s_.at[v], s_.x[v], s_.lower[v], s_.upper[v], s_.d[v], alpha_row_[v]); }
+      for (int v=0; v<s_.n+s_.m; ++v) if (s_.position[v]<0) fprintf(stderr, "   nb %d at=%d x=%g [%g,%g] d=%g alpha=%g\n", v, (int)s_.at[v], s_.x[v], s_.lower[v], s_.upper[v], s_.d[v], alpha_row_.value[v]); }
     if (q < 0) {
       if (!fresh) {
         refactorAndRecompute();
@@ -199,7 +199,7 @@ SimplexOutcome DualSimplex::runPhase2() {
     s_.addColumn(q, 1.0, column_);
     s_.factor.ftranForUpdate(column_);
     const double alpha_rq = column_[r];
-    const double alpha_row = alpha_row_[q];
+    const double alpha_row = alpha_row_.value[q];
     if (std::abs(alpha_rq - alpha_row) > kPivotAgreement * (1.0 + std::abs(alpha_row)) ||
         std::abs(alpha_rq) < opt_.pivot_tol) {
       if (!fresh) {
@@ -218,9 +218,8 @@ SimplexOutcome DualSimplex::runPhase2() {
     }
     const double theta_d = s_.d[q] / alpha_row;
     if (theta_d != 0.0) {
-      for (int v = 0; v < nv; ++v) {
-        if (s_.position[v] < 0 && alpha_row_[v] != 0.0) s_.d[v] -= theta_d * alpha_row_[v];
-      }
+      for (int v : alpha_row_.index)
+        if (s_.position[v] < 0) s_.d[v] -= theta_d * alpha_row_.value[v];
     }
     s_.d[q] = 0.0;
     s_.d[leaving] = -theta_d;

@@ -70,7 +70,7 @@ class DualSimplex {
 
   std::vector<double> weights_;  ///< DSE weights ||e_r^T B^{-1}||^2 per basis position
   std::vector<double> rho_;      ///< row r of B^{-1}
-  std::vector<double> alpha_row_;///< pivot row over all n + m variables
+  SimplexState::PivotRow alpha_row_;  ///< pivot row over the n + m variables
   std::vector<double> column_;   ///< B^{-1} a_q
   std::vector<double> work_;     ///< scratch of size m
   std::vector<RatioCandidate> candidates_;

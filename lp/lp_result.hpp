@@ -42,9 +42,12 @@ struct Result {
   ///     > sum_j max(z_j * col_lower_j, z_j * col_upper_j),
   /// which no x within its bounds can meet, since y^T (A x) = z^T x.
   std::vector<double> farkas_row;
-  /// For Unbounded: a direction r with c^T r < 0 (min; > 0 for max) that keeps a feasible x
-  /// feasible: r_j >= 0 if col_upper_j finite is absent ... precisely, r in the recession cone of
-  /// the column bounds and A r in the recession cone of the row bounds.
+  /// For Unbounded (with a primal feasible x) and DualInfeasible: a direction r with c^T r < 0
+  /// (min; > 0 for max) along which every feasible x stays feasible, x + t r for all t >= 0:
+  ///   r_j > 0 only if col_upper_j = +inf,   r_j < 0 only if col_lower_j = -inf,
+  ///   (A r)_i > 0 only if row_upper_i = +inf,   (A r)_i < 0 only if row_lower_i = -inf
+  /// (r in the recession cone of the column bounds, A r in that of the row bounds).
+  /// lp/certificate_checker.hpp checks both certificates.
   std::vector<double> primal_ray;
 
   std::int64_t iterations = 0;

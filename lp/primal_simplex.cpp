@@ -79,9 +79,9 @@ int PrimalSimplex::chooseRow(int q, double direction, double& step, bool& flip) 
 // Devex reference weights (Forrest & Goldfarb 1992, Sec. 3): w_j = max(w_j, (alpha_rj/alpha_rq)^2 w_q).
 void PrimalSimplex::updateDevexWeights(int q, int leaving, double alpha_rq) {
   const double w_q = devex_[q];
-  for (int v = 0; v < s_.n + s_.m; ++v) {
-    if (s_.position[v] >= 0 || alpha_row_[v] == 0.0) continue;
-    const double ratio = alpha_row_[v] / alpha_rq;
+  for (int v : alpha_row_.index) {
+    if (s_.position[v] >= 0 || alpha_row_.value[v] == 0.0) continue;
+    const double ratio = alpha_row_.value[v] / alpha_rq;
     devex_[v] = std::max(devex_[v], ratio * ratio * w_q);
   }
   devex_[leaving] = std::max(w_q / (alpha_rq * alpha_rq), 1.0);
@@ -92,7 +92,7 @@ SimplexOutcome PrimalSimplex::run() {
   const int nv = s_.n + s_.m;
   column_.assign(m, 0.0);
   rho_.assign(m, 0.0);
-  alpha_row_.assign(nv, 0.0);
+  alpha_row_.resize(nv);
   devex_.assign(nv, 1.0);
   s_.refactorize();
   s_.placeNonbasicAtBounds();
@@ -159,8 +159,8 @@ SimplexOutcome PrimalSimplex::run() {
     const double alpha_rq = column_[r];
     s_.pivotRow(r, rho_, alpha_row_, opt_.zero_tol);
     const double theta_d = s_.d[q] / alpha_rq;
-    for (int v = 0; v < nv; ++v)
-      if (s_.position[v] < 0 && alpha_row_[v] != 0.0) s_.d[v] -= theta_d * alpha_row_[v];
+    for (int v : alpha_row_.index)
+      if (s_.position[v] < 0) s_.d[v] -= theta_d * alpha_row_.value[v];
     s_.d[q] = 0.0;
     s_.d[leaving] = -theta_d;
     updateDevexWeights(q, leaving, alpha_rq);

@@ -36,7 +36,8 @@ class PrimalSimplex {
   const Options& opt_;
   SolveBudget& budget_;
   std::vector<double> devex_;  ///< Devex reference weights per variable
-  std::vector<double> column_, rho_, alpha_row_;
+  std::vector<double> column_, rho_;
+  SimplexState::PivotRow alpha_row_;
   std::vector<double> ray_;
 };
 

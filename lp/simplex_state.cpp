@@ -5,6 +5,11 @@
 
 namespace discern::lp {
 
+namespace {
+/// Above this fraction of nonzeros in rho, PRICE runs column-wise (HiGHS switches near 10%).
+constexpr double kDenseRowFraction = 0.1;
+}  // namespace
+
 void SimplexState::load(const LpProblem& p) {
   m = p.numRows();
   n = p.numCols();
@@ -239,17 +244,58 @@ double SimplexState::columnDot(int v, const std::vector<double>& rho) const {
   return v >= n ? rho[v - n] : a.columnDot(v, rho);
 }
 
-void SimplexState::pivotRow(int r, std::vector<double>& rho, std::vector<double>& alpha,
+void SimplexState::PivotRow::resize(int size) {
+  value.assign(size, 0.0);
+  mark.assign(size, 0);
+  index.clear();
+}
+
+void SimplexState::PivotRow::clear() {
+  for (int v : index) {
+    value[v] = 0.0;
+    mark[v] = 0;
+  }
+  index.clear();
+}
+
+void SimplexState::pivotRow(int r, std::vector<double>& rho, PivotRow& alpha,
                             double zero_tol) const {
   std::fill(rho.begin(), rho.end(), 0.0);
   rho[r] = 1.0;
   factor.btran(rho);
-  std::fill(alpha.begin(), alpha.end(), 0.0);
+  alpha.clear();
+  int rho_count = 0;
+  for (int i = 0; i < m; ++i) rho_count += std::abs(rho[i]) > zero_tol;
+  if (rho_count > kDenseRowFraction * m) {
+    // Dense rho: column-wise dot products over the nonbasic structurals, in memory order.
+    for (int j = 0; j < n; ++j) {
+      if (position[j] >= 0) continue;
+      const double v = a.columnDot(j, rho);
+      if (v == 0.0) continue;
+      alpha.value[j] = v;
+      alpha.mark[j] = 1;
+      alpha.index.push_back(j);
+    }
+  } else {
+    // Sparse rho: row-wise, alpha = sum_i rho_i (row i of A).
+    for (int i = 0; i < m; ++i) {
+      const double ri = rho[i];
+      if (std::abs(ri) <= zero_tol) continue;
+      for (int k = a_rows.start[i]; k < a_rows.start[i + 1]; ++k) {
+        const int j = a_rows.index[k];
+        if (!alpha.mark[j]) {
+          alpha.mark[j] = 1;
+          alpha.index.push_back(j);
+        }
+        alpha.value[j] += ri * a_rows.value[k];
+      }
+    }
+  }
   for (int i = 0; i < m; ++i) {
-    const double ri = rho[i];
-    if (std::abs(ri) <= zero_tol) continue;
-    for (int k = a_rows.start[i]; k < a_rows.start[i + 1]; ++k) alpha[a_rows.index[k]] += ri * a_rows.value[k];
-    alpha[n + i] = ri;
+    if (std::abs(rho[i]) <= zero_tol) continue;
+    alpha.mark[n + i] = 1;
+    alpha.index.push_back(n + i);
+    alpha.value[n + i] = rho[i];
   }
 }
 

@@ -94,10 +94,18 @@ class SimplexState {
   /// Entry of row i in the row computation: alpha_v = rho^T a_v for one variable.
   double columnDot(int v, const std::vector<double>& rho) const;
 
+  /// The pivot row of a dual or primal iteration: alpha(v) = rho^T a_v, kept sparse.
+  struct PivotRow {
+    std::vector<double> value;  ///< size n + m; zero outside `index`
+    std::vector<int> index;     ///< variables with a (possibly) nonzero entry
+    std::vector<char> mark;     ///< mark[v]: v is in `index`
+    void resize(int size);
+    void clear();
+  };
   /// BTRAN and PRICE for basis position r: rho = B^{-T} e_r (size m) and the pivot row
-  /// alpha(v) = rho^T a_v for all n + m variables (basic entries are not meaningful), computed
-  /// row-wise as sum_i rho_i (row i of A), touching only rows with |rho_i| > zero_tol.
-  void pivotRow(int r, std::vector<double>& rho, std::vector<double>& alpha, double zero_tol) const;
+  /// alpha(v) = rho^T a_v (basic entries are not meaningful), computed row-wise as
+  /// sum_i rho_i (row i of A), touching only rows with |rho_i| > zero_tol.
+  void pivotRow(int r, std::vector<double>& rho, PivotRow& alpha, double zero_tol) const;
 };
 
 }  // namespace discern::lp
