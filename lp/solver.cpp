@@ -1,9 +1,11 @@
 #include "lp/solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
 #include "lp/lp_problem.hpp"
+#include "lp/scaling.hpp"
 #include "lp/simplex_driver.hpp"
 #include "lp/simplex_state.hpp"
 
@@ -36,13 +38,17 @@ struct Solver::Impl {
 
   void computeScaling();
   void loadState();
+  bool scaled() const;
+  double unscaledInfeasibility() const;
   Result solve();
   Result extract(const SimplexRun& run, SolveBudget& budget) const;
 };
 
 void Solver::Impl::computeScaling() {
-  col_scale.assign(problem.numCols(), 1.0);
-  row_scale.assign(problem.numRows(), 1.0);
+  const Scaling scaling = options.scale ? Scaling::compute(problem)
+                                        : Scaling::identity(problem.numRows(), problem.numCols());
+  col_scale = scaling.col;
+  row_scale = scaling.row;
 }
 
 void Solver::Impl::loadState() {
@@ -102,8 +108,43 @@ Result Solver::Impl::solve() {
     loadState();
     loaded = true;
   }
-  const SimplexRun run = runSimplex(state, options, budget);
+  SimplexRun run = runSimplex(state, options, budget);
+  if (run.outcome == SimplexOutcome::Optimal && scaled() &&
+      unscaledInfeasibility() > options.primal_feasibility_tol) {
+    // Tolerances met on the scaled LP can be missed on the original one (d = d'/C, x = C x').
+    // Continue from the final basis on the unscaled LP (HiGHS does the same).
+    const Basis basis = state.exportBasis();
+    options.scale = false;
+    loadState();
+    options.scale = true;
+    state.setBasis(basis);
+    run = runSimplex(state, options, budget);
+  }
   return extract(run, budget);
+}
+
+bool Solver::Impl::scaled() const {
+  for (double c : col_scale) if (c != 1.0) return true;
+  for (double r : row_scale) if (r != 1.0) return true;
+  return false;
+}
+
+// The largest primal or dual infeasibility of the current state measured on the original LP:
+// a scaled variable's bound violation v' is C v' for a column and v' / R for a row; a reduced cost
+// d' is d' / C for a column and R d' for a row's logical. Relative to 1 + |bound| or 1 + |cost|.
+double Solver::Impl::unscaledInfeasibility() const {
+  const int n = state.n, m = state.m;
+  double worst = 0.0;
+  for (int v = 0; v < n + m; ++v) {
+    const double factor = v < n ? col_scale[v] : 1.0 / row_scale[v - n];
+    const double viol = std::max({0.0, state.lower[v] - state.x[v], state.x[v] - state.upper[v]});
+    const double bound = std::max(std::abs(state.lower[v]), std::abs(state.upper[v]));
+    if (viol > 0) worst = std::max(worst, viol * factor / (1.0 + (std::isfinite(bound) ? bound * factor : 0.0)));
+    const double dual = state.dualInfeasibility(v) / factor;
+    const double cost = v < n ? std::abs(problem.cost[v]) : 0.0;
+    worst = std::max(worst, dual / (1.0 + cost));
+  }
+  return worst;
 }
 
 Solver::Solver(Options options) : impl_(std::make_unique<Impl>()) { impl_->options = options; }
