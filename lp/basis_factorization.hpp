@@ -24,6 +24,24 @@
 
 namespace discern::lp {
 
+/// Tolerances of the factorization (all relative, see basis_factorization.cpp for their use).
+struct BasisFactorizationOptions {
+  /// A pivot u_kk of the fresh LU with |u_kk| <= singular_tol * max|B(:,k)| marks column k of B
+  /// as linearly dependent on the columns pivoted before it; factorize() then swaps it out.
+  double singular_tol = 1e-11;
+  /// update() refuses the pivot alpha_r = (B^{-1} a_q)_r when
+  /// |alpha_r| < update_pivot_tol * max_i |alpha_i| (the eta column would be ill-conditioned).
+  double update_pivot_tol = 1e-9;
+  /// update() returns false once this many eta columns are stored (the caller refactorizes).
+  int max_updates = 1000;
+  /// Eta entries with |alpha_j| <= eta_drop_tol * max_i |alpha_i| are not stored.
+  double eta_drop_tol = 1e-14;
+  /// Threshold partial pivoting in KLU (klu_common::tol): the "diagonal" pivot is kept while
+  /// |u_kk| >= klu_pivot_tol * max |column|. KLU's default 1e-3 lost 1e-10 of accuracy on
+  /// well-conditioned random bases; 0.1 is the usual choice for simplex bases (Suhl & Suhl 1990).
+  double klu_pivot_tol = 0.1;
+};
+
 class BasisFactorization {
  public:
   BasisFactorization();
@@ -47,11 +65,19 @@ class BasisFactorization {
   void btran(std::vector<double>& rhs) const;
 
   /// Replaces the column at basis position `pos` by the column last passed to ftranForUpdate().
-  /// Returns false if the update is numerically unsafe; the caller must then refactorize.
+  /// Returns false if the update is numerically unsafe (|alpha_pos| < update_pivot_tol *
+  /// max|alpha|), if no column is remembered, or if the eta file is full; nothing is changed then
+  /// and the caller must refactorize (with basic[pos] = q, if it still wants the exchange).
   bool update(int pos);
 
   int updatesSinceFactorization() const;
   int size() const;
+
+  void setOptions(const BasisFactorizationOptions& options);
+  const BasisFactorizationOptions& options() const;
+  /// Nonzeros of the fresh factors L + U (KLU, incl. off-diagonal BTF blocks) and of the eta file.
+  long factorNonzeros() const;
+  long etaNonzeros() const;
 
  private:
   struct Impl;

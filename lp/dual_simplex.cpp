@@ -20,7 +20,7 @@ constexpr double kPivotAgreement = 1e-7;
 }  // namespace
 
 DualSimplex::DualSimplex(SimplexState& state, const Options& options, SolveBudget& budget)
-    : s_(state), opt_(options), budget_(budget) {}
+    : s_(state), opt_(options), budget_(budget), weights_(state.dual_weights) {}
 
 // ---- CHUZR: dual steepest edge pricing --------------------------------------------------------
 // Pick the basic variable maximizing infeasibility^2 / w_r, where w_r = ||e_r^T B^{-1}||^2
@@ -128,6 +128,10 @@ void DualSimplex::shiftCostsToDualFeasible() {
 
 void DualSimplex::refactorAndRecompute() {
   if (s_.refactorize() > 0) weights_.assign(s_.m, 1.0);
+  recompute();
+}
+
+void DualSimplex::recompute() {
   s_.computeDuals();
   s_.flipBoxedToDualFeasible(opt_.dual_feasibility_tol);
   shiftCostsToDualFeasible();
@@ -144,7 +148,9 @@ SimplexOutcome DualSimplex::runPhase2() {
   alpha_row_.resize(nv);
   if (static_cast<int>(weights_.size()) != m) weights_.assign(m, 1.0);
 
-  refactorAndRecompute();
+  // A warm start keeps a valid factorization (only bounds or costs changed).
+  if (s_.factor_valid) recompute();
+  else refactorAndRecompute();
   bool fresh = true;  // factorization fresh since the last numerical check
   while (true) {
     if (budget_.iterations >= budget_.iteration_limit) return SimplexOutcome::IterationLimit;

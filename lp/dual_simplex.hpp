@@ -54,7 +54,7 @@ class DualSimplex {
   std::vector<double> farkasRow() const;
 
   /// Forget the edge weights (after a change of basis from outside).
-  void resetWeights() { weights_.clear(); }
+  void resetWeights() { s_.dual_weights.clear(); }
 
  private:
   int chooseRow() const;                       // CHUZR
@@ -62,13 +62,14 @@ class DualSimplex {
   void applyFlips();                           // primal update of flipped bounds
   void updateWeights(int r, double alpha_rq);  // dual steepest edge (Forrest & Goldfarb 1992)
   void refactorAndRecompute();
+  void recompute();  ///< duals, bound flips, cost shifts, primal values on the current factors
   void shiftCostsToDualFeasible();
 
   SimplexState& s_;
   const Options& opt_;
   SolveBudget& budget_;
 
-  std::vector<double> weights_;  ///< DSE weights ||e_r^T B^{-1}||^2 per basis position
+  std::vector<double>& weights_;  ///< DSE weights ||e_r^T B^{-1}||^2 per basis position (in the state)
   std::vector<double> rho_;      ///< row r of B^{-1}
   SimplexState::PivotRow alpha_row_;  ///< pivot row over the n + m variables
   std::vector<double> column_;   ///< B^{-1} a_q

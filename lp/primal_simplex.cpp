@@ -94,7 +94,7 @@ SimplexOutcome PrimalSimplex::run() {
   rho_.assign(m, 0.0);
   alpha_row_.resize(nv);
   devex_.assign(nv, 1.0);
-  s_.refactorize();
+  if (!s_.factor_valid) s_.refactorize();
   s_.placeNonbasicAtBounds();
   s_.computePrimal();
   s_.computeDuals();
@@ -172,6 +172,7 @@ SimplexOutcome PrimalSimplex::run() {
     s_.x[leaving] = s_.boundValue(leaving);
     s_.basic[r] = q;
     s_.position[q] = r;
+    s_.dual_weights.clear();  // the dual's edge weights no longer match this basis
     if (!s_.factor.update(r)) {
       s_.refactorize();
       s_.computePrimal();

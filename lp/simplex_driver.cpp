@@ -62,7 +62,7 @@ SimplexRun runSimplex(SimplexState& s, const Options& opt, SolveBudget& budget) 
   SimplexRun run;
   DualSimplex dual(s, opt, budget);
   s.cost = s.original_cost;
-  s.refactorize();
+  if (!s.factor_valid) s.refactorize();
   s.placeNonbasicAtBounds();
   s.computeDuals();
   if (s.maxDualInfeasibility(true) > opt.dual_feasibility_tol) {

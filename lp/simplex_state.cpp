@@ -73,6 +73,8 @@ void SimplexState::setSlackBasis() {
     position[n + i] = i;
   }
   updates_since_refactor = 0;
+  factor_valid = false;
+  dual_weights.assign(m, 1.0);  // exact for B = I
 }
 
 void SimplexState::setBasis(const Basis& b) {
@@ -107,6 +109,8 @@ void SimplexState::setBasis(const Basis& b) {
     basic.push_back(n + i);
   }
   updates_since_refactor = 0;
+  factor_valid = false;
+  dual_weights.clear();
 }
 
 Basis SimplexState::exportBasis() const {
@@ -147,8 +151,10 @@ int SimplexState::refactorize() {
       x[out] = boundValue(out);
     }
     for (int k = 0; k < m; ++k) position[basic[k]] = k;
+    dual_weights.clear();
   }
   updates_since_refactor = 0;
+  factor_valid = true;
   return swaps;
 }
 

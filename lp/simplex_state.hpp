@@ -50,6 +50,11 @@ class SimplexState {
 
   BasisFactorization factor;
   int updates_since_refactor = 0;
+  /// The factorization represents the current basis (false after load/setBasis): a warm start
+  /// after bound or cost changes reuses it instead of refactorizing.
+  bool factor_valid = false;
+  /// Dual steepest edge weights per basis position; kept across warm starts (empty: unknown).
+  std::vector<double> dual_weights;
 
   // ---- basis set-up ---------------------------------------------------------------------
   /// The slack basis: every logical basic, structurals at a finite bound (or 0 if free).
