@@ -5,8 +5,6 @@
 #include <limits>
 
 #include "core/log.hpp"
-#include <cstdio>
-#include <cstdlib>
 
 namespace discern::lp {
 
@@ -182,8 +180,6 @@ SimplexOutcome DualSimplex::runPhase2() {
     }
 
     const int q = chooseColumn(r, delta);
-    if (getenv("DDBG")) { fprintf(stderr, "it %lld r=%d leaving=%d x=%g [%g,%g] delta=%g q=%d ncand=%zu flips=%zu\n", (long long)budget_.iterations, r, leaving, x_r, s_.lower[leaving], s_.upper[leaving], delta, q, candidates_.size(), ratio_.flips.size());
-      for (int v=0; v<s_.n+s_.m; ++v) if (s_.position[v]<0) fprintf(stderr, "   nb %d at=%d x=%g [%g,%g] d=%g alpha=%g\n", v, (int)s_.at[v], s_.x[v], s_.lower[v], s_.upper[v], s_.d[v], alpha_row_.value[v]); }
     if (q < 0) {
       if (!fresh) {
         refactorAndRecompute();

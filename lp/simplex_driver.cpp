@@ -66,6 +66,17 @@ SimplexRun runSimplex(SimplexState& s, const Options& opt, SolveBudget& budget) 
   s.placeNonbasicAtBounds();
   s.computeDuals();
   if (s.maxDualInfeasibility(true) > opt.dual_feasibility_tol) {
+    // A primal feasible basis (a warm start after an objective change) goes to the primal
+    // simplex directly; otherwise dual phase 1 makes the basis dual feasible.
+    s.computePrimal();
+    if (s.maxPrimalInfeasibility() <= opt.primal_feasibility_tol) {
+      PrimalSimplex primal(s, opt, budget);
+      run.outcome = primal.run();
+      if (run.outcome == SimplexOutcome::Unbounded) run.primal_ray = primal.primalRay();
+      if (run.outcome != SimplexOutcome::Optimal ||
+          s.maxPrimalInfeasibility() <= opt.primal_feasibility_tol)
+        return run;
+    }
     const SimplexOutcome o = dual.runPhase1();
     core::logf(core::LogLevel::Debug, "dual phase 1: outcome %d after %lld iterations",
                static_cast<int>(o), static_cast<long long>(budget.iterations));

@@ -5,6 +5,8 @@
 
 #include "core/error.hpp"
 #include "lp/lp_problem.hpp"
+#include "lp/postsolve_stack.hpp"
+#include "lp/presolve.hpp"
 #include "lp/scaling.hpp"
 #include "lp/simplex_driver.hpp"
 #include "lp/simplex_state.hpp"
@@ -12,6 +14,7 @@
 namespace discern::lp {
 
 namespace {
+
 core::Status toStatus(SimplexOutcome o) {
   switch (o) {
     case SimplexOutcome::Optimal: return core::Status::Optimal;
@@ -23,128 +26,169 @@ core::Status toStatus(SimplexOutcome o) {
   }
   return core::Status::NumericalTrouble;
 }
+
+/// One LP (minimisation form), its scale factors, and a simplex state on the scaled LP.
+struct ScaledLp {
+  LpProblem problem;              ///< unscaled
+  std::vector<double> col_scale;  ///< x = col_scale * x'
+  std::vector<double> row_scale;  ///< rows' = row_scale * rows
+  SimplexState state;
+
+  void load(const LpProblem& p, bool scale) {
+    problem = p;
+    const Scaling s = scale ? Scaling::compute(problem)
+                            : Scaling::identity(problem.numRows(), problem.numCols());
+    col_scale = s.col;
+    row_scale = s.row;
+    LpProblem scaled = problem;
+    s.apply(scaled);
+    state.load(scaled);
+  }
+
+  bool scaled() const {
+    return std::any_of(col_scale.begin(), col_scale.end(), [](double c) { return c != 1.0; }) ||
+           std::any_of(row_scale.begin(), row_scale.end(), [](double r) { return r != 1.0; });
+  }
+
+  // The largest primal or dual infeasibility of the state measured on the unscaled LP: a scaled
+  // bound violation v' is C v' for a column and v' / R for a row; a reduced cost d' is d' / C for
+  // a column and R d' for a row's logical. Relative to 1 + |bound| or 1 + |cost|.
+  double unscaledInfeasibility() const {
+    const int n = state.n, m = state.m;
+    double worst = 0.0;
+    for (int v = 0; v < n + m; ++v) {
+      const double factor = v < n ? col_scale[v] : 1.0 / row_scale[v - n];
+      const double viol = std::max({0.0, state.lower[v] - state.x[v], state.x[v] - state.upper[v]});
+      if (viol > 0) {
+        const double bound = std::max(std::abs(state.lower[v]), std::abs(state.upper[v]));
+        worst = std::max(worst, viol * factor / (1.0 + (std::isfinite(bound) ? bound * factor : 0.0)));
+      }
+      const double cost = v < n ? std::abs(problem.cost[v]) : 0.0;
+      worst = std::max(worst, state.dualInfeasibility(v) / factor / (1.0 + cost));
+    }
+    return worst;
+  }
+
+  /// Runs the simplex phases; tolerances met on the scaled LP but missed on the original one
+  /// (d = d'/C, x = C x') are repaired by continuing on the unscaled LP from the final basis,
+  /// as HiGHS does.
+  SimplexRun run(const Options& options, SolveBudget& budget) {
+    SimplexRun r = runSimplex(state, options, budget);
+    if (r.outcome == SimplexOutcome::Optimal && scaled() &&
+        unscaledInfeasibility() > options.primal_feasibility_tol) {
+      const Basis basis = state.exportBasis();
+      load(LpProblem(problem), false);
+      state.setBasis(basis);
+      r = runSimplex(state, options, budget);
+    }
+    return r;
+  }
+
+  /// Primal and dual values of the unscaled LP (minimisation form) and the basis.
+  LpSolution solution() const {
+    const int n = problem.numCols(), m = problem.numRows();
+    LpSolution s;
+    s.x.resize(n);
+    for (int j = 0; j < n; ++j) s.x[j] = state.x[j] * col_scale[j];
+    s.row_activity.assign(m, 0.0);
+    problem.a.multiplyAdd(s.x, s.row_activity);
+    const std::vector<double> y = state.rowDuals();
+    s.y.resize(m);
+    for (int i = 0; i < m; ++i) s.y[i] = y[i] * row_scale[i];
+    s.d.resize(n);
+    for (int j = 0; j < n; ++j) s.d[j] = state.d[j] / col_scale[j];
+    s.basis = state.exportBasis();
+    return s;
+  }
+
+  std::vector<double> unscaleFarkas(const std::vector<double>& y) const {
+    std::vector<double> out(y.size());
+    for (std::size_t i = 0; i < y.size(); ++i) out[i] = y[i] * row_scale[i];
+    return out;
+  }
+  std::vector<double> unscaleRay(const std::vector<double>& r) const {
+    std::vector<double> out(r.size());
+    for (std::size_t j = 0; j < r.size(); ++j) out[j] = r[j] * col_scale[j];
+    return out;
+  }
+};
+
 }  // namespace
 
-/// The solver keeps the loaded LP (minimisation form), its scale factors, and one simplex state
-/// on the scaled LP that persists between solves for warm starts.
+/// The solver keeps the loaded LP and one ScaledLp that persists between solves for warm
+/// starts. A cold solve may go through presolve; its postsolved basis then seeds the warm state.
 struct Solver::Impl {
   Options options;
   bool maximize = false;
-  LpProblem problem;             ///< unscaled, minimisation form
-  std::vector<double> col_scale; ///< x = col_scale * x'
-  std::vector<double> row_scale; ///< rows' = row_scale * rows
-  SimplexState state;            ///< on the scaled problem
-  bool loaded = false;
+  LpProblem problem;  ///< as loaded (minimisation form), with the caller's changes
+  ScaledLp lp;
+  bool loaded = false;       ///< `lp` holds `problem` with a basis
+  Basis pending_basis;       ///< a basis to start from at the next load
 
-  void computeScaling();
-  void loadState();
-  bool scaled() const;
-  double unscaledInfeasibility() const;
+  void ensureLoaded() {
+    if (loaded) return;
+    lp.load(problem, options.scale);
+    if (!pending_basis.empty()) lp.state.setBasis(pending_basis);
+    pending_basis = {};
+    loaded = true;
+  }
+
   Result solve();
-  Result extract(const SimplexRun& run, SolveBudget& budget) const;
+  bool solvePresolved(SolveBudget& budget, Result& result);
+  Result finish(const LpSolution& s, SimplexOutcome outcome, SolveBudget& budget) const;
 };
 
-void Solver::Impl::computeScaling() {
-  const Scaling scaling = options.scale ? Scaling::compute(problem)
-                                        : Scaling::identity(problem.numRows(), problem.numCols());
-  col_scale = scaling.col;
-  row_scale = scaling.row;
-}
-
-void Solver::Impl::loadState() {
-  computeScaling();
-  LpProblem scaled = problem;
-  // A' = R A C, c' = C c, column bounds / C, row bounds * R.
-  for (int j = 0; j < scaled.numCols(); ++j) {
-    for (int k = scaled.a.start[j]; k < scaled.a.start[j + 1]; ++k)
-      scaled.a.value[k] *= row_scale[scaled.a.index[k]] * col_scale[j];
-    scaled.cost[j] *= col_scale[j];
-    scaled.col_lower[j] /= col_scale[j];
-    scaled.col_upper[j] /= col_scale[j];
-  }
-  for (int i = 0; i < scaled.numRows(); ++i) {
-    scaled.row_lower[i] *= row_scale[i];
-    scaled.row_upper[i] *= row_scale[i];
-  }
-  state.load(scaled);
-}
-
-Result Solver::Impl::extract(const SimplexRun& run, SolveBudget& budget) const {
+Result Solver::Impl::finish(const LpSolution& s, SimplexOutcome outcome, SolveBudget& budget) const {
   Result r;
-  r.status = toStatus(run.outcome);
-  const int n = problem.numCols(), m = problem.numRows();
+  r.status = toStatus(outcome);
   const double sense = maximize ? -1.0 : 1.0;
-  r.x.resize(n);
-  for (int j = 0; j < n; ++j) r.x[j] = state.x[j] * col_scale[j];
-  r.row_activity.assign(m, 0.0);
-  problem.a.multiplyAdd(r.x, r.row_activity);
-  const std::vector<double> y = state.rowDuals();
-  r.row_dual.resize(m);
-  for (int i = 0; i < m; ++i) r.row_dual[i] = sense * y[i] * row_scale[i];
-  r.reduced_cost.resize(n);
-  for (int j = 0; j < n; ++j) r.reduced_cost[j] = sense * state.d[j] / col_scale[j];
+  r.x = s.x;
+  r.row_activity = s.row_activity;
+  r.row_dual = s.y;
+  for (double& v : r.row_dual) v *= sense;
+  r.reduced_cost = s.d;
+  for (double& v : r.reduced_cost) v *= sense;
   double obj = problem.offset;
-  for (int j = 0; j < n; ++j) obj += problem.cost[j] * r.x[j];
+  for (int j = 0; j < problem.numCols(); ++j) obj += problem.cost[j] * r.x[j];
   r.objective = sense * obj;
-  r.basis = state.exportBasis();
-  if (!run.farkas_row.empty()) {
-    r.farkas_row.resize(m);
-    for (int i = 0; i < m; ++i) r.farkas_row[i] = run.farkas_row[i] * row_scale[i];
-  }
-  if (!run.primal_ray.empty()) {
-    r.primal_ray.resize(n);
-    for (int j = 0; j < n; ++j) r.primal_ray[j] = run.primal_ray[j] * col_scale[j];
-  }
+  r.basis = s.basis;
   r.iterations = budget.iterations;
   r.seconds = budget.elapsed();
   return r;
+}
+
+// Presolve -> scale -> simplex -> unscale -> postsolve. Returns false when the answer must come
+// from the full LP instead (presolve or the reduced LP says infeasible/unbounded: the
+// certificates are built on the full LP).
+bool Solver::Impl::solvePresolved(SolveBudget& budget, Result& result) {
+  Presolve presolve;
+  if (presolve.run(problem, options.primal_feasibility_tol) != Presolve::Outcome::Reduced) return false;
+  ScaledLp reduced;
+  reduced.load(presolve.reduced(), options.scale);
+  const SimplexRun run = reduced.run(options, budget);
+  if (run.outcome != SimplexOutcome::Optimal) return false;
+  const LpSolution full = presolve.postsolve(reduced.solution());
+  result = finish(full, run.outcome, budget);
+  pending_basis = full.basis;  // warm starts continue on the full LP from here
+  loaded = false;
+  return true;
 }
 
 Result Solver::Impl::solve() {
   SolveBudget budget;
   budget.time_limit = options.time_limit;
   budget.iteration_limit = options.iteration_limit;
-  if (!loaded) {
-    loadState();
-    loaded = true;
+  const bool cold = !loaded && pending_basis.empty();
+  if (cold && options.presolve) {
+    Result r;
+    if (solvePresolved(budget, r)) return r;
   }
-  SimplexRun run = runSimplex(state, options, budget);
-  if (run.outcome == SimplexOutcome::Optimal && scaled() &&
-      unscaledInfeasibility() > options.primal_feasibility_tol) {
-    // Tolerances met on the scaled LP can be missed on the original one (d = d'/C, x = C x').
-    // Continue from the final basis on the unscaled LP (HiGHS does the same).
-    const Basis basis = state.exportBasis();
-    options.scale = false;
-    loadState();
-    options.scale = true;
-    state.setBasis(basis);
-    run = runSimplex(state, options, budget);
-  }
-  return extract(run, budget);
-}
-
-bool Solver::Impl::scaled() const {
-  for (double c : col_scale) if (c != 1.0) return true;
-  for (double r : row_scale) if (r != 1.0) return true;
-  return false;
-}
-
-// The largest primal or dual infeasibility of the current state measured on the original LP:
-// a scaled variable's bound violation v' is C v' for a column and v' / R for a row; a reduced cost
-// d' is d' / C for a column and R d' for a row's logical. Relative to 1 + |bound| or 1 + |cost|.
-double Solver::Impl::unscaledInfeasibility() const {
-  const int n = state.n, m = state.m;
-  double worst = 0.0;
-  for (int v = 0; v < n + m; ++v) {
-    const double factor = v < n ? col_scale[v] : 1.0 / row_scale[v - n];
-    const double viol = std::max({0.0, state.lower[v] - state.x[v], state.x[v] - state.upper[v]});
-    const double bound = std::max(std::abs(state.lower[v]), std::abs(state.upper[v]));
-    if (viol > 0) worst = std::max(worst, viol * factor / (1.0 + (std::isfinite(bound) ? bound * factor : 0.0)));
-    const double dual = state.dualInfeasibility(v) / factor;
-    const double cost = v < n ? std::abs(problem.cost[v]) : 0.0;
-    worst = std::max(worst, dual / (1.0 + cost));
-  }
-  return worst;
+  ensureLoaded();
+  const SimplexRun run = lp.run(options, budget);
+  Result r = finish(lp.solution(), run.outcome, budget);
+  if (!run.farkas_row.empty()) r.farkas_row = lp.unscaleFarkas(run.farkas_row);
+  if (!run.primal_ray.empty()) r.primal_ray = lp.unscaleRay(run.primal_ray);
+  return r;
 }
 
 Solver::Solver(Options options) : impl_(std::make_unique<Impl>()) { impl_->options = options; }
@@ -157,6 +201,7 @@ void Solver::load(const core::Model& model) {
   impl_->problem = LpProblem::fromModel(model);
   impl_->maximize = model.sense() == core::ObjectiveSense::Maximize;
   impl_->loaded = false;
+  impl_->pending_basis = {};
 }
 
 Result Solver::solve() { return impl_->solve(); }
@@ -175,8 +220,10 @@ void Solver::setColumnBounds(int col, double lower, double upper) {
   s.problem.col_lower.at(col) = lower;
   s.problem.col_upper.at(col) = upper;
   if (s.loaded) {
-    s.state.lower[col] = lower / s.col_scale[col];
-    s.state.upper[col] = upper / s.col_scale[col];
+    s.lp.problem.col_lower[col] = lower;
+    s.lp.problem.col_upper[col] = upper;
+    s.lp.state.lower[col] = lower / s.lp.col_scale[col];
+    s.lp.state.upper[col] = upper / s.lp.col_scale[col];
   }
 }
 
@@ -186,24 +233,30 @@ void Solver::setRowBounds(int row, double lower, double upper) {
   s.problem.row_lower.at(row) = lower;
   s.problem.row_upper.at(row) = upper;
   if (s.loaded) {
-    const int v = s.state.n + row;
-    s.state.lower[v] = -upper * s.row_scale[row];
-    s.state.upper[v] = -lower * s.row_scale[row];
+    s.lp.problem.row_lower[row] = lower;
+    s.lp.problem.row_upper[row] = upper;
+    const int v = s.lp.state.n + row;
+    s.lp.state.lower[v] = -upper * s.lp.row_scale[row];
+    s.lp.state.upper[v] = -lower * s.lp.row_scale[row];
   }
 }
 
 void Solver::setCost(int col, double cost) {
+  if (!std::isfinite(cost)) throw core::InputError({}, 0, "cost", "cost is not finite");
   Impl& s = *impl_;
   const double c = s.maximize ? -cost : cost;
   s.problem.cost.at(col) = c;
-  if (s.loaded) s.state.original_cost[col] = c * s.col_scale[col];
+  if (s.loaded) {
+    s.lp.problem.cost[col] = c;
+    s.lp.state.original_cost[col] = c * s.lp.col_scale[col];
+  }
 }
 
 int Solver::addRow(double lower, double upper, const std::vector<int>& cols,
                    const std::vector<double>& values) {
   checkBounds(lower, upper);
   Impl& s = *impl_;
-  const Basis old = s.loaded ? s.state.exportBasis() : Basis{};
+  Basis basis = s.loaded ? s.lp.state.exportBasis() : s.pending_basis;
   std::vector<core::Triplet> entries;
   const core::SparseMatrix& a = s.problem.a;
   for (int j = 0; j < a.cols; ++j)
@@ -213,25 +266,23 @@ int Solver::addRow(double lower, double upper, const std::vector<int>& cols,
   s.problem.a = core::SparseMatrix::fromTriplets(row + 1, a.cols, std::move(entries));
   s.problem.row_lower.push_back(lower);
   s.problem.row_upper.push_back(upper);
-  if (s.loaded) {
-    s.loadState();
-    Basis b = old;
-    b.rows.push_back(BasisStatus::Basic);
-    s.state.setBasis(b);
-  }
+  // The new row's logical is basic, so the old basis extends to a basis of the new LP.
+  if (!basis.empty()) basis.rows.push_back(BasisStatus::Basic);
+  s.pending_basis = basis;
+  s.loaded = false;
   return row;
 }
 
 void Solver::setBasis(const Basis& basis) {
   Impl& s = *impl_;
-  if (!s.loaded) {
-    s.loadState();
-    s.loaded = true;
-  }
-  s.state.setBasis(basis);
+  s.pending_basis = basis;
+  s.loaded = false;
 }
 
-Basis Solver::basis() const { return impl_->loaded ? impl_->state.exportBasis() : Basis{}; }
+Basis Solver::basis() const {
+  const Impl& s = *impl_;
+  return s.loaded ? s.lp.state.exportBasis() : s.pending_basis;
+}
 
 Result solve(const core::Model& model, const Options& options) {
   Solver solver(options);

@@ -1,0 +1,319 @@
+/// \file basis_factorization.cpp
+/// Fresh LU of the basis with KLU, updates in product form (an eta file).
+///
+/// Fresh factorization (Davis & Palamadai Natarajan 2010, "Algorithm 907: KLU"):
+///   KLU permutes B to block upper triangular form (BTF, Duff's maximum transversal + Tarjan's
+///   strongly connected components), orders each diagonal block with AMD, row-scales, and factors
+///   every block by left-looking Gilbert-Peierls LU with threshold partial pivoting:
+///       P R^{-1} B Q = L U   (+ the off-diagonal blocks, used as they are).
+///   Basis positions are the columns of B, so klu_solve(b) = B^{-1} b indexed by position.
+///
+/// Updates in product form (Dantzig & Orchard-Hays 1954; Chvatal 1983 ch. 24):
+///   when the column at position p is replaced by a_q, with alpha = B^{-1} a_q,
+///       B_new = B E,   E = I + (alpha - e_p) e_p^T,
+///       E^{-1} = I - (alpha - e_p) e_p^T / alpha_p,
+///   so after k updates B_k^{-1} = E_k^{-1} ... E_1^{-1} B_0^{-1}. Each E_i^{-1} is stored as an
+///   "eta column": position p_i, pivot alpha_{p_i}, and the off-pivot entries alpha_j (j != p_i).
+///     FTRAN  x := B_k^{-1} b:  x := B_0^{-1} b, then for i = 1..k:
+///                               x_p := x_p / alpha_p;  x_j -= alpha_j x_p  (j != p)
+///     BTRAN  y := B_k^{-T} c:  for i = k..1:  y_p := (y_p - sum_{j != p} alpha_j y_j) / alpha_p,
+///                               then y := B_0^{-T} y.
+///   Cost: O(nnz(L+U) + nnz(eta file)) per solve.
+///
+/// Singular bases: KLU runs with halt_if_singular = false; a pivot |u_kk| that is tiny relative
+/// to the (scaled) column it came from means B is singular. A rank-revealing LU
+/// (lu_dependent_columns.hpp) then names the dependent columns and the rows no independent column
+/// needs; the dependent columns are replaced by those rows' logicals (see factorize()).
+#include "lp/basis_factorization.hpp"
+
+#include <klu.h>
+
+#include "lp/lu_dependent_columns.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace discern::lp {
+
+namespace {
+
+/// Repairs of a singular basis before the fallback to the slack basis (one is the normal case).
+constexpr int kMaxRepairs = 5;
+/// Factor on the repair tolerance from one repair attempt to the next.
+constexpr double kRepairTolGrowth = 100.0;
+
+/// The product-form eta file: E_1^{-1}, ..., E_k^{-1} (see the file comment).
+class EtaFile {
+ public:
+  void clear() {
+    pos_.clear();
+    pivot_.clear();
+    start_.assign(1, 0);
+    index_.clear();
+    value_.clear();
+  }
+  /// Sizes the storage once per factorization so appends do not allocate in the usual case.
+  void reserve(int max_etas, long nonzeros) {
+    pos_.reserve(max_etas);
+    pivot_.reserve(max_etas);
+    start_.reserve(max_etas + 1);
+    index_.reserve(nonzeros);
+    value_.reserve(nonzeros);
+  }
+  int count() const { return static_cast<int>(pos_.size()); }
+  long nonzeros() const { return static_cast<long>(index_.size()); }
+
+  /// Appends E^{-1} for the pivot alpha[p]; entries |alpha_j| <= drop are left out.
+  void append(int p, const std::vector<double>& alpha, double drop) {
+    pos_.push_back(p);
+    pivot_.push_back(alpha[p]);
+    const int m = static_cast<int>(alpha.size());
+    for (int j = 0; j < m; ++j) {
+      if (j != p && std::abs(alpha[j]) > drop) {
+        index_.push_back(j);
+        value_.push_back(alpha[j]);
+      }
+    }
+    start_.push_back(static_cast<int>(index_.size()));
+  }
+
+  /// x := E_k^{-1} ... E_1^{-1} x (the eta part of FTRAN). An eta with x_p = 0 costs O(1).
+  void ftran(double* x) const {
+    const int k = count();
+    for (int i = 0; i < k; ++i) {
+      const int p = pos_[i];
+      if (x[p] == 0.0) continue;
+      const double xp = x[p] / pivot_[i];
+      x[p] = xp;
+      for (int t = start_[i]; t < start_[i + 1]; ++t) x[index_[t]] -= value_[t] * xp;
+    }
+  }
+
+  /// y := E_1^{-T} ... E_k^{-T} y (the eta part of BTRAN, newest eta first).
+  void btran(double* y) const {
+    for (int i = count() - 1; i >= 0; --i) {
+      const int p = pos_[i];
+      double s = y[p];
+      for (int t = start_[i]; t < start_[i + 1]; ++t) s -= value_[t] * y[index_[t]];
+      y[p] = s / pivot_[i];
+    }
+  }
+
+ private:
+  std::vector<int> pos_;
+  std::vector<double> pivot_;
+  std::vector<int> start_{0};
+  std::vector<int> index_;
+  std::vector<double> value_;
+};
+
+}  // namespace
+
+struct BasisFactorization::Impl {
+  const core::SparseMatrix* a = nullptr;
+  int m = 0;  ///< rows of A = size of B
+  int n = 0;  ///< structural columns of A
+  BasisFactorizationOptions options;
+
+  klu_common common{};
+  klu_symbolic* symbolic = nullptr;
+  klu_numeric* numeric = nullptr;
+  long lu_nonzeros = 0;
+
+  // B in CSC (column k = variable basic[k]), rebuilt by each factorize().
+  std::vector<int> b_start, b_index;
+  std::vector<double> b_value;
+
+  EtaFile etas;
+  std::vector<double> alpha;  ///< B^{-1} a_q from the last ftranForUpdate()
+  bool alpha_valid = false;
+
+  bool pure_partial_pivoting = false;  ///< KLU tol = 1 (set during a repair only)
+
+  Impl() {
+    klu_defaults(&common);
+    common.halt_if_singular = 0;  // finish the factorization; we inspect Udiag ourselves
+  }
+  ~Impl() { freeFactors(); }
+
+  void freeFactors() {
+    if (numeric != nullptr) klu_free_numeric(&numeric, &common);
+    if (symbolic != nullptr) klu_free_symbolic(&symbolic, &common);
+  }
+
+  /// B in CSC: column k is variable basic[k] of [A I].
+  void buildB(const std::vector<int>& basic) {
+    b_start.assign(m + 1, 0);
+    b_index.clear();
+    b_value.clear();
+    for (int k = 0; k < m; ++k) {
+      const int j = basic[k];
+      if (j < n) {
+        for (int t = a->start[j]; t < a->start[j + 1]; ++t) {
+          b_index.push_back(a->index[t]);
+          b_value.push_back(a->value[t]);
+        }
+      } else {
+        b_index.push_back(j - n);
+        b_value.push_back(1.0);
+      }
+      b_start[k + 1] = static_cast<int>(b_index.size());
+    }
+    // KLU rejects null index arrays, which an empty std::vector may hand out.
+    if (b_index.capacity() == 0) b_index.reserve(1);
+    if (b_value.capacity() == 0) b_value.reserve(1);
+  }
+
+  /// Fresh LU of the current B (klu_analyze: BTF + AMD; klu_factor). Throws only on KLU errors
+  /// other than singularity.
+  void factorB() {
+    freeFactors();
+    common.tol = pure_partial_pivoting ? 1.0 : options.klu_pivot_tol;
+    symbolic = klu_analyze(m, b_start.data(), b_index.data(), &common);
+    if (symbolic == nullptr) {
+      throw std::runtime_error("BasisFactorization: klu_analyze failed, status " +
+                               std::to_string(common.status));
+    }
+    numeric = klu_factor(b_start.data(), b_index.data(), b_value.data(), symbolic, &common);
+    if (numeric == nullptr) {
+      throw std::runtime_error("BasisFactorization: klu_factor failed, status " +
+                               std::to_string(common.status));
+    }
+    lu_nonzeros = static_cast<long>(numeric->lnz) + numeric->unz + symbolic->nzoff;
+  }
+
+  /// True if some pivot of the fresh factorization is tiny: pivot step k eliminates column Q[k]
+  /// of B with row Pnum[k], and is bad when |u_kk| <= singular_tol * max_i |(R^{-1} B)(i, Q[k])|
+  /// (u_kk belongs to the row-scaled B): column Q[k] then lies (numerically) in the span of the
+  /// columns pivoted before it.
+  bool hasBadPivot() const {
+    const auto* udiag = static_cast<const double*>(numeric->Udiag);
+    const double* rs = numeric->Rs;  // row scale factors (by original row), or null
+    for (int k = 0; k < m; ++k) {
+      const int col = symbolic->Q[k];
+      double col_max = 0.0;
+      for (int t = b_start[col]; t < b_start[col + 1]; ++t) {
+        const double v = rs != nullptr ? b_value[t] / rs[b_index[t]] : b_value[t];
+        col_max = std::max(col_max, std::abs(v));
+      }
+      if (!(std::abs(udiag[k]) > options.singular_tol * col_max)) return true;  // NaN is bad
+    }
+    return false;
+  }
+};
+
+BasisFactorization::BasisFactorization() : impl_(std::make_unique<Impl>()) {}
+BasisFactorization::~BasisFactorization() = default;
+
+void BasisFactorization::setMatrix(const core::SparseMatrix& a) {
+  impl_->a = &a;
+  impl_->m = a.rows;
+  impl_->n = a.cols;
+  impl_->freeFactors();
+  impl_->etas.clear();
+  impl_->alpha.assign(a.rows, 0.0);
+  impl_->alpha_valid = false;
+}
+
+void BasisFactorization::setOptions(const BasisFactorizationOptions& options) {
+  impl_->options = options;
+}
+const BasisFactorizationOptions& BasisFactorization::options() const { return impl_->options; }
+
+int BasisFactorization::factorize(std::vector<int>& basic) {
+  Impl& f = *impl_;
+  if (f.a == nullptr) throw std::logic_error("BasisFactorization::factorize before setMatrix");
+  if (static_cast<int>(basic.size()) != f.m) {
+    throw std::invalid_argument("BasisFactorization::factorize: basis size " +
+                                std::to_string(basic.size()) + " != rows " + std::to_string(f.m));
+  }
+  for (int j : basic) {
+    if (j < 0 || j >= f.n + f.m) {
+      throw std::invalid_argument("BasisFactorization::factorize: variable index out of range");
+    }
+  }
+  f.etas.clear();
+  f.alpha_valid = false;
+  if (f.m == 0) return 0;
+
+  const std::vector<int> original = basic;
+  for (int attempt = 0;; ++attempt) {
+    f.buildB(basic);
+    f.factorB();  // KLU: BTF + AMD ordering, partial pivoting with diagonal preference
+    if (!f.hasBadPivot()) break;
+    if (attempt >= kMaxRepairs) {
+      // Should not happen; last resort B = I (the slack basis), always nonsingular.
+      for (int k = 0; k < f.m; ++k) basic[k] = f.n + k;
+      continue;
+    }
+    // Repair (cf. Koberstein 2005, sec. 5.4; Suhl & Suhl 1990): a rank-revealing LU in KLU's
+    // column order finds the dependent columns and the rows left over; each dependent column is
+    // replaced by the logical of one such row. The next attempt factors and checks the result.
+    // Should KLU still see a tiny pivot afterwards (the two pivot sequences differ), the next
+    // attempt uses pure partial pivoting in KLU and a 100 times larger tolerance here.
+    std::vector<int> order(f.symbolic->Q, f.symbolic->Q + f.m);
+    const double tol = f.options.singular_tol * std::pow(kRepairTolGrowth, attempt);
+    const DependentColumns dep = findDependentColumns(f.m, f.b_start.data(), f.b_index.data(),
+                                                      f.b_value.data(), order, tol);
+    for (size_t t = 0; t < dep.columns.size(); ++t) basic[dep.columns[t]] = f.n + dep.rows[t];
+    f.pure_partial_pivoting = true;
+  }
+  f.pure_partial_pivoting = false;
+  int replaced = 0;
+  for (int k = 0; k < f.m; ++k) {
+    if (basic[k] != original[k]) ++replaced;
+  }
+  // The eta file gets room for max_updates columns of average density nnz(B)/m + a margin.
+  const long per_eta = 2 + static_cast<long>(f.b_index.size()) / std::max(1, f.m);
+  f.etas.reserve(f.options.max_updates,
+                 std::min<long>(static_cast<long>(f.options.max_updates) * per_eta * 8,
+                                static_cast<long>(f.options.max_updates) * f.m));
+  return replaced;
+}
+
+void BasisFactorization::ftran(std::vector<double>& rhs) const {
+  Impl& f = *impl_;
+  assert(static_cast<int>(rhs.size()) == f.m && (f.m == 0 || f.numeric != nullptr));
+  if (f.m == 0) return;
+  klu_solve(f.symbolic, f.numeric, f.m, 1, rhs.data(), &f.common);  // x := B_0^{-1} b
+  f.etas.ftran(rhs.data());                                          // x := E_k^{-1}..E_1^{-1} x
+}
+
+void BasisFactorization::ftranForUpdate(std::vector<double>& rhs) {
+  ftran(rhs);
+  impl_->alpha = rhs;  // same size m: copies without allocating
+  impl_->alpha_valid = true;
+}
+
+void BasisFactorization::btran(std::vector<double>& rhs) const {
+  Impl& f = *impl_;
+  assert(static_cast<int>(rhs.size()) == f.m && (f.m == 0 || f.numeric != nullptr));
+  if (f.m == 0) return;
+  f.etas.btran(rhs.data());                                           // y := E_1^{-T}..E_k^{-T} c
+  klu_tsolve(f.symbolic, f.numeric, f.m, 1, rhs.data(), &f.common);  // y := B_0^{-T} y
+}
+
+bool BasisFactorization::update(int pos) {
+  Impl& f = *impl_;
+  if (!f.alpha_valid || pos < 0 || pos >= f.m) return false;
+  if (f.etas.count() >= f.options.max_updates) return false;
+  // Stability test: alpha_p is the pivot of E; a tiny one relative to the column makes E^{-1}
+  // blow up every later solve.
+  double alpha_max = 0.0;
+  for (double v : f.alpha) alpha_max = std::max(alpha_max, std::abs(v));
+  const double pivot = f.alpha[pos];
+  if (!(std::abs(pivot) >= f.options.update_pivot_tol * alpha_max) || pivot == 0.0) return false;
+  f.etas.append(pos, f.alpha, f.options.eta_drop_tol * alpha_max);
+  f.alpha_valid = false;
+  return true;
+}
+
+int BasisFactorization::updatesSinceFactorization() const { return impl_->etas.count(); }
+int BasisFactorization::size() const { return impl_->m; }
+long BasisFactorization::factorNonzeros() const { return impl_->lu_nonzeros; }
+long BasisFactorization::etaNonzeros() const { return impl_->etas.nonzeros(); }
+
+}  // namespace discern::lp

@@ -1,0 +1,78 @@
+#pragma once
+/// \file presolve.hpp
+/// LP presolve: removes rows and columns whose values follow from simple rules, and postsolve:
+/// turns an optimal solution and basis of the reduced LP into one of the original.
+///
+/// Reductions (Andersen & Andersen 1995, "Presolving in linear programming", sect. 3;
+/// Gondzio 1997, "Presolve analysis of linear programs prior to applying an interior point
+/// method"), applied again and again until none applies:
+///   - empty row     0 in [rl, ru]: drop it (else the LP is infeasible);
+///   - free row      rl = -inf, ru = +inf: drop it;
+///   - fixed column  l_j = u_j: substitute x_j into the rows' bounds and the offset;
+///   - empty column  x_j at the bound its cost prefers (unbounded if that bound is infinite);
+///   - singleton row rl <= a_ik x_k <= ru: tighten x_k's bounds, drop the row;
+///   - free column singleton x_j free (or with bounds the row implies), only in row i: x_j and
+///     row i go, the row's activity is set to the bound that c_j / a_ij prefers and the row's
+///     other costs shift by it.
+/// The postsolve rule of each is in lp/postsolve_stack.hpp.
+///
+/// Used on cold solves only. Infeasible / Unbounded answers are not certified: the caller
+/// solves the original again without presolve to get a certificate.
+///
+/// \code
+///   discern::lp::Presolve pre;
+///   if (pre.run(problem, 1e-9) == discern::lp::Presolve::Outcome::Reduced) {
+///     const discern::lp::LpProblem& small = pre.reduced();
+///     discern::lp::Presolve::Solution s = ...;   // optimal x, y, d, basis of `small`
+///     discern::lp::Presolve::Solution full = pre.postsolve(s);
+///   }
+/// \endcode
+#include <vector>
+
+#include "lp/lp_problem.hpp"
+#include "lp/postsolve_stack.hpp"
+
+namespace discern::lp {
+
+class Presolve {
+ public:
+  enum class Outcome { Reduced, Infeasible, Unbounded };
+  using Solution = LpSolution;
+
+  /// How many reductions of each kind the last run() made.
+  struct Statistics {
+    int empty_rows = 0;
+    int free_rows = 0;
+    int singleton_rows = 0;
+    int fixed_columns = 0;
+    int empty_columns = 0;
+    int free_column_singletons = 0;
+    int implied_free_column_singletons = 0;
+  };
+
+  /// Reduces `original` (copied). The reduced costs may differ from the original ones (free
+  /// column singletons move a row's price onto its other columns). `tol`: how far bounds may cross (l > u, 0 outside an empty
+  /// row's bounds) before the LP is declared infeasible, and how small a cost counts as 0.
+  /// "Reduced" is also returned when nothing could be removed.
+  Outcome run(const LpProblem& original, double tol);
+
+  const LpProblem& reduced() const { return reduced_; }
+  /// Reduced row r is original row rowMap()[r]; reduced column j is original column colMap()[j].
+  const std::vector<int>& rowMap() const { return row_map_; }
+  const std::vector<int>& colMap() const { return col_map_; }
+  const Statistics& statistics() const { return stats_; }
+
+  /// A solution of the reduced LP (x, y, d and basis sized for it; row_activity is not read)
+  /// -> one of the original: x, row_activity = A x, y, d = c - A^T y, and a basis with m basic
+  /// variables. Optimal and basic in, optimal and basic out.
+  Solution postsolve(const Solution& reduced_solution) const;
+
+ private:
+  LpProblem original_;
+  LpProblem reduced_;
+  std::vector<int> row_map_, col_map_;
+  PostsolveStack stack_;
+  Statistics stats_;
+};
+
+}  // namespace discern::lp

@@ -1,0 +1,367 @@
+// Tests of lp/presolve + lp/postsolve_stack. Reference: the brute-force vertex enumeration of
+// brute_force_lp.hpp, run on the original LP and on the reduced one; the postsolved solution
+// must be an optimal basic solution of the original (KKT + a valid, nonsingular basis).
+#include "lp/presolve.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <random>
+
+#include "brute_force_lp.hpp"
+#include "core/mps.hpp"
+
+using discern::lp::BasisStatus;
+using discern::lp::LpProblem;
+using discern::lp::Presolve;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPresolveTol = 1e-9;
+constexpr double kCheckTol = 1e-7;
+constexpr double kBigBox = 1e6;  ///< |x_j| <= kBigBox stands in for an infinite bound
+
+/// The brute-force answer as a solution of the reduced problem, the way a solver would hand it on.
+Presolve::Solution asSolution(const discern::test::BruteForceResult& r) {
+  return {r.x, r.row_activity, r.y, r.d, r.basis};
+}
+
+LpProblem makeLp(int m, int n, const std::vector<discern::core::Triplet>& t, std::vector<double> c,
+                 std::vector<double> cl, std::vector<double> cu, std::vector<double> rl,
+                 std::vector<double> ru) {
+  LpProblem p;
+  p.a = discern::core::SparseMatrix::fromTriplets(m, n, t);
+  p.cost = std::move(c);
+  p.col_lower = std::move(cl);
+  p.col_upper = std::move(cu);
+  p.row_lower = std::move(rl);
+  p.row_upper = std::move(ru);
+  return p;
+}
+
+/// A random small LP with the structures presolve looks for: fixed columns (l = u), empty rows
+/// and columns, singleton rows (inequalities and equalities), free rows, columns with one or no
+/// finite bound, column singletons that are free or have wide (often implied) bounds. Row bounds are placed around the activity of a random point x0 inside the
+/// column bounds, so most instances are feasible; a few get shifted bounds and may not be.
+LpProblem structuredLp(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  std::uniform_int_distribution<int> small(-3, 3), rows_d(1, 6), cols_d(1, 5);
+  const int m = rows_d(rng), n = cols_d(rng);
+  LpProblem p;
+  std::vector<double> x0(n);
+  for (int j = 0; j < n; ++j) {
+    const double l = small(rng), w = 1 + small(rng) + 3;  // width 1..7
+    const double kind = u01(rng);
+    double lo = l, hi = l + w;
+    if (kind < 0.15) hi = lo;              // fixed
+    else if (kind < 0.27) hi = kInf;       // lower only
+    else if (kind < 0.33) lo = -kInf;      // upper only
+    else if (kind < 0.36) lo = -kInf, hi = kInf;  // free
+    p.col_lower.push_back(lo);
+    p.col_upper.push_back(hi);
+    const double base = std::isfinite(lo) ? lo : std::isfinite(hi) ? hi - 4 : -2;
+    x0[j] = std::isfinite(hi) && std::isfinite(lo) ? lo + (hi - lo) * u01(rng) : base + 4 * u01(rng);
+    p.cost.push_back(small(rng));
+  }
+  // Entries: dense-ish, then some rows cut to a single entry or emptied, some columns emptied.
+  std::vector<std::vector<double>> a(m, std::vector<double>(n, 0.0));
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < n; ++j)
+      if (u01(rng) < 0.55) a[i][j] = small(rng) + (u01(rng) < 0.3 ? 0.5 : 0.0);
+  for (int i = 0; i < m; ++i) {
+    const double kind = u01(rng);
+    if (kind < 0.3) {  // singleton row
+      const int keep = std::uniform_int_distribution<int>(0, n - 1)(rng);
+      for (int j = 0; j < n; ++j)
+        if (j != keep) a[i][j] = 0.0;
+      if (a[i][keep] == 0.0) a[i][keep] = u01(rng) < 0.5 ? -2.0 : 1.5;
+    } else if (kind < 0.38) {  // empty row
+      for (int j = 0; j < n; ++j) a[i][j] = 0.0;
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    const double kind = u01(rng);
+    if (kind < 0.1) {  // empty column
+      for (int i = 0; i < m; ++i) a[i][j] = 0.0;
+    } else if (kind < 0.22) {  // free column singleton
+      const int keep = std::uniform_int_distribution<int>(0, m - 1)(rng);
+      for (int i = 0; i < m; ++i)
+        if (i != keep) a[i][j] = 0.0;
+      if (a[keep][j] == 0.0) a[keep][j] = u01(rng) < 0.5 ? 1.0 : -0.5;
+      const bool loose = u01(rng) < 0.5;  // wide bounds: often implied by the row, not always
+      p.col_lower[j] = loose ? -20.0 : -kInf;
+      p.col_upper[j] = loose ? 20.0 : kInf;
+      x0[j] = 4 * u01(rng) - 2;
+    }
+  }
+  std::vector<discern::core::Triplet> t;
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < n; ++j)
+      if (a[i][j] != 0.0) t.push_back({i, j, a[i][j]});
+  p.a = discern::core::SparseMatrix::fromTriplets(m, n, t);
+
+  std::vector<double> act(m, 0.0);
+  p.a.multiplyAdd(x0, act);
+  for (int i = 0; i < m; ++i) {
+    const double kind = u01(rng);
+    const double below = std::floor(3 * u01(rng)), above = std::floor(3 * u01(rng));
+    double lo = act[i] - below, hi = act[i] + above;
+    if (kind < 0.2) lo = hi = act[i];       // equality
+    else if (kind < 0.35) lo = -kInf;       // <=
+    else if (kind < 0.5) hi = kInf;         // >=
+    else if (kind < 0.55) lo = -kInf, hi = kInf;  // free row
+    if (u01(rng) < 0.06) {                  // shifted: maybe infeasible
+      const double shift = 2 + 4 * u01(rng);
+      lo += shift;
+      hi += shift;
+    }
+    p.row_lower.push_back(lo);
+    p.row_upper.push_back(hi);
+  }
+  p.offset = small(rng);
+  return p;
+}
+
+/// Runs presolve, the reference on both problems, postsolve, and every check. Returns the outcome.
+Presolve::Outcome checkRoundTrip(const LpProblem& p, Presolve& pre) {
+  const auto ref = discern::test::bruteForceSolve(p);
+  const Presolve::Outcome outcome = pre.run(p, kPresolveTol);
+  if (outcome != Presolve::Outcome::Reduced) {
+    // Infeasible or unbounded (or, for unbounded, possibly infeasible): no optimum to find.
+    CHECK_FALSE(ref.optimal);
+    // In a big box every feasible LP has an optimal vertex: so "infeasible" must leave the boxed
+    // LP without one, and "unbounded" must give it (if feasible) an optimum far below any vertex.
+    LpProblem boxed = p;
+    for (int j = 0; j < p.numCols(); ++j) {
+      boxed.col_lower[j] = std::max(boxed.col_lower[j], -kBigBox);
+      boxed.col_upper[j] = std::min(boxed.col_upper[j], kBigBox);
+    }
+    const auto in_box = discern::test::bruteForceSolve(boxed);
+    if (outcome == Presolve::Outcome::Infeasible) CHECK_FALSE(in_box.optimal);
+    if (outcome == Presolve::Outcome::Unbounded && in_box.optimal)
+      CHECK(in_box.objective < -kBigBox / 100);  // bounded optima here are in the hundreds
+    return outcome;
+  }
+  const LpProblem& q = pre.reduced();
+  REQUIRE(q.numRows() == static_cast<int>(pre.rowMap().size()));
+  REQUIRE(q.numCols() == static_cast<int>(pre.colMap().size()));
+  CHECK(q.numRows() <= p.numRows());
+  CHECK(q.numCols() <= p.numCols());
+  const auto red = discern::test::bruteForceSolve(q);
+  if (ref.optimal) REQUIRE(red.optimal);
+  if (!red.optimal) return outcome;
+  // The reduced LP's optimum is the original's (when the original has a vertex to compare with;
+  // without one, e.g. a free empty column, the postsolved vertex below is still checked).
+  if (ref.optimal) CHECK(red.objective == Approx(ref.objective).epsilon(1e-9).margin(1e-9));
+
+  const Presolve::Solution s = pre.postsolve(asSolution(red));
+  discern::test::checkOptimal(p, s.x, s.y, s.d, red.objective, kCheckTol);
+  discern::test::checkBasis(p, s.basis, s.x, s.y, s.d, kCheckTol);
+  std::vector<double> ax(p.numRows(), 0.0);
+  p.a.multiplyAdd(s.x, ax);
+  REQUIRE(static_cast<int>(s.row_activity.size()) == p.numRows());
+  for (int i = 0; i < p.numRows(); ++i) CHECK(s.row_activity[i] == Approx(ax[i]).margin(1e-12));
+  return outcome;
+}
+
+}  // namespace
+
+TEST_CASE("presolve + postsolve on seeded random LPs with singletons, fixed and empty parts",
+          "[presolve]") {
+  std::mt19937 rng(2026);
+  int reduced = 0, infeasible = 0, unbounded = 0, optimal = 0;
+  Presolve::Statistics total;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const LpProblem p = structuredLp(rng);
+    INFO("trial " << trial << ": " << p.numRows() << " rows, " << p.numCols() << " columns");
+    Presolve pre;
+    const Presolve::Outcome o = checkRoundTrip(p, pre);
+    if (o == Presolve::Outcome::Reduced) {
+      ++reduced;
+      if (discern::test::bruteForceSolve(pre.reduced()).optimal) ++optimal;
+      const auto& st = pre.statistics();
+      total.empty_rows += st.empty_rows;
+      total.free_rows += st.free_rows;
+      total.singleton_rows += st.singleton_rows;
+      total.fixed_columns += st.fixed_columns;
+      total.empty_columns += st.empty_columns;
+      total.free_column_singletons += st.free_column_singletons;
+      total.implied_free_column_singletons += st.implied_free_column_singletons;
+    }
+    infeasible += o == Presolve::Outcome::Infeasible;
+    unbounded += o == Presolve::Outcome::Unbounded;
+  }
+  // The instances must actually exercise every reduction and every outcome.
+  WARN("reduced " << reduced << " (optimal " << optimal << "), infeasible " << infeasible
+                  << ", unbounded " << unbounded << "; empty rows " << total.empty_rows
+                  << ", free rows " << total.free_rows << ", singleton rows "
+                  << total.singleton_rows << ", fixed columns " << total.fixed_columns
+                  << ", empty columns " << total.empty_columns << ", free column singletons "
+                  << total.free_column_singletons << ", implied free "
+                  << total.implied_free_column_singletons);
+  CHECK(optimal > 1500);
+  CHECK(infeasible > 30);
+  CHECK(unbounded > 30);
+  CHECK(total.empty_rows > 250);
+  CHECK(total.free_rows > 100);
+  CHECK(total.singleton_rows > 1000);
+  CHECK(total.fixed_columns > 500);
+  CHECK(total.empty_columns > 500);
+  CHECK(total.free_column_singletons > 100);
+  CHECK(total.implied_free_column_singletons > 100);
+}
+
+TEST_CASE("an empty row whose bounds exclude 0 is infeasible", "[presolve]") {
+  Presolve pre;
+  const LpProblem p = makeLp(2, 1, {{0, 0, 1.0}}, {1.0}, {0.0}, {1.0}, {0.0, 1.0}, {1.0, 2.0});
+  CHECK(pre.run(p, kPresolveTol) == Presolve::Outcome::Infeasible);
+  // Within the tolerance it is not.
+  const LpProblem q = makeLp(2, 1, {{0, 0, 1.0}}, {1.0}, {0.0}, {1.0}, {0.0, 1e-12}, {1.0, 2.0});
+  CHECK(pre.run(q, kPresolveTol) == Presolve::Outcome::Reduced);
+}
+
+TEST_CASE("a fixed column can leave a row empty and infeasible", "[presolve]") {
+  // x0 = 2 fixed; row 0: x0 in [3, 4] -> empty row with bounds [1, 2].
+  Presolve pre;
+  const LpProblem p = makeLp(1, 2, {{0, 0, 1.0}}, {0.0, 1.0}, {2.0, 0.0}, {2.0, 1.0}, {3.0}, {4.0});
+  CHECK(pre.run(p, kPresolveTol) == Presolve::Outcome::Infeasible);
+}
+
+TEST_CASE("an empty column with a cost towards an infinite bound is unbounded", "[presolve]") {
+  Presolve pre;
+  // min -x1, x1 >= 0 without an upper bound and in no row.
+  const LpProblem p = makeLp(1, 2, {{0, 0, 1.0}}, {1.0, -1.0}, {0.0, 0.0}, {1.0, kInf}, {0.0}, {1.0});
+  CHECK(pre.run(p, kPresolveTol) == Presolve::Outcome::Unbounded);
+  // With zero cost it is just fixed at its finite bound.
+  const LpProblem q = makeLp(1, 2, {{0, 0, 1.0}}, {1.0, 0.0}, {0.0, -kInf}, {1.0, kInf}, {0.0}, {1.0});
+  REQUIRE(pre.run(q, kPresolveTol) == Presolve::Outcome::Reduced);
+  CHECK(pre.reduced().numCols() == 0);  // x0 went too: singleton row, then empty column
+  checkRoundTrip(q, pre);
+}
+
+TEST_CASE("singleton rows that contradict a column's bounds are infeasible", "[presolve]") {
+  Presolve pre;
+  // 2 <= 2 x0 <= 4 (x0 in [1, 2]) and x0 in [3, 5].
+  const LpProblem p = makeLp(1, 1, {{0, 0, 2.0}}, {1.0}, {3.0}, {5.0}, {2.0}, {4.0});
+  CHECK(pre.run(p, kPresolveTol) == Presolve::Outcome::Infeasible);
+}
+
+TEST_CASE("an active singleton row gets x_k's reduced cost as its dual", "[presolve]") {
+  // min 3 x0 + x1  s.t.  -2 x0 <= -4 (x0 >= 2),  x0 + x1 >= 1,  x0, x1 in [0, 10].
+  const LpProblem p = makeLp(2, 2, {{0, 0, -2.0}, {1, 0, 1.0}, {1, 1, 1.0}}, {3.0, 1.0},
+                             {0.0, 0.0}, {10.0, 10.0}, {-kInf, 1.0}, {-4.0, kInf});
+  Presolve pre;
+  REQUIRE(checkRoundTrip(p, pre) == Presolve::Outcome::Reduced);
+  CHECK(pre.statistics().singleton_rows == 1);
+  const auto red = discern::test::bruteForceSolve(pre.reduced());
+  REQUIRE(red.optimal);
+  const Presolve::Solution s = pre.postsolve(asSolution(red));
+  // x = (2, 0); row 1 (x0 + x1 = 2 >= 1) is slack so y1 = 0; d0 = 3 goes to row 0: y0 = 3 / -2.
+  CHECK(s.x[0] == Approx(2.0));
+  CHECK(s.x[1] == Approx(0.0));
+  CHECK(s.y[0] == Approx(-1.5));
+  CHECK(s.y[1] == Approx(0.0).margin(1e-12));
+  CHECK(s.d[0] == Approx(0.0).margin(1e-12));
+  CHECK(s.basis.rows[0] == BasisStatus::AtUpper);  // -2 x0 at its upper bound -4
+  CHECK(s.basis.columns[0] == BasisStatus::Basic);
+}
+
+TEST_CASE("a free column singleton takes its row's price and meets the row", "[presolve]") {
+  // min 2 x0 + x1 + x2  s.t.  row 0: 1 <= 2 x0 + x1 - x2 <= 5 (x0 free, only here),
+  //                          row 1: x1 + x2 >= 1;  x1, x2 in [0, 4].
+  // y0 = c0 / 2 = 1 > 0: row 0 at its lower bound 1; the reduced costs are x1: 1 - 1 = 0 and
+  // x2: 1 + 1 = 2, so x1 = 1, x2 = 0 and x0 = (1 - 1 + 0) / 2 = 0; objective 1.
+  const LpProblem p = makeLp(2, 3, {{0, 0, 2.0}, {0, 1, 1.0}, {0, 2, -1.0}, {1, 1, 1.0}, {1, 2, 1.0}},
+                             {2.0, 1.0, 1.0}, {-kInf, 0.0, 0.0}, {kInf, 4.0, 4.0}, {1.0, 1.0},
+                             {5.0, kInf});
+  Presolve pre;
+  REQUIRE(checkRoundTrip(p, pre) == Presolve::Outcome::Reduced);
+  CHECK(pre.statistics().free_column_singletons == 1);
+  CHECK(pre.reduced().cost == std::vector<double>{0.0, 2.0});
+  CHECK(pre.reduced().offset == Approx(1.0));
+  const auto red = discern::test::bruteForceSolve(pre.reduced());
+  REQUIRE(red.optimal);
+  const Presolve::Solution s = pre.postsolve(asSolution(red));
+  CHECK(s.y[0] == Approx(1.0));
+  CHECK(s.basis.columns[0] == BasisStatus::Basic);
+  CHECK(s.basis.rows[0] == BasisStatus::AtLower);
+  CHECK(s.row_activity[0] == Approx(1.0));
+  // With the price pointing at an infinite row bound the LP is unbounded (x0 -> -inf).
+  LpProblem q = p;
+  q.row_lower[0] = -kInf;
+  CHECK(pre.run(q, kPresolveTol) == Presolve::Outcome::Unbounded);
+}
+
+TEST_CASE("presolve can remove everything", "[presolve]") {
+  // x0 fixed, row 0 singleton on x1 (equality), row 1 empty after x0 is substituted.
+  const LpProblem p = makeLp(2, 2, {{0, 1, 2.0}, {1, 0, 1.0}}, {1.0, -1.0}, {1.0, 0.0},
+                             {1.0, 5.0}, {3.0, 0.0}, {3.0, 2.0});
+  Presolve pre;
+  REQUIRE(pre.run(p, kPresolveTol) == Presolve::Outcome::Reduced);
+  CHECK(pre.reduced().numRows() == 0);
+  CHECK(pre.reduced().numCols() == 0);
+  CHECK(pre.reduced().offset == Approx(1.0 - 1.5));
+  checkRoundTrip(p, pre);
+  const Presolve::Solution s = pre.postsolve(Presolve::Solution{});
+  CHECK(s.x[1] == Approx(1.5));
+  CHECK(s.y[0] == Approx(-0.5));  // d1 = -1 at x1's (row-given) upper bound -> y0 = -1 / 2
+  CHECK(s.basis.rows[1] == BasisStatus::Basic);
+}
+
+TEST_CASE("postsolve refuses a solution without a basis, and handles an empty LP", "[presolve]") {
+  const LpProblem p = makeLp(2, 2, {{0, 0, 1.0}, {0, 1, 1.0}, {1, 0, 1.0}, {1, 1, -1.0}},
+                             {-1.0, -2.0}, {0.0, 0.0}, {4.0, 4.0}, {-kInf, -1.0}, {3.0, 1.0});
+  Presolve pre;
+  REQUIRE(pre.run(p, kPresolveTol) == Presolve::Outcome::Reduced);
+  Presolve::Solution no_basis{{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}, {}};
+  CHECK_THROWS_AS(pre.postsolve(no_basis), std::invalid_argument);
+  const LpProblem empty = makeLp(0, 0, {}, {}, {}, {}, {}, {});
+  REQUIRE(pre.run(empty, kPresolveTol) == Presolve::Outcome::Reduced);
+  const Presolve::Solution s = pre.postsolve(Presolve::Solution{});
+  CHECK(s.x.empty());
+  CHECK(s.basis.empty());
+}
+
+TEST_CASE("a problem with nothing to remove is passed through unchanged", "[presolve]") {
+  const LpProblem p = makeLp(2, 2, {{0, 0, 1.0}, {0, 1, 1.0}, {1, 0, 1.0}, {1, 1, -1.0}},
+                             {-1.0, -2.0}, {0.0, 0.0}, {4.0, 4.0}, {-kInf, -1.0}, {3.0, 1.0});
+  Presolve pre;
+  REQUIRE(checkRoundTrip(p, pre) == Presolve::Outcome::Reduced);
+  CHECK(pre.reduced().numRows() == 2);
+  CHECK(pre.reduced().numCols() == 2);
+  CHECK(pre.reduced().a.value == p.a.value);
+}
+
+TEST_CASE("presolve reduces the small Netlib LPs without false infeasible/unbounded claims",
+          "[presolve][netlib]") {
+  // Every Netlib LP is feasible and bounded, so the only right outcome is Reduced.
+  constexpr std::uintmax_t kMaxBytes = 60000;  // the small ones (gzip size), to stay quick
+  const std::filesystem::path dir = std::filesystem::path(DISCERN_DATA_DIR) / "netlib";
+  if (!std::filesystem::exists(dir)) return;
+  int problems = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() < 7 || name.substr(name.size() - 7) != ".mps.gz") continue;
+    if (entry.file_size() > kMaxBytes) continue;
+    INFO(name);
+    const LpProblem p = LpProblem::fromModel(discern::core::readMps(entry.path().string()));
+    Presolve pre;
+    REQUIRE(pre.run(p, kPresolveTol) == Presolve::Outcome::Reduced);
+    const LpProblem& q = pre.reduced();
+    CHECK(q.numRows() <= p.numRows());
+    CHECK(q.numCols() <= p.numCols());
+    // The reduced LP keeps the kept rows' entries in the kept columns, and tighter column bounds.
+    for (int j = 0; j < q.numCols(); ++j) {
+      const int oj = pre.colMap()[j];
+      CHECK(q.col_lower[j] >= p.col_lower[oj]);
+      CHECK(q.col_upper[j] <= p.col_upper[oj]);
+      CHECK(q.col_lower[j] < q.col_upper[j]);  // fixed columns are gone
+    }
+    const discern::core::SparseMatrix rows = q.a.transposed();
+    for (int i = 0; i < q.numRows(); ++i) CHECK(rows.columnLength(i) >= 2);  // no empty/singleton rows
+    ++problems;
+  }
+  CHECK(problems > 10);
+}
