@@ -24,6 +24,12 @@ find_package(Threads REQUIRED)
 # core <- lp <- milp <- abstraction, discrimination <- apps.
 add_subdirectory(core)
 add_subdirectory(lp)
+# Later layers join the build as their folders get a CMakeLists.txt.
+foreach(layer milp abstraction discrimination)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
 
 if(DISCERN_BUILD_APPS)
   add_subdirectory(apps)

@@ -275,8 +275,11 @@ int Solver::addRow(double lower, double upper, const std::vector<int>& cols,
 
 void Solver::setBasis(const Basis& basis) {
   Impl& s = *impl_;
+  if (s.loaded) {  // same LP: only the basis changes (one fresh factorization at the next solve)
+    s.lp.state.setBasis(basis);
+    return;
+  }
   s.pending_basis = basis;
-  s.loaded = false;
 }
 
 Basis Solver::basis() const {
