@@ -154,10 +154,10 @@ SparseMatrix dominantMatrix(int m, std::mt19937_64& rng) {
     const int extra = m > 1 ? static_cast<int>(rng() % 4) : 0;
     for (int e = 0; e < extra; ++e) {
       const int i = static_cast<int>(rng() % m);
-      if (i != r) t.push_back({i, j, small(rng) / 1.0});
+      if (i != r) t.push_back({i, j, small(rng)});
     }
   }
-  // fromTriplets sums duplicates; keep dominance by capping the row count above (<= 3 * 0.3).
+  // fromTriplets sums duplicates; the off-diagonal sum stays <= 3 * 0.3 < 1 <= |dominant|.
   return SparseMatrix::fromTriplets(m, 2 * m, t);
 }
 
