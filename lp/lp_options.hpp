@@ -15,7 +15,8 @@ struct Options {
   double pivot_tol = 1e-7;               ///< smallest |alpha| accepted as a pivot
   double harris_relax = 0.5;             ///< Harris pass 1 bound relaxation, times the feasibility tol
   double zero_tol = 1e-12;               ///< entries below this are treated as zero in work vectors
-  double refactor_growth = 1e-6;         ///< residual check that triggers refactorization
+  double gap_target = 1e-9;    ///< relative duality gap above which an optimum is polished
+  double polish_factor = 1e-2; ///< the polish runs with the tolerances times this factor
 
   // Limits.
   double time_limit = std::numeric_limits<double>::infinity();  ///< seconds

@@ -76,12 +76,47 @@ struct ScaledLp {
     SimplexRun r = runSimplex(state, options, budget);
     if (r.outcome == SimplexOutcome::Optimal && scaled() &&
         unscaledInfeasibility() > options.primal_feasibility_tol) {
-      const Basis basis = state.exportBasis();
-      load(LpProblem(problem), false);
-      state.setBasis(basis);
+      restartUnscaled();
       r = runSimplex(state, options, budget);
     }
+    // Polish: a reduced cost of the wrong sign inside the tolerance still costs |d_j| times the
+    // distance to the other bound in the duality gap. Where the gap is visible, iterate on with
+    // tolerances a hundred times tighter.
+    if (r.outcome == SimplexOutcome::Optimal && relativeGap() > options.gap_target) {
+      Options tight = options;
+      tight.primal_feasibility_tol *= options.polish_factor;
+      tight.dual_feasibility_tol *= options.polish_factor;
+      tight.perturb_costs = false;
+      if (scaled()) restartUnscaled();
+      const SimplexRun polished = runSimplex(state, tight, budget);
+      r = polished;
+    }
     return r;
+  }
+
+  void restartUnscaled() {
+    const Basis basis = state.exportBasis();
+    load(LpProblem(problem), false);
+    state.setBasis(basis);
+  }
+
+  /// |P - D| / (1 + |P|) with the dual objective D = sum_i y_i b_i(y_i) + sum_j d_j l_j(d_j) + c0,
+  /// where b_i(y) is the row bound that y's sign selects (rl for y > 0, ru for y < 0) and l_j(d)
+  /// the column bound (see lp_result.hpp). Terms with an infinite bound are dual infeasibilities
+  /// measured elsewhere and left out here.
+  double relativeGap() const {
+    const LpSolution sol = solution();
+    double primal = problem.offset, dual = problem.offset;
+    for (int j = 0; j < problem.numCols(); ++j) {
+      primal += problem.cost[j] * sol.x[j];
+      const double b = sol.d[j] > 0 ? problem.col_lower[j] : problem.col_upper[j];
+      if (sol.d[j] != 0 && std::isfinite(b)) dual += sol.d[j] * b;
+    }
+    for (int i = 0; i < problem.numRows(); ++i) {
+      const double b = sol.y[i] > 0 ? problem.row_lower[i] : problem.row_upper[i];
+      if (sol.y[i] != 0 && std::isfinite(b)) dual += sol.y[i] * b;
+    }
+    return std::abs(primal - dual) / (1.0 + std::abs(primal));
   }
 
   /// Primal and dual values of the unscaled LP (minimisation form) and the basis.
