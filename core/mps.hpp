@@ -7,6 +7,25 @@
 ///   discern::core::writeMps(m, "out.mps");   // writes to a temporary file, then renames
 /// \endcode
 /// Errors throw core::InputError naming the file, the line and the field.
+///
+/// Reader rules (see mps_reader.cpp for the details):
+///  - Sections NAME, OBJSENSE (MAX/MAXIMIZE/MIN/MINIMIZE on the same line or the next),
+///    OBJNAME, ROWS, COLUMNS, RHS, RANGES, BOUNDS, SOS, ENDATA; `*` lines and blank lines skipped.
+///  - Each data line is split at white space (free MPS); when that split has the wrong number of
+///    fields or names no known row/column, the line is re-split at the fixed MPS columns
+///    2-3, 5-12, 15-22, 25-36, 40-47, 50-61 (names with spaces, blank RHS/RANGES/BOUNDS set names).
+///  - The first N row is the objective, later N rows are dropped; RHS on the objective row gives
+///    the objective constant -RHS. Only the first RHS/RANGES/BOUNDS set is used.
+///  - Values of magnitude >= 1e30 in RHS, RANGES and BOUNDS mean infinity.
+///  - Integer columns (MARKER INTORG/INTEND) without any BOUNDS entry are binary [0,1].
+///  - UP (or UI) with a negative value on a column whose lower bound was not set sets lower = -inf.
+///
+/// Writer rules: free MPS. Whitespace inside a name is replaced by '_' (free MPS cannot hold it),
+/// and a name that then collides with another gets a suffix "~k"; the objective row is renamed the
+/// same way if it collides with a constraint name. A row with both bounds infinite is written as an
+/// L row with RHS 1e30. Ranged rows are written as G or L rows with a RANGES entry chosen so that
+/// reading the file back gives bit-identical bounds (for the rare pairs no range value can give
+/// exactly, one bound is exact and the other within one ulp). Paths ending in ".gz" are gzip'd.
 #include <string>
 
 #include "core/model.hpp"
