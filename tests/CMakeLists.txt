@@ -12,8 +12,115 @@ foreach(src IN LISTS DISCERN_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE discern_catch_main discern_lp discern_core)
+  foreach(layer discern_milp discern_abstraction discern_discrimination)
+    if(TARGET ${layer})
+      target_link_libraries(${name} PRIVATE ${layer})
+    endif()
+  endforeach()
   target_compile_definitions(${name} PRIVATE
     DISCERN_DATA_DIR="${DISCERN_DATA_DIR}"
     DISCERN_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   catch_discover_tests(${name} TEST_PREFIX "${name}:")
 endforeach()
+
+# ---- command-line tests of `discern` (tests/cli/run_cli.cmake checks exit code and output) ----
+if(TARGET discern)
+  set(_cli_script ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
+  set(_demo ${PROJECT_SOURCE_DIR}/data/demo.mps)
+  set(_cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli_output)
+  file(MAKE_DIRECTORY ${_cli_out})
+  # discern_cli_test(NAME ARGS a|b|c [KEY VALUE]...): KEY is one of run_cli.cmake's options.
+  function(discern_cli_test name args)
+    set(defs -DEXE=$<TARGET_FILE:discern> "-DARGS=${args}")
+    set(rest ${ARGN})
+    while(rest)
+      list(POP_FRONT rest key value)
+      list(APPEND defs "-D${key}=${value}")
+    endwhile()
+    add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${_cli_script})
+    set_tests_properties(cli.${name} PROPERTIES TIMEOUT 180 LABELS cli)
+  endfunction()
+
+  discern_cli_test(help "--help" EXPECT_RC 0 STDOUT_REGEX "solve.*Exit codes")
+  discern_cli_test(solve_help "solve|--help" EXPECT_RC 0 STDOUT_REGEX "--verify.*--json.*Exit codes")
+  discern_cli_test(version "--version" EXPECT_RC 0 STDOUT_REGEX "${PROJECT_VERSION}")
+  discern_cli_test(no_subcommand "" EXPECT_RC 2)
+  discern_cli_test(unknown_option "solve|${_demo}|--frobnicate" EXPECT_RC 2)
+  discern_cli_test(negative_time_limit "solve|${_demo}|--time-limit|-1" EXPECT_RC 2)
+  discern_cli_test(bad_log_level "solve|${_demo}|--log-level|loud" EXPECT_RC 2)
+  discern_cli_test(missing_file "solve|${_cli_out}/no_such_file.mps"
+    EXPECT_RC 2 STDERR_REGEX "no_such_file\\.mps")
+  discern_cli_test(missing_file_json "solve|${_cli_out}/no_such_file.mps|--json"
+    EXPECT_RC 2 STDERR_REGEX "no_such_file\\.mps" JSON_EXPECT "status=input_error|exit_code=2")
+  # Malformed MPS: exit 2, and stderr names the file and the line ("* expect-error:" in each
+  # fixture); no solution file is left behind.
+  file(GLOB _malformed CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/malformed/*.mps)
+  foreach(_fixture IN LISTS _malformed)
+    get_filename_component(_name ${_fixture} NAME_WE)
+    discern_cli_test(malformed.${_name} "solve|${_fixture}|--solution|${_cli_out}/${_name}.sol"
+      EXPECT_RC 2 FIXTURE ${_fixture} ABSENT_FILE ${_cli_out}/${_name}.sol)
+  endforeach()
+  # The same through gzip (files made at configure time).
+  file(ARCHIVE_CREATE OUTPUT ${_cli_out}/bad_number.mps.gz
+       PATHS ${CMAKE_CURRENT_SOURCE_DIR}/cli/malformed/bad_number.mps FORMAT raw COMPRESSION GZip)
+  file(ARCHIVE_CREATE OUTPUT ${_cli_out}/demo.mps.gz PATHS ${_demo} FORMAT raw COMPRESSION GZip)
+  discern_cli_test(malformed.gz "solve|${_cli_out}/bad_number.mps.gz"
+    EXPECT_RC 2 STDERR_REGEX "bad_number\\.mps\\.gz:10:")
+  discern_cli_test(demo_gz "solve|${_cli_out}/demo.mps.gz|--verify|--json"
+    EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON" JSON_NEAR "objective=27")
+  # A time limit of 0 s stops the solve: exit 3 (or 0 if presolve alone already solves it).
+  discern_cli_test(time_limit_zero "solve|${_demo}|--time-limit|0|--json"
+    JSON_KEYS "status|exit_code" STDOUT_REGEX "\"exit_code\": [03]")
+  # --json: one JSON object with the documented keys, whatever the solver's state.
+  discern_cli_test(json_keys "solve|${_demo}|--json"
+    JSON_KEYS "status|objective|iterations|seconds|verified|exit_code|rows|columns|nonzeros"
+    JSON_EXPECT "rows=4|columns=4|nonzeros=12")
+  # The shipped demo LP: optimal, objective 27, certificate verified, solution written.
+  discern_cli_test(demo_verify "solve|${_demo}|--verify|--json"
+    EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON" JSON_NEAR "objective=27")
+  discern_cli_test(demo_text "solve|${_demo}|--verify|--solution|${_cli_out}/demo.sol"
+    EXPECT_RC 0 STDOUT_REGEX "status +optimal.*objective +27.*iterations.*time.*verified +yes"
+    FILE ${_cli_out}/demo.sol FILE_REGEX "X1 (4|3\\.9999[0-9]*|4\\.0000[0-9]*)\n.*X2 (6|5\\.9999[0-9]*|6\\.0000[0-9]*)\n.*X4 -(3|2\\.9999[0-9]*|3\\.0000[0-9]*)\n")
+  discern_cli_test(demo_no_presolve_no_scale "solve|${_demo}|--no-presolve|--no-scale|--verify|--json"
+    EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON" JSON_NEAR "objective=27")
+  if(EXISTS ${PROJECT_SOURCE_DIR}/core/lp_format_reader.hpp)
+    discern_cli_test(demo_lp_format "solve|${CMAKE_CURRENT_SOURCE_DIR}/cli/demo.lp|--verify|--json"
+      EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON|rows=5" JSON_NEAR "objective=27")
+  endif()
+  discern_cli_test(unwritable_solution "solve|${_demo}|--solution|${_cli_out}/no_dir/x.sol"
+    EXPECT_RC 1 STDERR_REGEX "no_dir/x\\.sol" ABSENT_FILE ${_cli_out}/no_dir/x.sol)
+  if(EXISTS ${DISCERN_DATA_DIR}/netlib/afiro.mps.gz)
+    discern_cli_test(netlib_afiro_gz "solve|${DISCERN_DATA_DIR}/netlib/afiro.mps.gz|--verify|--json"
+      EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON|rows=27|columns=32"
+      JSON_NEAR "objective=-464.753142857")
+    discern_cli_test(time_limit_hit "solve|${DISCERN_DATA_DIR}/netlib/dfl001.mps.gz|--time-limit|0.001|--json|--solution|${_cli_out}/dfl001.sol"
+      EXPECT_RC 3 JSON_EXPECT "status=time_limit|exit_code=3|objective=null" ABSENT_FILE ${_cli_out}/dfl001.sol)
+  endif()
+endif()
+
+# ---- the benchmark runner, on one small problem with the peers --------------------------------
+if(TARGET discern_netlib_bench AND EXISTS ${DISCERN_DATA_DIR}/netlib/afiro.mps.gz)
+  add_test(NAME bench.netlib_afiro
+    COMMAND discern_netlib_bench ${DISCERN_DATA_DIR}/netlib --filter "^(afiro|sc50a)$" --peers
+            --time-limit 60)
+  set_tests_properties(bench.netlib_afiro PROPERTIES TIMEOUT 300 LABELS bench
+    PASS_REGULAR_EXPRESSION "solved \\(rel.err <= 1e-06 and verified\\): 2 / 2")
+  add_test(NAME bench.netlib_subprocess
+    COMMAND discern_netlib_bench ${DISCERN_DATA_DIR}/netlib --filter "^afiro$" --subprocess
+            --time-limit 60)
+  set_tests_properties(bench.netlib_subprocess PROPERTIES TIMEOUT 300 LABELS bench
+    PASS_REGULAR_EXPRESSION "solved \\(rel.err <= 1e-06 and verified\\): 1 / 1")
+endif()
+
+# ---- install + find_package(discern) from a downstream project --------------------------------
+add_test(NAME install.downstream
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+    -DDOWNSTREAM_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/downstream
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DC_COMPILER=${CMAKE_C_COMPILER}
+    -DBUILD_TYPE=$<CONFIG>
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
+set_tests_properties(install.downstream PROPERTIES TIMEOUT 600 LABELS install)

@@ -1,0 +1,9 @@
+# benchmarks/: runners that print tables. They link the libraries and run peer solvers as programs.
+find_package(fmt REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED CONFIG)
+
+set(DISCERN_NETLIB_DIR "${PROJECT_SOURCE_DIR}/../shared/data/netlib" CACHE PATH
+    "Default problem directory of discern_netlib_bench (the shared Netlib set)")
+
+add_subdirectory(netlib)

@@ -1,0 +1,102 @@
+#include "benchmarks/netlib/peer_solvers.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <regex>
+
+#include "benchmarks/netlib/process_runner.hpp"
+
+namespace discern::bench {
+namespace {
+
+/// Extra wall-clock allowance beyond the solver's own limit before the process is killed.
+double killAfter(double time_limit) { return time_limit * 1.2 + 10.0; }
+
+std::string limitArg(double time_limit) {
+  return std::to_string(static_cast<long long>(std::ceil(std::max(1.0, time_limit))));
+}
+
+std::optional<double> toDouble(const std::string& s) {
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end == s.c_str()) return std::nullopt;
+  return v;
+}
+
+PeerRun fromProcess(const ProcessResult& p) {
+  PeerRun run;
+  run.seconds = p.seconds;
+  if (!p.started) {
+    run.status = "not_started";
+  } else if (p.timed_out) {
+    run.status = "time_limit";
+  } else if (p.signal != 0) {
+    run.status = "crashed";
+  } else {
+    run.status = "failed";
+  }
+  return run;
+}
+
+}  // namespace
+
+bool ClpPeer::available() const { return programExists("clp"); }
+
+PeerRun ClpPeer::solve(const std::string& file, double time_limit) const {
+  const ProcessResult p =
+      runProgram({"clp", file, "-sec", limitArg(time_limit), "-dualsimplex"}, killAfter(time_limit));
+  PeerRun run = fromProcess(p);
+  if (!p.started || p.timed_out || p.signal != 0) return run;
+
+  static const std::regex optimal(R"(Optimal objective\s+([-+0-9.eE]+))");
+  static const std::regex infeasible(R"(Primal infeasible|Problem is infeasible)");
+  static const std::regex unbounded(R"(Dual infeasible|Problem is unbounded)");
+  static const std::regex stopped(R"(Stopped on time|Stopped on iterations)");
+  std::smatch m;
+  if (std::regex_search(p.output, m, optimal)) {
+    run.status = "optimal";
+    run.objective = toDouble(m[1].str());
+  } else if (std::regex_search(p.output, stopped)) {
+    run.status = "time_limit";
+  } else if (std::regex_search(p.output, infeasible)) {
+    run.status = "infeasible";
+  } else if (std::regex_search(p.output, unbounded)) {
+    run.status = "unbounded";
+  }
+  return run;
+}
+
+bool GlpkPeer::available() const { return programExists("glpsol"); }
+
+PeerRun GlpkPeer::solve(const std::string& file, double time_limit) const {
+  auto attempt = [&](const char* format_flag) {
+    return runProgram({"glpsol", format_flag, file, "--simplex", "--tmlim", limitArg(time_limit)},
+                      killAfter(time_limit));
+  };
+  ProcessResult p = attempt("--mps");
+  if (p.started && !p.timed_out && p.output.find("MPS file processing error") != std::string::npos)
+    p = attempt("--freemps");
+  PeerRun run = fromProcess(p);
+  if (!p.started || p.timed_out || p.signal != 0) return run;
+
+  if (p.output.find("OPTIMAL LP SOLUTION FOUND") != std::string::npos) {
+    run.status = "optimal";
+  } else if (p.output.find("NO PRIMAL FEASIBLE SOLUTION") != std::string::npos) {
+    run.status = "infeasible";
+  } else if (p.output.find("UNBOUNDED") != std::string::npos ||
+             p.output.find("NO DUAL FEASIBLE SOLUTION") != std::string::npos) {
+    run.status = "unbounded";
+  } else if (p.output.find("TIME LIMIT EXCEEDED") != std::string::npos) {
+    run.status = "time_limit";
+  }
+  if (run.status == "optimal") {
+    static const std::regex obj(R"(obj\s*=\s*([-+0-9.eE]+))");
+    for (auto it = std::sregex_iterator(p.output.begin(), p.output.end(), obj);
+         it != std::sregex_iterator(); ++it)
+      run.objective = toDouble((*it)[1].str());
+  }
+  return run;
+}
+
+}  // namespace discern::bench

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Shared setup of demo.sh and test.sh: installs the Debian packages discern needs (only when one
+# is missing, and only then runs apt-get update), then configures a Release build.
+#
+#   DISCERN_BUILD_DIR  build directory (default: build, in the source tree)
+#   DISCERN_JOBS       parallel build jobs (default: 2)
+# Sourced by the other scripts; defines discern_setup and the variables ROOT, BUILD_DIR, JOBS.
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD_DIR="${DISCERN_BUILD_DIR:-$ROOT/build}"
+JOBS="${DISCERN_JOBS:-2}"
+
+DISCERN_PACKAGES=(cmake make g++ libeigen3-dev libsuitesparse-dev catch2 zlib1g-dev
+                  libcli11-dev nlohmann-json3-dev libfmt-dev)
+
+discern_install_packages() {
+  if ! command -v dpkg-query >/dev/null 2>&1 || ! command -v apt-get >/dev/null 2>&1; then
+    echo "setup: no apt-get/dpkg here; assuming these are installed: ${DISCERN_PACKAGES[*]}" >&2
+    return 0
+  fi
+  local missing=() pkg
+  for pkg in "${DISCERN_PACKAGES[@]}"; do
+    if [[ "$(dpkg-query -W -f='${db:Status-Status}' "$pkg" 2>/dev/null || true)" != "installed" ]]; then
+      missing+=("$pkg")
+    fi
+  done
+  if ((${#missing[@]} == 0)); then
+    return 0
+  fi
+  local sudo=()
+  if [[ "$(id -u)" != 0 ]]; then
+    if command -v sudo >/dev/null 2>&1; then
+      sudo=(sudo)
+    else
+      echo "setup: missing packages (${missing[*]}) and not root: install them, then rerun" >&2
+      exit 1
+    fi
+  fi
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo[@]}" apt-get update
+  "${sudo[@]}" apt-get install -y "${missing[@]}"
+}
+
+discern_configure() {
+  cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
+}
+
+discern_setup() {
+  discern_install_packages
+  discern_configure
+}

@@ -1,0 +1,14 @@
+* expect-error: bad_row_type\.mps:6:
+* malformed: row type X
+NAME          BAD_ROW_
+ROWS
+ N  COST
+ X  LIM1
+ G  LIM2
+COLUMNS
+    X1        COST               1.0   LIM1               1.0
+    X1        LIM2               1.0
+    X2        COST               2.0   LIM1               1.0
+RHS
+    RHS       LIM1               4.0   LIM2               1.0
+ENDATA

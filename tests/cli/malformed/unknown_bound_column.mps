@@ -1,0 +1,16 @@
+* expect-error: unknown_bound_column\.mps:15:
+* malformed: BOUNDS names an unknown column
+NAME          UNKNOWN_
+ROWS
+ N  COST
+ L  LIM1
+ G  LIM2
+COLUMNS
+    X1        COST               1.0   LIM1               1.0
+    X1        LIM2               1.0
+    X2        COST               2.0   LIM1               1.0
+RHS
+    RHS       LIM1               4.0   LIM2               1.0
+BOUNDS
+ UP BND       X9                 4.0
+ENDATA
