@@ -9,7 +9,10 @@ add_executable(discern
   solve_command.cpp
   solution_writer.cpp)
 target_link_libraries(discern PRIVATE
-  discern_lp discern_core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+  discern_lp discern_core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt-header-only)
+# Start-up time counts for a command-line solver run once per file: with the C++ runtime linked
+# statically and fmt header-only the loader maps and relocates fewer shared objects.
+target_link_options(discern PRIVATE -static-libstdc++ -static-libgcc)
 target_compile_definitions(discern PRIVATE DISCERN_VERSION="${PROJECT_VERSION}")
 target_compile_options(discern PRIVATE -Wall -Wextra)
 

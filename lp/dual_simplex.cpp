@@ -97,11 +97,20 @@ void DualSimplex::updateWeights(int r, double alpha_rq) {
   if (opt_.pricing == DualPricing::SteepestEdge) {
     work_ = rho_;
     s_.factor.ftran(work_);
+    // Lower bound from the leaving column a_l: row i of the new B^{-1} has inner product
+    // -alpha_iq / alpha_rq with a_l, so its squared norm is at least ratio^2 / ||a_l||^2.
+    const int leaving = s_.basic[r];
+    double leaving_norm2 = 1.0;
+    if (leaving < s_.n) {
+      leaving_norm2 = 0.0;
+      for (int k = s_.a.start[leaving]; k < s_.a.start[leaving + 1]; ++k)
+        leaving_norm2 += s_.a.value[k] * s_.a.value[k];
+    }
     for (int i = 0; i < s_.m; ++i) {
       if (i == r || column_[i] == 0.0) continue;
       const double ratio = column_[i] / alpha_rq;
       weights_[i] = std::max(weights_[i] - 2.0 * ratio * work_[i] + ratio * ratio * w_r,
-                             std::max(kMinWeight, ratio * ratio));
+                             std::max(kMinWeight, ratio * ratio / leaving_norm2));
     }
   } else {  // Devex-style approximation: only the growth term.
     for (int i = 0; i < s_.m; ++i) {
@@ -275,11 +284,10 @@ SimplexOutcome DualSimplex::runPhase1() {
   // Nonbasic free variables sit at 0 in the original; in the box they start at a bound.
   for (int v = 0; v < nv; ++v)
     if (s_.position[v] < 0 && s_.at[v] == NonbasicAt::Zero) s_.at[v] = NonbasicAt::Lower;
-  weights_.clear();
+  // The edge weights depend on B only, not on the bounds: phase 2 goes on with them.
   SimplexOutcome out = runPhase2();
   s_.lower = lower;
   s_.upper = upper;
-  weights_.clear();
   // The auxiliary problem is feasible (0 is in every box): "infeasible" is numerical failure.
   if (out == SimplexOutcome::Infeasible) return SimplexOutcome::NumericalTrouble;
   if (out != SimplexOutcome::Optimal) return out;
