@@ -87,6 +87,13 @@ void PrimalSimplex::updateDevexWeights(int q, int leaving, double alpha_rq) {
   devex_[leaving] = std::max(w_q / (alpha_rq * alpha_rq), 1.0);
 }
 
+// Fresh factors and fresh primal and dual values (after an update limit, or to confirm a verdict).
+void PrimalSimplex::refresh() {
+  s_.refactorize();
+  s_.computePrimal();
+  s_.computeDuals();
+}
+
 SimplexOutcome PrimalSimplex::run() {
   const int m = s_.m;
   const int nv = s_.n + s_.m;
@@ -104,17 +111,13 @@ SimplexOutcome PrimalSimplex::run() {
     if ((budget_.iterations & 31) == 0 && budget_.elapsed() > budget_.time_limit)
       return SimplexOutcome::TimeLimit;
     if (s_.updates_since_refactor >= opt_.refactor_interval) {
-      s_.refactorize();
-      s_.computePrimal();
-      s_.computeDuals();
+      refresh();
       fresh = true;
     }
     const int q = choosePricing();
     if (q < 0) {
       if (!fresh) {
-        s_.refactorize();
-        s_.computePrimal();
-        s_.computeDuals();
+        refresh();
         fresh = true;
         continue;
       }
@@ -130,9 +133,7 @@ SimplexOutcome PrimalSimplex::run() {
     const int r = chooseRow(q, direction, step, flip);
     if (r < 0 && !flip) {
       if (!fresh) {
-        s_.refactorize();
-        s_.computePrimal();
-        s_.computeDuals();
+        refresh();
         fresh = true;
         continue;
       }
@@ -174,9 +175,7 @@ SimplexOutcome PrimalSimplex::run() {
     s_.position[q] = r;
     s_.dual_weights.clear();  // the dual's edge weights no longer match this basis
     if (!s_.factor.update(r)) {
-      s_.refactorize();
-      s_.computePrimal();
-      s_.computeDuals();
+      refresh();
       fresh = true;
     } else {
       ++s_.updates_since_refactor;

@@ -28,6 +28,7 @@ class PrimalSimplex {
   const std::vector<double>& primalRay() const { return ray_; }
 
  private:
+  void refresh();
   int choosePricing() const;
   int chooseRow(int q, double direction, double& step, bool& flip) const;
   void updateDevexWeights(int q, int leaving, double alpha_rq);

@@ -9,6 +9,15 @@
 namespace discern::lp {
 
 namespace {
+/// The primal simplex from a primal feasible basis; an unbounded outcome carries its ray.
+SimplexRun runPrimal(SimplexState& s, const Options& opt, SolveBudget& budget) {
+  PrimalSimplex primal(s, opt, budget);
+  SimplexRun run;
+  run.outcome = primal.run();
+  if (run.outcome == SimplexOutcome::Unbounded) run.primal_ray = primal.primalRay();
+  return run;
+}
+
 /// Relative size of the cost perturbation (HiGHS uses 5e-7 as its base).
 constexpr double kPerturbationBase = 5e-7;
 /// Rounds of (dual phase 2, primal clean-up) before giving up.
@@ -33,10 +42,7 @@ SimplexRun decideDualInfeasible(SimplexState& s, const Options& opt, SolveBudget
     run.outcome = o;
     return run;
   }
-  PrimalSimplex primal(s, opt, budget);
-  run.outcome = primal.run();
-  if (run.outcome == SimplexOutcome::Unbounded) run.primal_ray = primal.primalRay();
-  return run;
+  return runPrimal(s, opt, budget);
 }
 }  // namespace
 
@@ -70,9 +76,7 @@ SimplexRun runSimplex(SimplexState& s, const Options& opt, SolveBudget& budget) 
     // simplex directly; otherwise dual phase 1 makes the basis dual feasible.
     s.computePrimal();
     if (s.maxPrimalInfeasibility() <= opt.primal_feasibility_tol) {
-      PrimalSimplex primal(s, opt, budget);
-      run.outcome = primal.run();
-      if (run.outcome == SimplexOutcome::Unbounded) run.primal_ray = primal.primalRay();
+      run = runPrimal(s, opt, budget);
       if (run.outcome != SimplexOutcome::Optimal ||
           s.maxPrimalInfeasibility() <= opt.primal_feasibility_tol)
         return run;
@@ -102,17 +106,9 @@ SimplexRun runSimplex(SimplexState& s, const Options& opt, SolveBudget& budget) 
     }
     // Clean-up: the true costs, then the primal simplex from this primal feasible basis.
     s.cost = s.original_cost;
-    PrimalSimplex primal(s, opt, budget);
-    o = primal.run();
-    if (o == SimplexOutcome::Unbounded) {  // cannot happen in exact arithmetic after dual phase 2
-      run.outcome = o;
-      run.primal_ray = primal.primalRay();
-      return run;
-    }
-    if (o != SimplexOutcome::Optimal) {
-      run.outcome = o;
-      return run;
-    }
+    run = runPrimal(s, opt, budget);
+    // (Unbounded cannot happen in exact arithmetic after dual phase 2; it is reported as found.)
+    if (run.outcome != SimplexOutcome::Optimal) return run;
     // Primal simplex ends on fresh values; accept if still primal feasible.
     if (s.maxPrimalInfeasibility() <= opt.primal_feasibility_tol) {
       run.outcome = SimplexOutcome::Optimal;
