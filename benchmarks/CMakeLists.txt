@@ -7,3 +7,8 @@ set(DISCERN_NETLIB_DIR "${PROJECT_SOURCE_DIR}/../shared/data/netlib" CACHE PATH
     "Default problem directory of discern_netlib_bench (the shared Netlib set)")
 
 add_subdirectory(netlib)
+foreach(layer abstraction milp discrimination)
+  if(TARGET discern_${layer} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()

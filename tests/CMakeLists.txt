@@ -23,6 +23,14 @@ foreach(src IN LISTS DISCERN_TEST_SOURCES)
   catch_discover_tests(${name} TEST_PREFIX "${name}:")
 endforeach()
 
+# LibLip (Debian liblip-dev) computes the Lipschitz interpolation of Prop. 1 independently; the
+# oracle test links its static library when it is installed (../shared/notes/liblip.md).
+find_library(DISCERN_LIBLIP NAMES liblip.a lip PATHS /usr/lib/lip)
+if(DISCERN_LIBLIP AND TARGET test_liblip_oracle)
+  target_link_libraries(test_liblip_oracle PRIVATE ${DISCERN_LIBLIP})
+  target_compile_definitions(test_liblip_oracle PRIVATE DISCERN_HAVE_LIBLIP)
+endif()
+
 # ---- command-line tests of `discern` (tests/cli/run_cli.cmake checks exit code and output) ----
 if(TARGET discern)
   set(_cli_script ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
     const bool ok = r.status == discern::core::Status::Optimal && err <= 1e-6;
     solved += ok;
     ++total;
+    std::printf("cuts %lld bound %.10g  ", (long long)r.cuts_added, r.bound);
     std::printf("%-10s %-14s obj %-16.10g ref %-16.10g err %.1e nodes %8lld lpit %9lld sb %6lld depth %4d  lp %.1fs  %.2fs %s\n",
                 name.c_str(), std::string(discern::core::toString(r.status)).c_str(), r.objective, ref,
                 err, (long long)r.nodes, (long long)r.lp_iterations, (long long)r.strong_branch_lps,

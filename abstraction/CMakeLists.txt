@@ -1,0 +1,5 @@
+file(GLOB DISCERN_ABSTRACTION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(discern_abstraction ${DISCERN_ABSTRACTION_SOURCES})
+add_library(discern::abstraction ALIAS discern_abstraction)
+target_link_libraries(discern_abstraction PUBLIC discern_lp Threads::Threads)
+target_compile_options(discern_abstraction PRIVATE -Wall -Wextra)

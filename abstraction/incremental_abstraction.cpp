@@ -1,0 +1,122 @@
+#include "abstraction/incremental_abstraction.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace discern::abstraction {
+namespace {
+
+/// Corners of the index box [a, b] of the grid, as coordinates (duplicates removed).
+std::vector<double> indexBoxCorners(const Grid& g, const std::vector<int>& a, const std::vector<int>& b) {
+  Box box;
+  box.lo.resize(g.dim());
+  box.hi.resize(g.dim());
+  for (int k = 0; k < g.dim(); ++k) {
+    box.lo[k] = g.line(k, a[k]);
+    box.hi[k] = g.line(k, b[k]);
+  }
+  return box.corners();
+}
+
+void requireOptimal(const LemmaOneSolution& s) {
+  if (s.status != core::Status::Optimal)
+    throw core::InputError("Lemma 1 LP not solved: status " + std::string(core::toString(s.status)));
+}
+
+}  // namespace
+
+BoxAbstraction abstractBox(const DataDrivenBounds& bounds, const Box& box, const AbstractionOptions& opt) {
+  const int n = bounds.dim();
+  if (box.dim() != n) throw core::InputError("abstractBox: box dimension does not match the data");
+  const Grid grid(box, opt.resolution);
+  BoxAbstraction out;
+  out.box = box;
+  out.intervals = grid.intervals();
+  out.grid_points = grid.numPoints();
+
+  // f_D at every grid point (batch queries through the k-d tree).
+  const std::size_t G = grid.numPoints();
+  std::vector<double> pts(G * n), fu(G), fl(G);
+  for (std::size_t i = 0; i < G; ++i) grid.point(i, pts.data() + i * n);
+  bounds.upper(pts.data(), G, fu.data());
+  bounds.lower(pts.data(), G, fl.data());
+
+  LemmaOneProblem pr;
+  pr.dim = n;
+  pr.error = opt.error;
+  AffinePair planes;
+  if (opt.mode == AbstractionMode::OneShot || opt.error == ErrorNorm::One) {
+    pr.points = pts;
+    pr.f_up = fu;
+    pr.f_lo = fl;
+    pr.hull_vertices = box.corners();
+    const LemmaOneSolution s = solveLemmaOne(pr, opt.lp);
+    requireOptimal(s);
+    planes = s.planes;
+    out.lp_solves = 1;
+    out.lp_iterations = s.iterations;
+  } else {
+    // Alg. 2: layers of grid indices around the centre index.
+    std::vector<int> centre(n), idx(n), a(n), b(n), pa(n), pb(n);
+    int layers = 0;
+    for (int k = 0; k < n; ++k) {
+      centre[k] = grid.intervals()[k] / 2;
+      layers = std::max({layers, centre[k], grid.intervals()[k] - centre[k]});
+    }
+    std::optional<AffinePair> previous;
+    std::vector<double> previous_vertices;
+    for (int layer = 1; layer <= std::max(layers, 1); ++layer) {
+      for (int k = 0; k < n; ++k) {
+        a[k] = std::max(0, centre[k] - layer);
+        b[k] = std::min(grid.intervals()[k], centre[k] + layer);
+        pa[k] = std::max(0, centre[k] - (layer - 1));
+        pb[k] = std::min(grid.intervals()[k], centre[k] + (layer - 1));
+      }
+      pr.points.clear();
+      pr.f_up.clear();
+      pr.f_lo.clear();
+      // New points: in [a, b] but not in [pa, pb] (at layer 1, [pa, pb] = {centre} is new too).
+      for (std::size_t i = 0; i < G; ++i) {
+        grid.multiIndex(i, idx.data());
+        bool in = true, in_prev = layer > 1;
+        for (int k = 0; k < n; ++k) {
+          if (idx[k] < a[k] || idx[k] > b[k]) in = false;
+          if (idx[k] < pa[k] || idx[k] > pb[k]) in_prev = false;
+        }
+        if (!in || in_prev) continue;
+        pr.points.insert(pr.points.end(), pts.begin() + i * n, pts.begin() + (i + 1) * n);
+        pr.f_up.push_back(fu[i]);
+        pr.f_lo.push_back(fl[i]);
+      }
+      if (pr.f_up.empty()) continue;
+      pr.previous = previous;
+      pr.previous_vertices = previous_vertices;
+      pr.hull_vertices = indexBoxCorners(grid, a, b);
+      const LemmaOneSolution s = solveLemmaOne(pr, opt.lp);
+      requireOptimal(s);
+      ++out.lp_solves;
+      out.lp_iterations += s.iterations;
+      previous = s.planes;
+      previous_vertices = pr.hull_vertices;  // V_k = corners of R_k's box
+    }
+    planes = *previous;
+  }
+
+  // Exact validity at every grid point, then step 5 of Alg. 2: +- sigma.
+  out.repair_shift = repairPlanes(planes, pts, fu, fl);
+  const std::vector<double> corners = box.corners();
+  for (std::size_t i = 0; i < corners.size() / n; ++i)
+    out.theta_lp = std::max(out.theta_lp, planes.gap(corners.data() + i * n));
+  const double L2 = bounds.lipschitz() * toTwoNormFactor(bounds.norm(), n);
+  out.sigma = sigmaBound(opt.sigma_rule, n, L2, grid.cellDiameter());
+  planes.F_up += out.sigma;
+  planes.F_lo -= out.sigma;
+  out.planes = planes;
+  for (std::size_t i = 0; i < corners.size() / n; ++i)
+    out.theta = std::max(out.theta, planes.gap(corners.data() + i * n));
+  return out;
+}
+
+}  // namespace discern::abstraction

@@ -1,0 +1,51 @@
+#pragma once
+/// \file parallel.hpp
+/// A tiny std::thread helper: runs body(begin, end, thread_id) over chunks of [0, count) taken
+/// from a shared counter, so uneven work spreads over the threads.
+#include <algorithm>
+#include <atomic>
+#include <cstddef>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace discern::abstraction {
+
+/// Number of threads for a request: 0 means std::thread::hardware_concurrency().
+inline int resolveThreads(int requested) {
+  if (requested > 0) return requested;
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw == 0 ? 1 : static_cast<int>(hw);
+}
+
+template <class Body>
+void parallelFor(std::size_t count, int threads, std::size_t chunk, Body body) {
+  threads = std::max(1, std::min<int>(resolveThreads(threads), static_cast<int>((count + chunk - 1) / std::max<std::size_t>(chunk, 1))));
+  if (threads <= 1) {
+    if (count > 0) body(std::size_t{0}, count, 0);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto worker = [&](int id) {
+    try {
+      for (;;) {
+        const std::size_t begin = next.fetch_add(chunk);
+        if (begin >= count) break;
+        body(begin, std::min(count, begin + chunk), id);
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+  worker(0);
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace discern::abstraction
