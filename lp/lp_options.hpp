@@ -27,7 +27,8 @@ struct Options {
   bool scale = true;          ///< geometric-mean scaling then equilibration
   bool presolve = true;       ///< removes singletons, empty and fixed parts (not used for warm starts)
   bool perturb_costs = true;  ///< cost perturbation against dual degeneracy, removed at the end
-  int refactor_interval = 50;   ///< basis updates between fresh factorizations
+  int refactor_interval = 100;  ///< most basis updates between fresh factorizations
+  double refactor_eta_ratio = 1.0;  ///< refactorize once the eta file outgrows the LU this much
   std::uint64_t seed = 1;       ///< for the perturbation
 };
 

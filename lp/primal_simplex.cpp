@@ -110,7 +110,7 @@ SimplexOutcome PrimalSimplex::run() {
     if (budget_.iterations >= budget_.iteration_limit) return SimplexOutcome::IterationLimit;
     if ((budget_.iterations & 31) == 0 && budget_.elapsed() > budget_.time_limit)
       return SimplexOutcome::TimeLimit;
-    if (s_.updates_since_refactor >= opt_.refactor_interval) {
+    if (s_.refactorDue(opt_.refactor_interval, opt_.refactor_eta_ratio)) {
       refresh();
       fresh = true;
     }

@@ -63,6 +63,14 @@ class SimplexState {
   void setBasis(const Basis& basis);
   Basis exportBasis() const;
 
+  /// Time for a fresh factorization: the update count reached `interval`, or the eta file has
+  /// grown past `eta_ratio` times the size of the LU factors (then every FTRAN/BTRAN pays more
+  /// for the etas than a refactorization would cost, amortized).
+  bool refactorDue(int interval, double eta_ratio) const {
+    return updates_since_refactor >= interval ||
+           (updates_since_refactor > 0 &&
+            factor.etaNonzeros() > eta_ratio * (factor.factorNonzeros() + m));
+  }
   /// Factorizes B afresh; a singular basis has its dependent columns swapped for logicals.
   /// Returns the number of swaps.
   int refactorize();
