@@ -1,7 +1,9 @@
 // A small runner (not a test): solves MIPLIB 3 instances with milp::solve and prints one row
 // per instance: status, objective, relative error to OPTIMA.txt, nodes, seconds.
-// Usage: milp_runner DIR TIME_LIMIT name...
+// Usage: milp_runner DIR TIME_LIMIT name...   (MILP_VERBOSE=1 for progress lines,
+// MILP_MOSTFRAC=1 for most-fractional branching). CMake target: discern_miplib_runner.
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -41,11 +43,13 @@ int main(int argc, char** argv) {
     const bool ok = r.status == discern::core::Status::Optimal && err <= 1e-6;
     solved += ok;
     ++total;
-    std::printf("cuts %lld bound %.10g  ", (long long)r.cuts_added, r.bound);
     std::printf("%-10s %-14s obj %-16.10g ref %-16.10g err %.1e nodes %8lld lpit %9lld sb %6lld depth %4d  lp %.1fs  %.2fs %s\n",
                 name.c_str(), std::string(discern::core::toString(r.status)).c_str(), r.objective, ref,
                 err, (long long)r.nodes, (long long)r.lp_iterations, (long long)r.strong_branch_lps,
                 r.max_depth, r.time_in_lp, r.seconds, ok ? "OK" : "--");
+    std::printf("           bound %.10g gap %.2e cuts %lld pruned: infeasible %lld bound %lld propagation %lld sos %lld\n",
+                r.bound, r.gap, (long long)r.cuts_added, (long long)r.pruned_infeasible,
+                (long long)r.pruned_bound, (long long)r.pruned_propagation, (long long)r.pruned_sos);
     std::fflush(stdout);
   }
   std::printf("solved %d / %d\n", solved, total);

@@ -1,0 +1,5 @@
+file(GLOB DISCERN_MILP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(discern_milp ${DISCERN_MILP_SOURCES})
+add_library(discern::milp ALIAS discern_milp)
+target_link_libraries(discern_milp PUBLIC discern_lp)
+target_compile_options(discern_milp PRIVATE -Wall -Wextra)

@@ -1,0 +1,562 @@
+#include "milp/branch_and_bound.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+
+#include "milp/branching.hpp"
+#include "milp/coefficient_tightening.hpp"
+#include "milp/cover_cuts.hpp"
+#include "milp/domain_propagation.hpp"
+#include "milp/heuristics.hpp"
+#include "milp/incumbent_check.hpp"
+#include "milp/node_lp.hpp"
+#include "milp/node_queue.hpp"
+#include "milp/pseudocosts.hpp"
+#include "milp/sos_branching.hpp"
+
+namespace discern::milp {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kInf = core::kInf;
+constexpr int kSosBranch = -2;  ///< Node::branch_col of an SOS child
+
+lp::Options nodeLpOptions(const Options& o) {
+  lp::Options l = o.lp;
+  return l;
+}
+
+/// The search itself; one object per solve. Everything internal is in minimisation form
+/// (objective values times sigma = +1 for min, -1 for max).
+class BranchAndBound {
+ public:
+  BranchAndBound(const core::Model& model, const Options& options)
+      : model_(model),
+        opt_(options),
+        sigma_(model.sense() == core::ObjectiveSense::Maximize ? -1.0 : 1.0),
+        n_(model.numColumns()),
+        is_int_(n_, 0),
+        sos_(buildSosViews(model)),
+        work_(options.coefficient_tightening ? tightenCoefficients(model, tightened_) : model),
+        root_lo_(model.colLower()),
+        root_up_(model.colUpper()),
+        prop_(work_, options),
+        pc_(n_),
+        rounding_(work_),
+        covers_(work_),
+        lp_(work_, nodeLpOptions(options)),
+        mark_(n_, 0),
+        dmin_(n_, 0.0) {
+    for (int j = 0; j < n_; ++j) is_int_[j] = model.types()[j] == core::VarType::Integer;
+    // Objective integrality: integer costs on integer columns only => every solution value is
+    // an integer plus c0, so a node whose bound exceeds incumbent - 1 can be pruned.
+    obj_integral_ = false;
+    bool any = false, ok = true;
+    for (int j = 0; j < n_ && ok; ++j) {
+      const double c = model.cost()[j];
+      if (c == 0.0) continue;
+      any = true;
+      ok = is_int_[j] && std::abs(c - std::round(c)) <= 1e-12;
+    }
+    obj_integral_ = any && ok;
+    user_cutoff_ = std::isnan(opt_.objective_cutoff) ? kInf : sigma_ * opt_.objective_cutoff;
+    tol_.feasibility = opt_.feasibility_tol;
+    tol_.integrality = opt_.integrality_tol;
+    tol_.sos_zero = opt_.sos_zero_tol;
+  }
+
+  Result run();
+
+ private:
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  double timeLeft() const { return std::max(0.0, opt_.time_limit - elapsed()); }
+  /// Nodes with a lower bound >= this are pruned: the incumbent minus the gap allowance (minus
+  /// one for an integral objective, plus a rounding margin), and the user's cutoff.
+  double pruneThreshold() const {
+    double t = user_cutoff_;
+    if (has_inc_) {
+      const double scale = std::max(1.0, std::abs(inc_));
+      double g = inc_ - std::max(opt_.abs_gap, opt_.rel_gap * scale);
+      if (obj_integral_)
+        g = std::min(g, inc_ - 1.0 + opt_.integral_objective_margin + 1e-9 * std::abs(inc_));
+      t = std::min(t, g);
+    }
+    return t;
+  }
+  /// Counts a node pruned by its bound; remembers the smallest pruned bound below the
+  /// incumbent (the final dual bound), except where the integral objective proves that no
+  /// value between the bound and the incumbent exists.
+  void pruneByBound(double bound) {
+    ++res_.pruned_bound;
+    if (!has_inc_ || bound >= inc_) return;
+    if (obj_integral_ && bound > inc_ - 1.0 + opt_.integral_objective_margin + 1e-9 * std::abs(inc_))
+      return;
+    gap_pruned_min_ = std::min(gap_pruned_min_, bound);
+  }
+  enum class Candidate { Accepted, NotBetter, Rejected };
+  Candidate offer(const std::vector<double>& x, bool heuristic);
+  bool tryCandidate(const std::vector<double>& x, bool heuristic) {
+    return offer(x, heuristic) == Candidate::Accepted;
+  }
+  Candidate repairAndOffer(const std::vector<double>& x, const lp::Basis& basis);
+  void processNode(Node node, std::optional<Node>& next);
+  void branchChildren(const Node& node, std::shared_ptr<const NodeData> processed,
+                      std::shared_ptr<const lp::Basis> basis, double z, Node& a, Node& b,
+                      bool& have_a, bool& have_b);
+  void offerChildren(Node preferred, bool have_pref, Node other, bool have_other,
+                     std::optional<Node>& next);
+  void progress(bool force);
+
+  const core::Model& model_;
+  const Options& opt_;
+  double sigma_;
+  int n_;
+  std::vector<char> is_int_;
+  std::vector<SosSetView> sos_;
+  int tightened_ = 0;
+  /// The model the LP, propagation, cuts and rounding work on: the original with tightened
+  /// coefficients (same integer points). Incumbents are checked against model_ itself.
+  core::Model work_;
+  std::vector<double> root_lo_, root_up_, lo_, up_;
+  DomainPropagator prop_;
+  Pseudocosts pc_;
+  SimpleRounding rounding_;
+  CoverSeparator covers_;
+  std::vector<Cut> cuts_;
+  NodeLp lp_;
+  NodeQueue queue_;
+  IncumbentTolerances tol_;
+  Result res_;
+  Clock::time_point start_ = Clock::now();
+  double last_log_ = 0.0;
+  bool obj_integral_ = false;
+  double user_cutoff_ = kInf;
+  bool has_inc_ = false;
+  double inc_ = kInf;
+  std::vector<double> inc_x_;
+  double gap_pruned_min_ = kInf;
+  std::vector<int> changed_, seeds_;
+  std::vector<char> mark_;
+  std::vector<double> dmin_;
+  std::vector<BranchCandidate> cands_;
+  std::vector<SosBranch> sos_cands_;
+  std::shared_ptr<const NodeData> lp_basis_node_;  ///< node whose optimal basis the LP holds
+  StrongBranchStats sb_stats_;
+  bool stop_ = false;
+  core::Status stop_status_ = core::Status::NotSolved;
+  std::optional<core::Status> root_status_;  ///< decided at the root (unbounded relaxation)
+};
+
+// A point from the LP or a heuristic becomes the incumbent only if, polished (integers
+// rounded, tiny SOS members zeroed) or as it is, it passes checkIncumbent on the original
+// model and improves the incumbent (and the cutoff).
+BranchAndBound::Candidate BranchAndBound::offer(const std::vector<double>& x, bool heuristic) {
+  std::vector<double> p = polishPoint(model_, x, opt_.sos_zero_tol);
+  IncumbentCheck c = checkIncumbent(model_, p, tol_);
+  if (!c.ok) {
+    c = checkIncumbent(model_, x, tol_);
+    if (!c.ok) {
+      ++res_.solutions_rejected;
+      if (opt_.verbosity > 0) std::fprintf(stderr, "milp: candidate rejected: %s\n", c.message.c_str());
+      return Candidate::Rejected;
+    }
+    p = x;
+  }
+  const double obj = sigma_ * model_.objectiveValue(p);
+  if (obj >= user_cutoff_) return Candidate::NotBetter;
+  if (has_inc_ && obj >= inc_ - opt_.improvement_tol * std::max(1.0, std::abs(inc_)))
+    return Candidate::NotBetter;
+  has_inc_ = true;
+  inc_ = obj;
+  inc_x_ = std::move(p);
+  res_.max_bound_violation = c.max_bound_violation;
+  res_.max_row_violation = c.max_row_violation;
+  res_.max_integrality_violation = c.max_integrality_violation;
+  ++res_.solutions_found;
+  if (heuristic) ++res_.heuristic_solutions;
+  if (opt_.verbosity > 0)
+    std::fprintf(stderr, "milp: incumbent %.10g at node %lld (%s) %.2fs\n", sigma_ * inc_,
+                 static_cast<long long>(res_.nodes), heuristic ? "heuristic" : "lp", elapsed());
+  return Candidate::Accepted;
+}
+
+// An LP-integral point that fails the check (rounding of the LP tolerances): fix the integer
+// columns to their rounded values, re-solve for the continuous ones and offer that point. The
+// LP bounds and basis are restored afterwards.
+BranchAndBound::Candidate BranchAndBound::repairAndOffer(const std::vector<double>& x,
+                                                         const lp::Basis& basis) {
+  for (int j = 0; j < n_; ++j)
+    if (is_int_[j]) {
+      const double v = std::clamp(std::round(x[j]), lo_[j], up_[j]);
+      lp_.setBounds(j, v, v);
+    }
+  const lp::Result r = lp_.solve(timeLeft(), std::numeric_limits<std::int64_t>::max());
+  Candidate c = Candidate::Rejected;
+  if (r.status == core::Status::Optimal) c = offer(r.x, false);
+  lp_.syncBounds(lo_, up_);
+  lp_.setBasis(basis);
+  return c;
+}
+
+void BranchAndBound::offerChildren(Node pref, bool have_pref, Node other, bool have_other,
+                                   std::optional<Node>& next) {
+  const double t = pruneThreshold();
+  if (have_pref && pref.bound >= t) { pruneByBound(pref.bound); have_pref = false; }
+  if (have_other && other.bound >= t) { pruneByBound(other.bound); have_other = false; }
+  if (!have_pref && have_other) {
+    std::swap(pref, other);
+    have_pref = true;
+    have_other = false;
+  }
+  if (!have_pref) return;
+  // Plunge into the preferred child unless its bound is far from the best open bound.
+  bool plunge = true;
+  if (has_inc_) {
+    const double best = std::min(queue_.bestBound(), pref.bound);
+    plunge = pref.bound <= best + opt_.plunge_quot * (inc_ - best);
+  }
+  if (have_other) queue_.push(std::move(other));
+  if (plunge) next = std::move(pref);
+  else queue_.push(std::move(pref));
+}
+
+void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
+  ++res_.nodes;
+  res_.max_depth = std::max(res_.max_depth, node.depth);
+  lo_ = root_lo_;
+  up_ = root_up_;
+  const bool sos_child = node.branch_col == kSosBranch;
+  if (!applyPath(node.path.get(), lo_, up_)) {
+    ++(sos_child ? res_.pruned_sos : res_.pruned_propagation);
+    return;
+  }
+  changed_.clear();
+  if (opt_.propagation) {
+    const auto t0 = Clock::now();
+    seeds_.clear();
+    if (node.path)
+      for (const BoundChange& c : node.path->changes) seeds_.push_back(c.col);
+    const auto outcome = prop_.propagate(lo_, up_, seeds_, !node.path, changed_);
+    res_.time_in_propagation += std::chrono::duration<double>(Clock::now() - t0).count();
+    if (outcome == DomainPropagator::Outcome::Infeasible) { ++res_.pruned_propagation; return; }
+    if (outcome == DomainPropagator::Outcome::InfeasibleSos) { ++res_.pruned_sos; return; }
+  }
+  lp_.syncBounds(lo_, up_);
+  if (node.basis && (!node.path || lp_basis_node_.get() != node.path->parent.get()))
+    lp_.setBasis(*node.basis);
+  lp_basis_node_.reset();
+
+  lp::Result r;
+  double z = 0.0;
+  SosBranch sos_branch;
+  BranchDecision decision;
+  int cut_round = 0;
+  double last_cut_z = -kInf;
+  bool heuristics_done = false;
+  int sb_resolves = 0;
+  double sos_left_bound = -kInf, sos_right_bound = -kInf;
+  for (int pass = 0;; ++pass) {
+    r = lp_.solve(timeLeft(), std::numeric_limits<std::int64_t>::max());
+    if (r.status == core::Status::Infeasible) { ++res_.pruned_infeasible; return; }
+    if (core::isLimit(r.status)) {
+      stop_ = true;
+      stop_status_ = core::Status::TimeLimit;
+      queue_.push(std::move(node));
+      return;
+    }
+    if (r.status == core::Status::Unbounded && node.depth == 0) {
+      // The relaxation is unbounded: the MILP is unbounded if r.x is a feasible point and the
+      // ray moves only continuous non-SOS columns; otherwise nothing is proven.
+      std::vector<char> in_sos(n_, 0);
+      for (const SosSetView& s : sos_) for (int j : s.members) in_sos[j] = 1;
+      bool ray_ok = !r.primal_ray.empty();
+      for (int j = 0; j < n_ && ray_ok; ++j)
+        if ((is_int_[j] || in_sos[j]) && r.primal_ray[j] != 0.0) ray_ok = false;
+      root_status_ = ray_ok && tryCandidate(r.x, false) ? core::Status::Unbounded
+                                                        : core::Status::DualInfeasible;
+      stop_ = true;
+      return;
+    }
+    if (r.status == core::Status::DualInfeasible && node.depth == 0) {
+      root_status_ = core::Status::DualInfeasible;
+      stop_ = true;
+      return;
+    }
+    if (r.status != core::Status::Optimal) {
+      ++res_.undecided_nodes;
+      return;
+    }
+    z = sigma_ * r.objective;
+    if (pass == 0 && node.branch_col >= 0 && node.branch_delta > 0)
+      pc_.update(node.branch_col, node.branch_up, (z - node.parent_objective) / node.branch_delta);
+    node.bound = std::max(node.bound, z);
+    if (z >= pruneThreshold()) { pruneByBound(z); return; }
+    if (has_inc_ && opt_.reduced_cost_fixing) {
+      for (int j = 0; j < n_; ++j) dmin_[j] = sigma_ * r.reduced_cost[j];
+      if (reducedCostTightening(r.x, dmin_, z, pruneThreshold(), is_int_, opt_.integrality_tol,
+                                opt_.reduced_cost_tol,
+                                lo_, up_, changed_) > 0)
+        lp_.syncBounds(lo_, up_);
+    }
+    collectCandidates(r.x, is_int_, lo_, up_, opt_.integrality_tol, cands_);
+    sos_cands_ = sos_.empty() ? std::vector<SosBranch>{}
+                              : sosCandidates(sos_, r.x, opt_.sos_zero_tol,
+                                              std::max(1, opt_.sos_strong_candidates));
+    sos_branch = sos_cands_.empty() ? SosBranch{} : sos_cands_.front();
+    if (cands_.empty() && sos_branch.set < 0) {
+      // integral and every SOS holds: the LP optimum is this node's best point
+      Candidate c = offer(r.x, false);
+      if (c == Candidate::Rejected) c = repairAndOffer(r.x, r.basis);
+      if (c == Candidate::Accepted) ++res_.pruned_feasible;
+      else if (c == Candidate::NotBetter) ++res_.pruned_bound;
+      else ++res_.undecided_nodes;  // no verified point here: no proof is claimed
+      return;
+    }
+    // Root cutting planes: cover cuts until none is violated or the bound stalls.
+    if (node.depth == 0 && opt_.cover_cuts && cut_round < opt_.cut_rounds && !cands_.empty() &&
+        (cut_round == 0 || z > last_cut_z + 1e-6 * std::max(1.0, std::abs(z)))) {
+      cuts_.clear();
+      covers_.separate(r.x, lo_, up_, opt_.cut_min_violation, opt_.max_cuts_per_round, cuts_);
+      ++cut_round;
+      last_cut_z = z;
+      if (!cuts_.empty()) {
+        for (const Cut& c : cuts_) lp_.addRow(-kInf, c.upper, c.cols, c.values);
+        res_.cuts_added += static_cast<std::int64_t>(cuts_.size());
+        if (opt_.verbosity > 0) std::fprintf(stderr, "milp: root round %d: z %.10g, %zu cuts\n", cut_round, sigma_ * z, cuts_.size());
+        continue;  // re-solve the root with the cuts
+      }
+    }
+    if (!heuristics_done) {
+      heuristics_done = true;
+      if (opt_.rounding && sos_branch.set < 0) {
+        if (auto p = rounding_.round(r.x, opt_.integrality_tol)) tryCandidate(*p, true);
+      }
+      if (opt_.diving && (node.depth == 0 || res_.nodes % opt_.dive_frequency == 0)) {
+        DiveContext ctx{lp_, prop_, is_int_, sos_, opt_, sigma_, pruneThreshold(), timeLeft()};
+        if (auto p = fractionalDive(ctx, lo_, up_, r.x)) tryCandidate(*p, true);
+        lp_.syncBounds(lo_, up_);
+        lp_.setBasis(r.basis);
+      }
+      if (opt_.feasibility_mode && has_inc_) {
+        stop_ = true;
+        return;
+      }
+      if (z >= pruneThreshold()) { pruneByBound(z); return; }
+    }
+    if (sos_branch.set >= 0 && (opt_.sos_first || cands_.empty())) {
+      if (opt_.sos_strong_candidates <= 0 || sb_resolves >= 5 ||
+          node.depth > opt_.strong_branch_max_depth)
+        break;
+      const SosStrongResult sr =
+          strongBranchSos(sos_cands_, lp_, r.basis, z, pruneThreshold(), sigma_,
+                          opt_.strong_branch_iterations, timeLeft(), sb_stats_.lps);
+      if (sr.node_infeasible) { ++res_.pruned_sos; return; }
+      if (sr.chosen >= 0) {
+        sos_branch = sos_cands_[sr.chosen];
+        sos_left_bound = sr.left_bound;
+        sos_right_bound = sr.right_bound;
+        break;
+      }
+      // a child is empty: its sibling's fixings hold here; re-solve the node
+      ++sb_resolves;
+      for (int j : sr.fix_zero) {
+        lo_[j] = std::max(lo_[j], 0.0);
+        up_[j] = std::min(up_[j], 0.0);
+        changed_.push_back(j);
+      }
+      if (opt_.propagation) {
+        seeds_.assign(sr.fix_zero.begin(), sr.fix_zero.end());
+        const auto outcome = prop_.propagate(lo_, up_, seeds_, false, changed_);
+        if (outcome == DomainPropagator::Outcome::Infeasible) { ++res_.pruned_propagation; return; }
+        if (outcome == DomainPropagator::Outcome::InfeasibleSos) { ++res_.pruned_sos; return; }
+      }
+      lp_.syncBounds(lo_, up_);
+      continue;
+    }
+    if (opt_.branching == BranchingRule::MostFractional) {
+      const int k = selectMostFractional(cands_);
+      decision.col = cands_[k].col;
+      decision.value = cands_[k].value;
+      break;
+    }
+    const bool strong = opt_.branching == BranchingRule::Reliability && sb_resolves < 5 &&
+                        node.depth <= opt_.strong_branch_max_depth;
+    decision = selectByPseudocosts(cands_, lp_, r.basis, z, pruneThreshold(), sigma_, pc_, opt_,
+                                   strong, timeLeft(), sb_stats_);
+    if (decision.node_infeasible) { ++res_.pruned_infeasible; return; }
+    if (decision.fixings.empty()) break;
+    // strong branching proved a side empty: tighten and re-solve this node
+    ++sb_resolves;
+    for (const BoundChange& c : decision.fixings) {
+      lo_[c.col] = std::max(lo_[c.col], c.lower);
+      up_[c.col] = std::min(up_[c.col], c.upper);
+      changed_.push_back(c.col);
+    }
+    if (opt_.propagation) {
+      seeds_.clear();
+      for (const BoundChange& c : decision.fixings) seeds_.push_back(c.col);
+      const auto outcome = prop_.propagate(lo_, up_, seeds_, false, changed_);
+      if (outcome == DomainPropagator::Outcome::Infeasible) { ++res_.pruned_propagation; return; }
+      if (outcome == DomainPropagator::Outcome::InfeasibleSos) { ++res_.pruned_sos; return; }
+    }
+    lp_.syncBounds(lo_, up_);
+    decision = BranchDecision{};
+  }
+
+  // The processed node: its own changes plus everything propagated or fixed here.
+  auto processed = std::make_shared<NodeData>();
+  processed->parent = node.path;
+  for (int j : changed_) {
+    if (mark_[j]) continue;
+    mark_[j] = 1;
+    processed->changes.push_back({j, lo_[j], up_[j]});
+  }
+  for (const BoundChange& c : processed->changes) mark_[c.col] = 0;
+  auto basis = std::make_shared<const lp::Basis>(std::move(r.basis));
+  lp_basis_node_ = processed;
+
+  Node down, up;
+  for (Node* c : {&down, &up}) {
+    c->basis = basis;
+    c->bound = z;
+    c->depth = node.depth + 1;
+    c->parent_objective = z;
+  }
+  if (sos_branch.set >= 0 && (opt_.sos_first || cands_.empty())) {
+    auto left = std::make_shared<NodeData>();
+    auto right = std::make_shared<NodeData>();
+    left->parent = right->parent = processed;
+    double left_mass = 0.0, right_mass = 0.0;
+    for (int j : sos_branch.left_zero) { left->changes.push_back({j, 0.0, 0.0}); left_mass += std::abs(r.x[j]); }
+    for (int j : sos_branch.right_zero) { right->changes.push_back({j, 0.0, 0.0}); right_mass += std::abs(r.x[j]); }
+    down.path = left;
+    up.path = right;
+    down.bound = std::max(z, sos_left_bound);
+    up.bound = std::max(z, sos_right_bound);
+    down.branch_col = up.branch_col = kSosBranch;
+    // plunge into the child that moves the LP solution less
+    if (left_mass <= right_mass) offerChildren(std::move(down), true, std::move(up), true, next);
+    else offerChildren(std::move(up), true, std::move(down), true, next);
+    return;
+  }
+  const int j = decision.col;
+  const double v = decision.value, f = v - std::floor(v);
+  auto dpath = std::make_shared<NodeData>();
+  auto upath = std::make_shared<NodeData>();
+  dpath->parent = upath->parent = processed;
+  dpath->changes.push_back({j, lo_[j], std::floor(v)});
+  upath->changes.push_back({j, std::ceil(v), up_[j]});
+  down.path = dpath;
+  up.path = upath;
+  down.branch_col = up.branch_col = j;
+  down.branch_up = false;
+  up.branch_up = true;
+  down.branch_delta = f;
+  up.branch_delta = 1.0 - f;
+  down.bound = std::max(z, decision.down_bound);
+  up.bound = std::max(z, decision.up_bound);
+  if (f >= 0.5) offerChildren(std::move(up), true, std::move(down), true, next);
+  else offerChildren(std::move(down), true, std::move(up), true, next);
+}
+
+void BranchAndBound::progress(bool force) {
+  if (opt_.verbosity <= 0) return;
+  const double t = elapsed();
+  if (!force && t - last_log_ < 5.0) return;
+  last_log_ = t;
+  std::fprintf(stderr, "milp: %8lld nodes %7zu open  incumbent %.10g  bound %.10g  %.1fs\n",
+               static_cast<long long>(res_.nodes), queue_.size(),
+               has_inc_ ? sigma_ * inc_ : std::nan(""), sigma_ * queue_.bestBound(), t);
+}
+
+Result BranchAndBound::run() {
+  start_ = Clock::now();
+  // Integer columns get integral bounds.
+  for (int j = 0; j < n_; ++j) {
+    if (!is_int_[j]) continue;
+    root_lo_[j] = std::ceil(root_lo_[j] - opt_.integrality_tol);
+    root_up_[j] = std::floor(root_up_[j] + opt_.integrality_tol);
+  }
+  bool empty = false;
+  for (int j = 0; j < n_; ++j) empty = empty || root_lo_[j] > root_up_[j];
+  std::optional<Node> current;
+  if (!empty) current = Node{};
+  else ++res_.pruned_propagation;
+
+  while (!stop_) {
+    if (!current) {
+      if (queue_.empty()) break;
+      current = queue_.pop();
+    }
+    if (current->bound >= pruneThreshold()) {
+      pruneByBound(current->bound);
+      current.reset();
+      continue;
+    }
+    if (res_.nodes >= opt_.node_limit || elapsed() >= opt_.time_limit) {
+      stop_ = true;
+      stop_status_ = res_.nodes >= opt_.node_limit ? core::Status::NodeLimit : core::Status::TimeLimit;
+      queue_.push(std::move(*current));
+      current.reset();
+      break;
+    }
+    Node node = std::move(*current);
+    current.reset();
+    processNode(std::move(node), current);
+    if (opt_.feasibility_mode && has_inc_) stop_ = true;
+    if (current && stop_) queue_.push(std::move(*current)), current.reset();
+    progress(false);
+  }
+  progress(true);
+
+  res_.seconds = elapsed();
+  res_.lp_iterations = lp_.iterations;
+  res_.time_in_lp = lp_.seconds;
+  res_.strong_branch_lps = sb_stats_.lps;
+  res_.coefficients_tightened = tightened_;
+  res_.open_nodes = static_cast<std::int64_t>(queue_.size());
+  double bound;  // minimisation form
+  if (root_status_) {
+    res_.status = *root_status_;
+    bound = -kInf;
+  } else if (stop_ && stop_status_ != core::Status::NotSolved) {
+    res_.status = stop_status_;
+    bound = std::min({queue_.bestBound(), gap_pruned_min_, inc_});
+  } else if (opt_.feasibility_mode && has_inc_) {
+    res_.status = core::Status::Feasible;
+    bound = std::min({queue_.bestBound(), gap_pruned_min_, inc_});
+  } else if (res_.undecided_nodes > 0) {
+    res_.status = core::Status::NumericalTrouble;
+    bound = -kInf;
+  } else {
+    res_.status = has_inc_ ? core::Status::Optimal : core::Status::Infeasible;
+    bound = std::min(gap_pruned_min_, inc_);
+  }
+  res_.has_solution = has_inc_;
+  if (has_inc_) {
+    res_.x = inc_x_;
+    res_.objective = model_.objectiveValue(res_.x);
+    res_.gap = std::isfinite(bound) ? std::abs(inc_ - bound) / std::max(1.0, std::abs(inc_)) : kInf;
+  }
+  res_.bound = sigma_ * bound;
+  return res_;
+}
+
+}  // namespace
+
+Result Solver::solve(const core::Model& model) {
+  BranchAndBound bb(model, options_);
+  return bb.run();
+}
+
+Result solve(const core::Model& model, const Options& options) {
+  Solver s(options);
+  return s.solve(model);
+}
+
+}  // namespace discern::milp

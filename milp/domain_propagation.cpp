@@ -1,0 +1,258 @@
+#include "milp/domain_propagation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "milp/incumbent_check.hpp"
+
+namespace discern::milp {
+
+DomainPropagator::DomainPropagator(const core::Model& model, const Options& options)
+    : options_(options),
+      rows_(model.matrix().transposed()),
+      cols_(model.matrix()),
+      row_lower_(model.rowLower()),
+      row_upper_(model.rowUpper()),
+      is_int_(model.numColumns(), 0),
+      col_sos_(model.numColumns()),
+      row_dirty_(model.numRows(), 0),
+      sos_dirty_(model.sosSets().size(), 0) {
+  for (int j = 0; j < model.numColumns(); ++j)
+    is_int_[j] = model.types()[j] == core::VarType::Integer;
+  for (const core::SosSet& s : model.sosSets()) {
+    const int id = static_cast<int>(sos_members_.size());
+    sos_type_.push_back(s.type);
+    sos_members_.push_back(sosOrder(s));
+    for (int j : s.columns) col_sos_[j].push_back(id);
+  }
+  row_queue_.reserve(model.numRows());
+  sos_queue_.reserve(model.sosSets().size());
+  row_work_.reserve(model.numRows());
+  sos_work_.reserve(model.sosSets().size());
+}
+
+void DomainPropagator::markColumn(int col) {
+  for (int k = cols_.start[col]; k < cols_.start[col + 1]; ++k) {
+    const int i = cols_.index[k];
+    if (!row_dirty_[i]) {
+      row_dirty_[i] = 1;
+      row_queue_.push_back(i);
+    }
+  }
+  for (int s : col_sos_[col])
+    if (!sos_dirty_[s]) {
+      sos_dirty_[s] = 1;
+      sos_queue_.push_back(s);
+    }
+}
+
+bool DomainPropagator::tightenUpper(int j, double v, std::vector<double>& lo,
+                                    std::vector<double>& up, std::vector<int>& changed) {
+  if (!(v < options_.max_derived_bound)) return true;
+  if (is_int_[j]) {
+    v = std::floor(v + options_.integrality_tol);
+    if (v >= up[j]) return true;
+  } else {
+    const double range = std::isfinite(lo[j]) && std::isfinite(up[j]) ? up[j] - lo[j] : 1.0;
+    if (up[j] - v <= options_.min_continuous_tightening * std::max(1.0, range)) return true;
+  }
+  if (v < lo[j]) {
+    if (is_int_[j] || v < lo[j] - options_.feasibility_tol * (1.0 + std::abs(lo[j]))) return false;
+    v = lo[j];
+  }
+  up[j] = v;
+  changed.push_back(j);
+  markColumn(j);
+  return true;
+}
+
+bool DomainPropagator::tightenLower(int j, double v, std::vector<double>& lo,
+                                    std::vector<double>& up, std::vector<int>& changed) {
+  if (!(v > -options_.max_derived_bound)) return true;
+  if (is_int_[j]) {
+    v = std::ceil(v - options_.integrality_tol);
+    if (v <= lo[j]) return true;
+  } else {
+    const double range = std::isfinite(lo[j]) && std::isfinite(up[j]) ? up[j] - lo[j] : 1.0;
+    if (v - lo[j] <= options_.min_continuous_tightening * std::max(1.0, range)) return true;
+  }
+  if (v > up[j]) {
+    if (is_int_[j] || v > up[j] + options_.feasibility_tol * (1.0 + std::abs(up[j]))) return false;
+    v = up[j];
+  }
+  lo[j] = v;
+  changed.push_back(j);
+  markColumn(j);
+  return true;
+}
+
+// One pass over row i: the activity bounds, the infeasibility test, then the tightening of
+// every column of the row (formulas in the header).
+bool DomainPropagator::propagateRow(int i, std::vector<double>& lo, std::vector<double>& up,
+                                    std::vector<int>& changed) {
+  const int begin = rows_.start[i], end = rows_.start[i + 1];
+  double minact = 0.0, maxact = 0.0;
+  int mininf = 0, maxinf = 0;
+  for (int k = begin; k < end; ++k) {
+    const int j = rows_.index[k];
+    const double a = rows_.value[k];
+    const double lmin = a > 0 ? lo[j] : up[j];  // the bound giving the smallest a * x_j
+    const double lmax = a > 0 ? up[j] : lo[j];
+    if (std::isfinite(lmin)) minact += a * lmin; else ++mininf;
+    if (std::isfinite(lmax)) maxact += a * lmax; else ++maxinf;
+  }
+  const double ru = row_upper_[i], rl = row_lower_[i];
+  const double ftol = options_.feasibility_tol;
+  if (mininf == 0 && std::isfinite(ru) && minact > ru + ftol * (1.0 + std::abs(ru))) return false;
+  if (maxinf == 0 && std::isfinite(rl) && maxact < rl - ftol * (1.0 + std::abs(rl))) return false;
+  const bool use_up = std::isfinite(ru) && mininf <= 1;
+  const bool use_lo = std::isfinite(rl) && maxinf <= 1;
+  if (!use_up && !use_lo) return true;
+  for (int k = begin; k < end; ++k) {
+    const int j = rows_.index[k];
+    const double a = rows_.value[k];
+    const double lmin = a > 0 ? lo[j] : up[j];
+    const double lmax = a > 0 ? up[j] : lo[j];
+    if (use_up) {
+      // residual minimal activity without x_j
+      double rest;
+      if (std::isfinite(lmin)) rest = mininf == 0 ? minact - a * lmin : -core::kInf;
+      else rest = minact;  // x_j is the one infinite contribution
+      if (std::isfinite(rest)) {
+        const double v = (ru - rest) / a;
+        if (a > 0 ? !tightenUpper(j, v, lo, up, changed) : !tightenLower(j, v, lo, up, changed))
+          return false;
+      }
+    }
+    if (use_lo) {
+      double rest;
+      if (std::isfinite(lmax)) rest = maxinf == 0 ? maxact - a * lmax : core::kInf;
+      else rest = maxact;
+      if (std::isfinite(rest)) {
+        const double v = (rl - rest) / a;
+        if (a > 0 ? !tightenLower(j, v, lo, up, changed) : !tightenUpper(j, v, lo, up, changed))
+          return false;
+      }
+    }
+  }
+  return true;
+}
+
+DomainPropagator::Outcome DomainPropagator::propagateSos(int s, std::vector<double>& lo,
+                                                         std::vector<double>& up,
+                                                         std::vector<int>& changed) {
+  const std::vector<int>& m = sos_members_[s];
+  const int len = static_cast<int>(m.size());
+  int first = -1, last = -1, count = 0;
+  for (int k = 0; k < len; ++k) {
+    const int j = m[k];
+    if (lo[j] > 0.0 || up[j] < 0.0) {
+      if (first < 0) first = k;
+      last = k;
+      ++count;
+    }
+  }
+  if (count == 0) return Outcome::Feasible;
+  int keep_from, keep_to;  // members allowed to be nonzero: [keep_from, keep_to]
+  if (sos_type_[s] == core::SosType::One) {
+    if (count > 1) return Outcome::InfeasibleSos;
+    keep_from = keep_to = first;
+  } else {
+    if (last - first > 1) return Outcome::InfeasibleSos;
+    keep_from = last == first ? first - 1 : first;
+    keep_to = last == first ? first + 1 : last;
+  }
+  for (int k = 0; k < len; ++k) {
+    if (k >= keep_from && k <= keep_to) continue;
+    const int j = m[k];
+    if (lo[j] == 0.0 && up[j] == 0.0) continue;
+    if (lo[j] > 0.0 || up[j] < 0.0) return Outcome::InfeasibleSos;
+    lo[j] = 0.0;
+    up[j] = 0.0;
+    changed.push_back(j);
+    markColumn(j);
+  }
+  return Outcome::Feasible;
+}
+
+DomainPropagator::Outcome DomainPropagator::propagate(std::vector<double>& lo,
+                                                      std::vector<double>& up,
+                                                      std::span<const int> seeds, bool all,
+                                                      std::vector<int>& changed) {
+  row_queue_.clear();
+  sos_queue_.clear();
+  std::fill(row_dirty_.begin(), row_dirty_.end(), 0);
+  std::fill(sos_dirty_.begin(), sos_dirty_.end(), 0);
+  if (all) {
+    for (int i = 0; i < static_cast<int>(row_dirty_.size()); ++i) {
+      row_dirty_[i] = 1;
+      row_queue_.push_back(i);
+    }
+    for (int s = 0; s < static_cast<int>(sos_dirty_.size()); ++s) {
+      sos_dirty_[s] = 1;
+      sos_queue_.push_back(s);
+    }
+  } else {
+    for (int j : seeds) markColumn(j);
+  }
+  Outcome outcome = Outcome::Feasible;
+  for (int round = 0; round < options_.propagation_rounds; ++round) {
+    if (row_queue_.empty() && sos_queue_.empty()) break;
+    // SOS sets first: their fixings are exact and cheap. The queues are swapped with work
+    // buffers of the same capacity, so nothing is allocated per round.
+    sos_work_.clear();
+    sos_work_.swap(sos_queue_);
+    for (int s : sos_work_) sos_dirty_[s] = 0;
+    for (int s : sos_work_) {
+      if (propagateSos(s, lo, up, changed) != Outcome::Feasible) {
+        outcome = Outcome::InfeasibleSos;
+        break;
+      }
+    }
+    if (outcome != Outcome::Feasible) break;
+    row_work_.clear();
+    row_work_.swap(row_queue_);
+    for (int i : row_work_) row_dirty_[i] = 0;
+    for (int i : row_work_) {
+      if (!propagateRow(i, lo, up, changed)) {
+        outcome = Outcome::Infeasible;
+        break;
+      }
+    }
+    if (outcome != Outcome::Feasible) break;
+  }
+  return outcome;
+}
+
+int reducedCostTightening(const std::vector<double>& x, const std::vector<double>& d,
+                          double z, double cutoff, const std::vector<char>& is_int,
+                          double integrality_tol, double reduced_cost_tol,
+                          std::vector<double>& lo, std::vector<double>& up,
+                          std::vector<int>& changed) {
+  if (!std::isfinite(cutoff)) return 0;
+  const double slack = cutoff - z;
+  if (slack < 0) return 0;
+  int count = 0;
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    if (!is_int[j] || lo[j] == up[j]) continue;
+    const double dj = d[j];
+    if (dj > reduced_cost_tol && std::isfinite(lo[j]) && x[j] <= lo[j] + integrality_tol) {
+      const double v = std::floor(lo[j] + slack / dj + integrality_tol);
+      if (v < up[j]) {
+        up[j] = std::max(v, lo[j]);
+        changed.push_back(static_cast<int>(j));
+        ++count;
+      }
+    } else if (dj < -reduced_cost_tol && std::isfinite(up[j]) && x[j] >= up[j] - integrality_tol) {
+      const double v = std::ceil(up[j] - slack / (-dj) - integrality_tol);
+      if (v > lo[j]) {
+        lo[j] = std::min(v, up[j]);
+        changed.push_back(static_cast<int>(j));
+        ++count;
+      }
+    }
+  }
+  return count;
+}
+
+}  // namespace discern::milp

@@ -1,0 +1,87 @@
+#pragma once
+/// \file milp_options.hpp
+/// Every tolerance, limit and switch of the MILP engine, in one plain struct.
+#include <cstdint>
+#include <limits>
+
+#include "lp/lp_options.hpp"
+
+namespace discern::milp {
+
+enum class BranchingRule {
+  MostFractional,  ///< the variable whose fractional part is closest to 1/2 (baseline)
+  Pseudocost,      ///< pseudocost product score, no strong branching
+  Reliability,     ///< pseudocosts, strong branching while they are unreliable (default)
+};
+
+struct Options {
+  // ---- tolerances -----------------------------------------------------------------------
+  double integrality_tol = 1e-6;  ///< |x - round(x)| <= this counts as integral
+  double feasibility_tol = 1e-6;  ///< incumbent check: violation / (1 + |bound|) allowed
+  double sos_zero_tol = 1e-9;     ///< |x_j| <= this counts as zero for SOS membership
+  double abs_gap = 1e-6;          ///< stop when incumbent - bound <= abs_gap
+  double rel_gap = 1e-6;          ///< ... or when (incumbent - bound) <= rel_gap * max(1, |incumbent|)
+  double improvement_tol = 1e-9;  ///< a new incumbent must improve by this times max(1, |inc|)
+  /// With an integral objective a node is pruned once bound > incumbent - 1 + this margin
+  /// (plus 1e-9 |incumbent|): the LP bound's rounding error must stay below it.
+  double integral_objective_margin = 1e-6;
+  double reduced_cost_tol = 1e-9;   ///< |d_j| below this is not used for reduced-cost tightening
+  double max_derived_bound = 1e12;  ///< propagated bounds beyond this magnitude are dropped
+  /// A continuous bound is tightened only if it moves by this fraction of max(1, range).
+  double min_continuous_tightening = 1e-3;
+
+  // ---- limits ---------------------------------------------------------------------------
+  double time_limit = std::numeric_limits<double>::infinity();  ///< seconds
+  std::int64_t node_limit = std::numeric_limits<std::int64_t>::max();
+  /// Only solutions strictly better than this are sought (model's sense; +inf for min / -inf
+  /// for max means none). "Infeasible" then means "no solution better than the cutoff".
+  double objective_cutoff = std::numeric_limits<double>::quiet_NaN();
+
+  // ---- modes ----------------------------------------------------------------------------
+  bool feasibility_mode = false;  ///< stop at the first verified feasible point (Status::Feasible)
+
+  // ---- branching ------------------------------------------------------------------------
+  BranchingRule branching = BranchingRule::Reliability;
+  bool sos_first = true;             ///< branch on a violated SOS before a fractional integer
+  int reliability = 4;               ///< pseudocost reliable after this many observations per side
+  int strong_branch_candidates = 12; ///< at most this many strong-branching LPs pairs per node
+  int strong_branch_lookahead = 4;   ///< stop strong branching when the best has not changed
+  std::int64_t strong_branch_iterations = 60;  ///< simplex iteration limit per strong-branch LP
+  int strong_branch_max_depth = 1000000;       ///< no strong branching below this depth
+  int sos_strong_candidates = 2;  ///< violated sets probed by strong branching (0: off)
+
+  // ---- node selection -------------------------------------------------------------------
+  /// While plunging, a child is kept only if its bound is at most
+  ///   best_open_bound + plunge_quot * (incumbent - best_open_bound)
+  /// (before the first incumbent, plunging is unrestricted).
+  double plunge_quot = 0.5;
+
+  // ---- propagation ----------------------------------------------------------------------
+  bool propagation = true;
+  int propagation_rounds = 8;       ///< passes over the dirty rows per node
+  bool reduced_cost_fixing = true;  ///< tighten bounds of nonbasic integers by reduced costs
+
+  // ---- presolve ------------------------------------------------------------------------
+  bool coefficient_tightening = true;  ///< on binaries of one-sided rows (coefficient_tightening.hpp)
+
+  // ---- cutting planes (root only) -------------------------------------------------------
+  bool cover_cuts = true;           ///< extended knapsack cover cuts (cover_cuts.hpp)
+  int cut_rounds = 20;              ///< separation rounds at the root
+  int max_cuts_per_round = 200;
+  double cut_min_violation = 1e-4;  ///< a cut must cut x* off by more than this
+
+  // ---- heuristics -----------------------------------------------------------------------
+  bool rounding = true;       ///< simple (lock-based) rounding at every node
+  bool diving = true;         ///< fractional diving at the root and every dive_frequency nodes
+  int dive_frequency = 20;
+  int dive_max_depth = 100;   ///< bound changes per dive
+  std::int64_t dive_iterations = 2000;  ///< simplex iterations per dive
+
+  // ---- LP engine ------------------------------------------------------------------------
+  lp::Options lp;
+
+  // ---- output ---------------------------------------------------------------------------
+  int verbosity = 0;  ///< 0 silent; 1 a progress line every few seconds (stderr)
+};
+
+}  // namespace discern::milp
