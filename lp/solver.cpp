@@ -310,7 +310,11 @@ int Solver::addRow(double lower, double upper, const std::vector<int>& cols,
 
 void Solver::setBasis(const Basis& basis) {
   Impl& s = *impl_;
-  if (s.loaded) {  // same LP: only the basis changes (one fresh factorization at the next solve)
+  if (s.loaded) {
+    // Same LP: only the basis changes (one fresh factorization at the next solve), unless it is
+    // the basis the solver already holds, whose factors and edge weights stay valid.
+    const Basis current = s.lp.state.exportBasis();
+    if (basis.columns == current.columns && basis.rows == current.rows) return;
     s.lp.state.setBasis(basis);
     return;
   }

@@ -236,3 +236,45 @@ TEST_CASE("seeded random LPs pass the certificate checker", "[simplex][random]")
   CHECK(infeasible > 10);
   CHECK(unbounded > 10);
 }
+
+TEST_CASE("restoring a saved basis resumes where it was", "[simplex][warm]") {
+  const core::Model m = [] {
+    core::Model model;
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int j = 0; j < 15; ++j) model.addColumn("", 0, 5, u(rng));
+    for (int i = 0; i < 10; ++i) {
+      std::vector<int> c;
+      std::vector<double> v;
+      for (int j = 0; j < 15; ++j)
+        if (u(rng) > 0) c.push_back(j), v.push_back(u(rng));
+      model.addRow("", -3, 3, c, v);
+    }
+    return model;
+  }();
+  lp::Options opt;
+  opt.presolve = false;
+  lp::Solver solver(opt);
+  solver.load(m);
+  const lp::Result first = solver.solve();
+  REQUIRE(first.status == Status::Optimal);
+  const lp::Basis saved = solver.basis();
+  // The current basis given back: nothing to do, not even a refactorization.
+  solver.setBasis(saved);
+  const lp::Result again = solver.solve();
+  CHECK(again.iterations == 0);
+  CHECK(again.objective == Approx(first.objective).epsilon(1e-12));
+  // Move away (a bound change), then restore the bounds and the saved basis: optimal at once.
+  solver.setColumnBounds(0, 1, 1);
+  const lp::Result moved = solver.solve();
+  REQUIRE(moved.status != Status::NotSolved);
+  solver.setColumnBounds(0, 0, 5);
+  solver.setBasis(saved);
+  const lp::Result restored = solver.solve();
+  REQUIRE(restored.status == Status::Optimal);
+  CHECK(restored.iterations == 0);
+  CHECK(restored.objective == Approx(first.objective).epsilon(1e-9));
+  const lp::CheckReport rep = lp::checkResult(m, restored);
+  INFO(rep.summary());
+  CHECK(rep.ok);
+}
