@@ -289,23 +289,38 @@ void Solver::setCost(int col, double cost) {
 
 int Solver::addRow(double lower, double upper, const std::vector<int>& cols,
                    const std::vector<double>& values) {
-  checkBounds(lower, upper);
+  return addRows({NewRow{lower, upper, cols, values}});
+}
+
+int Solver::addRows(const std::vector<NewRow>& rows) {
   Impl& s = *impl_;
+  const core::SparseMatrix& a = s.problem.a;
+  const int first = a.rows;
+  for (const NewRow& row : rows) {
+    checkBounds(row.lower, row.upper);
+    if (row.cols.size() != row.values.size())
+      throw core::InputError({}, 0, "row", "index and value lists differ in length");
+    for (int j : row.cols)
+      if (j < 0 || j >= a.cols) throw core::InputError({}, 0, "row", "unknown column " + std::to_string(j));
+  }
   Basis basis = s.loaded ? s.lp.state.exportBasis() : s.pending_basis;
   std::vector<core::Triplet> entries;
-  const core::SparseMatrix& a = s.problem.a;
+  entries.reserve(a.nonzeros());
   for (int j = 0; j < a.cols; ++j)
     for (int k = a.start[j]; k < a.start[j + 1]; ++k) entries.push_back({a.index[k], j, a.value[k]});
-  const int row = a.rows;
-  for (std::size_t k = 0; k < cols.size(); ++k) entries.push_back({row, cols[k], values.at(k)});
-  s.problem.a = core::SparseMatrix::fromTriplets(row + 1, a.cols, std::move(entries));
-  s.problem.row_lower.push_back(lower);
-  s.problem.row_upper.push_back(upper);
-  // The new row's logical is basic, so the old basis extends to a basis of the new LP.
-  if (!basis.empty()) basis.rows.push_back(BasisStatus::Basic);
+  int row_index = first;
+  for (const NewRow& row : rows) {
+    for (std::size_t k = 0; k < row.cols.size(); ++k) entries.push_back({row_index, row.cols[k], row.values[k]});
+    s.problem.row_lower.push_back(row.lower);
+    s.problem.row_upper.push_back(row.upper);
+    ++row_index;
+  }
+  s.problem.a = core::SparseMatrix::fromTriplets(row_index, a.cols, std::move(entries));
+  // The new rows' logicals are basic, so the old basis extends to a basis of the new LP.
+  if (!basis.empty()) basis.rows.resize(row_index, BasisStatus::Basic);
   s.pending_basis = basis;
   s.loaded = false;
-  return row;
+  return first;
 }
 
 void Solver::setBasis(const Basis& basis) {

@@ -43,6 +43,15 @@ class Solver {
   /// Appends a row; its logical enters the basis, so the current basis stays valid.
   int addRow(double lower, double upper, const std::vector<int>& cols,
              const std::vector<double>& values);
+  /// One row for addRows: lower <= sum_k values[k] x_{cols[k]} <= upper.
+  struct NewRow {
+    double lower;
+    double upper;
+    std::vector<int> cols;
+    std::vector<double> values;
+  };
+  /// Appends rows in one step (the matrix is rebuilt once); returns the index of the first.
+  int addRows(const std::vector<NewRow>& rows);
   void setBasis(const Basis& basis);
   Basis basis() const;
 

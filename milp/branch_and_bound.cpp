@@ -325,7 +325,10 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
       ++cut_round;
       last_cut_z = z;
       if (!cuts_.empty()) {
-        for (const Cut& c : cuts_) lp_.addRow(-kInf, c.upper, c.cols, c.values);
+        std::vector<lp::Solver::NewRow> rows;
+        rows.reserve(cuts_.size());
+        for (const Cut& c : cuts_) rows.push_back({-kInf, c.upper, c.cols, c.values});
+        lp_.addRows(rows);
         res_.cuts_added += static_cast<std::int64_t>(cuts_.size());
         if (opt_.verbosity > 0) std::fprintf(stderr, "milp: root round %d: z %.10g, %zu cuts\n", cut_round, sigma_ * z, cuts_.size());
         continue;  // re-solve the root with the cuts

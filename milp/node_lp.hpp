@@ -26,6 +26,8 @@ class NodeLp {
               const std::vector<double>& values) {
     solver_.addRow(lower, upper, cols, values);
   }
+  /// Appends several rows with one rebuild of the LP's matrix (cut rounds).
+  void addRows(const std::vector<lp::Solver::NewRow>& rows) { solver_.addRows(rows); }
 
   const std::vector<double>& lower() const { return lo_; }
   const std::vector<double>& upper() const { return up_; }
