@@ -7,9 +7,11 @@ find_package(fmt REQUIRED CONFIG)
 add_executable(discern
   main.cpp
   solve_command.cpp
-  solution_writer.cpp)
+  solution_writer.cpp
+  abstract_command.cpp
+  abstraction_json.cpp)
 target_link_libraries(discern PRIVATE
-  discern_lp discern_core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt-header-only)
+  discern_abstraction discern_milp discern_lp discern_core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt-header-only)
 # Start-up time counts for a command-line solver run once per file: with the C++ runtime linked
 # statically and fmt header-only the loader maps and relocates fewer shared objects.
 target_link_options(discern PRIVATE -static-libstdc++ -static-libgcc)

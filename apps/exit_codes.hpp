@@ -18,11 +18,12 @@ enum ExitCode : int {
 /// The text shown in `--help` footers and in README.md.
 inline constexpr std::string_view kExitCodeHelp =
     "Exit codes:\n"
-    "  0  solved to a proven status (optimal, infeasible, unbounded)\n"
+    "  0  solved to a proven status (optimal, infeasible, unbounded; feasible with\n"
+    "     --feasibility)\n"
     "  1  --verify found a wrong certificate, or an internal error\n"
     "  2  bad input: malformed or missing file (the message names file, line, field),\n"
     "     or a bad command line\n"
-    "  3  a limit was hit (time limit, iteration limit)\n"
+    "  3  a limit was hit (time, iteration or node limit)\n"
     "  4  numerical trouble\n";
 
 /// True for the statuses that count as a proven answer of an LP solve.

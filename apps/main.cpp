@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/abstract_command.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/solve_command.hpp"
 #include "core/error.hpp"
@@ -28,6 +29,8 @@ int runMain(int argc, char** argv) {
 
   SolveCommand solve;
   CLI::App* solve_app = solve.attach(app);
+  AbstractCommand abstract;
+  CLI::App* abstract_app = abstract.attach(app);
 
   try {
     app.parse(argc, argv);
@@ -36,6 +39,7 @@ int runMain(int argc, char** argv) {
     return rc == 0 ? kExitSolved : kExitBadInput;
   }
   if (solve_app->parsed()) return solve.run();
+  if (abstract_app->parsed()) return abstract.run();
   std::fprintf(stderr, "discern: no subcommand given (try --help)\n");
   return kExitBadInput;
 }

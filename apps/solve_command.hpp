@@ -1,6 +1,7 @@
 #pragma once
 /// \file solve_command.hpp
-/// `discern solve FILE`: reads an MPS file (.mps or .mps.gz), solves the LP, prints the result.
+/// `discern solve FILE`: reads an MPS file (.mps or .mps.gz) or a CPLEX LP file, solves the LP
+/// (or, with integer columns or SOS sets, the MILP by branch-and-bound), prints the result.
 ///
 /// \code
 ///   CLI::App app{"discern"};
@@ -9,6 +10,7 @@
 ///   app.parse(argc, argv);
 ///   if (sub->parsed()) return solve.run();
 /// \endcode
+#include <cstdint>
 #include <string>
 
 namespace CLI {
@@ -26,6 +28,10 @@ struct SolveSettings {
   std::string log_level = "warning";
   bool no_presolve = false;
   bool no_scale = false;
+  // ---- MILP only ----
+  bool feasibility = false;     ///< stop at the first verified feasible point
+  std::int64_t node_limit = -1; ///< negative: none
+  double gap = -1.0;            ///< relative gap; negative: milp's default
 };
 
 class SolveCommand {

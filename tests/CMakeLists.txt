@@ -23,6 +23,14 @@ foreach(src IN LISTS DISCERN_TEST_SOURCES)
   catch_discover_tests(${name} TEST_PREFIX "${name}:")
 endforeach()
 
+# apps/abstraction_json.cpp (JSON save/load of an abstraction) is compiled into its test.
+if(TARGET test_abstraction_json)
+  find_package(nlohmann_json 3 REQUIRED CONFIG)
+  target_sources(test_abstraction_json PRIVATE ${PROJECT_SOURCE_DIR}/apps/abstraction_json.cpp)
+  target_link_libraries(test_abstraction_json PRIVATE nlohmann_json::nlohmann_json)
+  target_include_directories(test_abstraction_json PRIVATE ${PROJECT_SOURCE_DIR})
+endif()
+
 # LibLip (Debian liblip-dev) computes the Lipschitz interpolation of Prop. 1 independently; the
 # oracle test links its static library when it is installed (../shared/notes/liblip.md).
 find_library(DISCERN_LIBLIP NAMES liblip.a lip PATHS /usr/lib/lip)
@@ -104,6 +112,84 @@ if(TARGET discern)
     discern_cli_test(time_limit_hit "solve|${DISCERN_DATA_DIR}/netlib/dfl001.mps.gz|--time-limit|0.001|--json|--solution|${_cli_out}/dfl001.sol"
       EXPECT_RC 3 JSON_EXPECT "status=time_limit|exit_code=3|objective=null" ABSENT_FILE ${_cli_out}/dfl001.sol)
   endif()
+  # MILP through `discern solve` (integer columns or SOS sets in the file select milp::solve).
+  set(_knap ${CMAKE_CURRENT_SOURCE_DIR}/cli/knapsack.mps)
+  discern_cli_test(milp_knapsack "solve|${_knap}|--verify|--json|--solution|${_cli_out}/knapsack.sol"
+    EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON|problem_type=milp|integers=8|exit_code=0"
+    JSON_NEAR "objective=31|bound=31|gap=0" STDOUT_REGEX "\"nodes\": [1-9]"
+    JSON_KEYS "nodes|gap|bound|open_nodes|iterations"
+    FILE ${_cli_out}/knapsack.sol FILE_REGEX "x2 1\n.*x3 1\n.*x6 1\n.*x7 1\n")
+  discern_cli_test(milp_knapsack_text "solve|${_knap}|--verify"
+    EXPECT_RC 0 STDOUT_REGEX "status +optimal.*objective +31\n.*bound +31\n.*gap.*nodes +[1-9].*verified +yes")
+  discern_cli_test(milp_feasibility "solve|${_knap}|--feasibility|--verify|--json"
+    EXPECT_RC 0 JSON_EXPECT "status=feasible|verified=ON|exit_code=0" JSON_KEYS "objective|nodes")
+  discern_cli_test(milp_infeasible "solve|${CMAKE_CURRENT_SOURCE_DIR}/cli/infeasible_parity.mps|--verify|--json|--solution|${_cli_out}/parity.sol"
+    EXPECT_RC 0 JSON_EXPECT "status=infeasible|objective=null|exit_code=0|undecided_nodes=0"
+    ABSENT_FILE ${_cli_out}/parity.sol)
+  discern_cli_test(milp_infeasible_feasibility "solve|${CMAKE_CURRENT_SOURCE_DIR}/cli/infeasible_parity.mps|--feasibility|--json"
+    EXPECT_RC 0 JSON_EXPECT "status=infeasible|exit_code=0")
+  discern_cli_test(milp_bad_gap "solve|${_knap}|--gap|-1" EXPECT_RC 2)
+  discern_cli_test(milp_bad_node_limit "solve|${_knap}|--node-limit|x" EXPECT_RC 2)
+  discern_cli_test(milp_help "solve|--help" EXPECT_RC 0
+    STDOUT_REGEX "--feasibility.*--node-limit.*--gap.*Exit codes")
+  if(EXISTS ${DISCERN_DATA_DIR}/sos/sos1a.mps)
+    discern_cli_test(milp_sos1a "solve|${DISCERN_DATA_DIR}/sos/sos1a.mps|--verify|--json"
+      EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON|sos_sets=1" JSON_NEAR "objective=0.72")
+  endif()
+  if(EXISTS ${DISCERN_DATA_DIR}/miplib3/p0201.mps.gz)
+    # p0201 is not solved at the root (428 nodes): one node stops at the limit, with an incumbent
+    # that is still checked.
+    discern_cli_test(milp_node_limit "solve|${DISCERN_DATA_DIR}/miplib3/p0201.mps.gz|--node-limit|1|--verify|--json"
+      EXPECT_RC 3 JSON_EXPECT "status=node_limit|exit_code=3|nodes=1" JSON_KEYS "bound|gap|objective")
+    discern_cli_test(milp_p0201 "solve|${DISCERN_DATA_DIR}/miplib3/p0201.mps.gz|--verify|--json"
+      EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON" JSON_NEAR "objective=7615")
+    discern_cli_test(milp_gap "solve|${DISCERN_DATA_DIR}/miplib3/p0201.mps.gz|--gap|0.5|--json"
+      EXPECT_RC 0 JSON_EXPECT "status=optimal|exit_code=0" JSON_KEYS "gap|bound")
+  endif()
+endif()
+
+# ---- `discern abstract` and `discern abstract eval` (tests/cli/abstract) ---------------------
+if(TARGET discern AND TARGET discern_abstraction)
+  set(_abs ${CMAKE_CURRENT_SOURCE_DIR}/cli/abstract)
+  # y = sin(x) + noise (|noise| <= 0.05, the eps_p column), 200 rows: abstract with 4 pieces,
+  # evaluate on a grid, and check f_lo_pwa <= f_lo_d <= f_up_d <= f_up_pwa on every row.
+  foreach(_variant IN ITEMS "inf|incremental" "2|one-shot" "1|incremental")
+    string(REPLACE "|" ";" _v "${_variant}")
+    list(GET _v 0 _norm)
+    list(GET _v 1 _mode)
+    add_test(NAME cli.abstract.sin_${_norm}_${_mode}
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:discern> -DSAMPLES=${_abs}/sin_noise.csv
+        -DPOINTS=${_abs}/sin_points.csv -DWORK=${_cli_out}/abstract_${_norm}_${_mode}
+        "-DARGS=--inputs|x|--output|y|--eps-p-column|eps_p|--norm|${_norm}|--pieces|4|--resolution|0.05|--${_mode}"
+        -P ${_abs}/abstract_eval.cmake)
+    set_tests_properties(cli.abstract.sin_${_norm}_${_mode} PROPERTIES TIMEOUT 180 LABELS cli)
+  endforeach()
+  # x cos(y) + noise (|noise| <= 0.01), 600 rows, merged with delta_q, 3 x 3 pieces (a margin that
+  # closes the gaps between the shrunk regions, so every point is in the domain); the points
+  # file lists the inputs in another order (columns are matched by name).
+  add_test(NAME cli.abstract.xcosy
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:discern> -DSAMPLES=${_abs}/xcosy_noise.csv
+      -DPOINTS=${_abs}/xcosy_points.csv -DWORK=${_cli_out}/abstract_xcosy
+      "-DARGS=--inputs|a,b|--output|f|--eps-p|0.01|--delta-q|0.01|--pieces|3,3|--resolution|0.1|--margin|0.1"
+      -P ${_abs}/abstract_eval.cmake)
+  set_tests_properties(cli.abstract.xcosy PROPERTIES TIMEOUT 180 LABELS cli)
+  # Malformed CSV: exit 2, the message names file, line and column; no model is written.
+  discern_cli_test(abstract.bad_number
+    "abstract|${_abs}/bad_number.csv|--inputs|x|--output|y|-o|${_cli_out}/bad_number.json"
+    EXPECT_RC 2 STDERR_REGEX "bad_number\\.csv:4: .*y" ABSENT_FILE ${_cli_out}/bad_number.json)
+  discern_cli_test(abstract.nan_value
+    "abstract|${_abs}/nan_value.csv|--inputs|x|--output|y|-o|${_cli_out}/nan_value.json"
+    EXPECT_RC 2 STDERR_REGEX "nan_value\\.csv:3: .*y" ABSENT_FILE ${_cli_out}/nan_value.json)
+  discern_cli_test(abstract.missing_column
+    "abstract|${_abs}/missing_column.csv|--inputs|x|--output|y|-o|${_cli_out}/missing_column.json"
+    EXPECT_RC 2 STDERR_REGEX "missing_column\\.csv:1: .*y" ABSENT_FILE ${_cli_out}/missing_column.json)
+  discern_cli_test(abstract.missing_file
+    "abstract|${_abs}/no_such.csv|--inputs|x|--output|y|-o|${_cli_out}/no_such.json"
+    EXPECT_RC 2 STDERR_REGEX "no_such\\.csv" ABSENT_FILE ${_cli_out}/no_such.json)
+  discern_cli_test(abstract.help "abstract|--help" EXPECT_RC 0
+    STDOUT_REGEX "--inputs.*--output.*--norm.*--lipschitz.*--delta-q.*--pieces.*--resolution.*--one-shot")
+  discern_cli_test(abstract.eval_missing_model "abstract|eval|${_cli_out}/no_model.json|${_abs}/sin_points.csv"
+    EXPECT_RC 2 STDERR_REGEX "no_model\\.json")
 endif()
 
 # ---- the benchmark runner, on one small problem with the peers --------------------------------

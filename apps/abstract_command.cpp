@@ -1,0 +1,301 @@
+#include "apps/abstract_command.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <string>
+#include <system_error>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "abstraction/csv.hpp"
+#include "abstraction/data_driven_bounds.hpp"
+#include "abstraction/input_scaling.hpp"
+#include "abstraction/lipschitz_estimate.hpp"
+#include "abstraction/partition.hpp"
+#include "abstraction/preprocessing.hpp"
+#include "abstraction/soundness_check.hpp"
+#include "apps/abstraction_json.hpp"
+#include "apps/exit_codes.hpp"
+#include "core/error.hpp"
+
+namespace discern::apps {
+namespace {
+
+using namespace discern::abstraction;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void checkInputPath(const std::string& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st))
+    throw core::InputError(path, 0, {}, "cannot open file: No such file or directory");
+  if (std::filesystem::is_directory(st)) throw core::InputError(path, 0, {}, "cannot open file: is a directory");
+}
+
+struct Range {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  void add(double x) {
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  std::string str() const { return lo > hi ? "-" : fmt::format("[{:.6g}, {:.6g}]", lo, hi); }
+};
+
+}  // namespace
+
+CLI::App* AbstractCommand::attach(CLI::App& app) {
+  CLI::App* sub = app.add_subcommand(
+      "abstract", "Data-driven Lipschitz bounds and their piecewise-affine abstraction of samples in a CSV file");
+  AbstractSettings& s = settings_;
+  sub->add_option("SAMPLES", s.samples, "CSV file with a header line (plain or gzip'd)");
+  sub->add_option("--inputs", s.inputs, "input columns, comma-separated")->delimiter(',');
+  sub->add_option("--output", s.output, "output column");
+  sub->add_option("--norm", s.norm, "norm of the Lipschitz cones: inf, 1 or 2")
+      ->check(CLI::IsMember({"inf", "1", "2"}))
+      ->capture_default_str();
+  sub->add_option("--lipschitz", s.lipschitz, "Lipschitz constant (scaled inputs; default: estimated, eq. 3)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--delta-q", s.delta_q, "merge radius of the pre-processing (Alg. 1, scaled inputs)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  sub->add_option("--pieces", s.pieces, "partition pieces per input, comma-separated (default 1 each)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--resolution", s.resolution, "grid resolution r of Alg. 2 (scaled inputs)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  CLI::Option* inc = sub->add_flag("--incremental", s.incremental, "Alg. 2, incremental (default)");
+  CLI::Option* one = sub->add_flag("--one-shot", s.one_shot, "one LP over all grid points of a region");
+  inc->excludes(one);
+  sub->add_option("-o,--model", s.model_path, "the model JSON to write");
+  sub->add_option("--eps-q", s.eps_q, "input noise bound of every sample (raw units)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--eps-p", s.eps_p, "output noise bound of every sample")->check(CLI::NonNegativeNumber);
+  sub->add_option("--eps-q-column", s.eps_q_column, "column with per-sample input noise bounds");
+  sub->add_option("--eps-p-column", s.eps_p_column, "column with per-sample output noise bounds");
+  sub->add_option("--scaling", s.scaling, "input scaling: data-range (default), raw, or user (with --scales)")
+      ->check(CLI::IsMember({"data-range", "raw", "user"}));
+  sub->add_option("--scales", s.scales, "user scales, one per input, comma-separated")->delimiter(',');
+  sub->add_option("--min-points", s.min_points, "cells with fewer samples are dropped")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  sub->add_option("--margin", s.margin, "margin around the data of a region (scaled units)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  sub->add_flag("--no-shrink", s.no_shrink, "keep whole partition cells (do not shrink to the data)");
+  sub->add_option("--threads", s.threads, "threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  sub->footer(std::string(kExitCodeHelp));
+
+  eval_app_ = sub->add_subcommand("eval", "Evaluate a saved abstraction at the points of a CSV file");
+  eval_app_->add_option("MODEL", eval_.model, "model JSON written by `discern abstract`")->required();
+  eval_app_->add_option("POINTS", eval_.points, "CSV file with the model's input columns")->required();
+  eval_app_->add_option("-o,--out", eval_.out, "output CSV (default: stdout)");
+  return sub;
+}
+
+int AbstractCommand::run() const { return eval_app_ && eval_app_->parsed() ? runEval() : runAbstract(); }
+
+int AbstractCommand::runAbstract() const {
+  const AbstractSettings& s = settings_;
+  if (s.samples.empty()) throw core::InputError("abstract: SAMPLES.csv is required");
+  if (s.inputs.empty()) throw core::InputError("abstract: --inputs is required");
+  if (s.output.empty()) throw core::InputError("abstract: --output is required");
+  if (s.model_path.empty()) throw core::InputError("abstract: -o MODEL.json is required");
+  const int n = static_cast<int>(s.inputs.size());
+  if (!s.pieces.empty() && static_cast<int>(s.pieces.size()) != n)
+    throw core::InputError(fmt::format("abstract: --pieces has {} values for {} inputs", s.pieces.size(), n));
+  const Norm norm = parseNorm(s.norm);
+  const auto t_all = Clock::now();
+
+  // Read.
+  auto t0 = Clock::now();
+  checkInputPath(s.samples);
+  CsvColumns cols;
+  cols.inputs = s.inputs;
+  cols.output = s.output;
+  cols.eps_q_column = s.eps_q_column;
+  cols.eps_p_column = s.eps_p_column;
+  cols.eps_q = s.eps_q;
+  cols.eps_p = s.eps_p;
+  const SampleSet raw = readSamplesCsv(s.samples, cols);
+  if (raw.empty()) throw core::InputError(s.samples, 0, {}, "no samples");
+  const double t_read = secondsSince(t0);
+
+  // Scale and pre-process.
+  t0 = Clock::now();
+  const ScalingMode smode = s.scaling == "raw" ? ScalingMode::Raw
+                            : s.scaling == "user" ? ScalingMode::User
+                                                  : ScalingMode::DataRange;
+  if (smode == ScalingMode::User && static_cast<int>(s.scales.size()) != n)
+    throw core::InputError("abstract: --scaling user needs --scales with one value per input");
+  const InputScaling scaling = InputScaling::fromData(raw, smode, s.scales);
+  PreprocessOptions po;
+  po.delta_q = s.delta_q;
+  po.norm = norm;
+  SampleSet merged = preprocess(scaling.apply(raw), po).merged;
+  merged.input_names = s.inputs;
+  merged.output_name = s.output;
+  const double t_pre = secondsSince(t0);
+
+  // Lipschitz constant.
+  t0 = Clock::now();
+  double L = s.lipschitz;
+  const bool estimated = L < 0;
+  if (estimated) {
+    LipschitzOptions lo;
+    lo.norm = norm;
+    lo.threads = s.threads;
+    L = estimateLipschitz(merged, lo).upper_bound;
+    if (!std::isfinite(L))
+      throw core::InputError(s.samples, 0, {},
+                             "the Lipschitz estimate is infinite: two samples share an input but differ in "
+                             "output beyond their noise (use --delta-q or noise bounds)");
+  }
+  const double t_lip = secondsSince(t0);
+
+  // Abstraction.
+  t0 = Clock::now();
+  BoundsOptions bo;
+  bo.threads = s.threads;
+  const DataDrivenBounds bounds(merged, norm, L, bo);
+  PartitionOptions opt;
+  opt.pieces = s.pieces;
+  opt.min_points = s.min_points;
+  opt.shrink_to_data = !s.no_shrink;
+  opt.margin = s.margin;
+  opt.threads = s.threads;
+  opt.abstraction.resolution = s.resolution;
+  opt.abstraction.mode = s.one_shot ? AbstractionMode::OneShot : AbstractionMode::Incremental;
+  AbstractionModel model;
+  model.pwa = abstractPartition(bounds, dataBox(merged), opt, scaling, s.delta_q);
+  const double t_abs = secondsSince(t0);
+
+  // Soundness check.
+  t0 = Clock::now();
+  const SoundnessReport rep = checkSoundness(model.pwa, bounds);
+  const double t_check = secondsSince(t0);
+
+  Range theta, sigma, band;
+  double band_sum = 0.0;
+  std::size_t band_n = 0;
+  for (const PwaRegion& r : model.pwa.regions) {
+    theta.add(r.theta);
+    sigma.add(r.sigma);
+    if (r.stats.data_points > 0) band.add(r.stats.band_max);
+    band_sum += r.stats.band_mean * static_cast<double>(r.stats.data_points);
+    band_n += r.stats.data_points;
+  }
+  const double band_mean = band_n ? band_sum / static_cast<double>(band_n) : 0.0;
+  const double out_range = model.pwa.output_range;
+
+  std::printf("samples       %s: %zu points, %d inputs\n", s.samples.c_str(), raw.size(), n);
+  std::printf("preprocessed  %zu points (delta_q = %g, %s-norm)\n", merged.size(), s.delta_q,
+              std::string(toString(norm)).c_str());
+  std::printf("lipschitz     %.9g (%s, scaled inputs)\n", L, estimated ? "estimated" : "given");
+  std::string pieces_str;
+  for (int k = 0; k < n; ++k) pieces_str += (k ? "x" : "") + std::to_string(model.pwa.pieces[k]);
+  std::printf("regions       %zu (pieces %s, r = %g, %s)\n", model.pwa.regions.size(), pieces_str.c_str(),
+              s.resolution, s.one_shot ? "one-shot" : "incremental");
+  std::printf("theta         %s\n", theta.str().c_str());
+  std::printf("sigma         %s\n", sigma.str().c_str());
+  std::printf("band          mean %.6g, max %.6g at the data (output range %.6g)\n", band_mean,
+              band.hi < band.lo ? 0.0 : band.hi, out_range);
+  std::printf("soundness     largest violation %.3g over %zu points and %zu samples: %s\n", rep.max_violation,
+              rep.points_checked, rep.data_checked, rep.ok ? "ok" : "VIOLATED");
+  if (!rep.ok) {
+    std::fprintf(stderr, "discern: error: the abstraction violates its guarantee (%s); no model written\n",
+                 rep.worst.c_str());
+    return kExitFailure;
+  }
+
+  // Write.
+  t0 = Clock::now();
+  model.samples = std::move(merged);
+  model.input_names = s.inputs;
+  model.output_name = s.output;
+  model.eps_q = s.eps_q;
+  model.eps_p = s.eps_p;
+  model.eps_q_column = s.eps_q_column;
+  model.eps_p_column = s.eps_p_column;
+  model.source = s.samples;
+  try {
+    saveAbstractionJson(s.model_path, model);
+  } catch (const core::InputError& e) {
+    std::fprintf(stderr, "discern: error: %s\n", e.what());
+    return kExitFailure;  // an I/O error, not bad input
+  }
+  const double t_write = secondsSince(t0);
+  std::printf("time          read %.3f s, preprocess %.3f s, lipschitz %.3f s, abstraction %.3f s, "
+              "check %.3f s, write %.3f s, total %.3f s\n",
+              t_read, t_pre, t_lip, t_abs, t_check, t_write, secondsSince(t_all));
+  std::printf("wrote         %s\n", s.model_path.c_str());
+  return kExitSolved;
+}
+
+int AbstractCommand::runEval() const {
+  checkInputPath(eval_.model);
+  checkInputPath(eval_.points);
+  const AbstractionModel model = loadAbstractionJson(eval_.model);
+  const int n = model.pwa.dim();
+  CsvColumns cols;
+  cols.inputs = model.input_names;
+  cols.output = model.input_names.at(0);  // points need no output column: read an input twice
+  const SampleSet pts = readSamplesCsv(eval_.points, cols);
+  const DataDrivenBounds bounds(model.samples, model.pwa.norm, model.pwa.lipschitz);
+
+  std::string text;
+  for (int k = 0; k < n; ++k) text += model.input_names[k] + ",";
+  text += "f_lo_pwa,f_lo_d,f_up_d,f_up_pwa\n";
+  std::vector<double> q(n);
+  std::size_t outside = 0;
+  for (std::size_t j = 0; j < pts.size(); ++j) {
+    model.pwa.scaling.toScaled(pts.q(j), q.data());
+    double lo_pwa = 0.0, up_pwa = 0.0;
+    if (!model.pwa.evaluate(q.data(), lo_pwa, up_pwa)) {
+      lo_pwa = up_pwa = std::numeric_limits<double>::quiet_NaN();
+      ++outside;
+    }
+    for (int k = 0; k < n; ++k) text += fmt::format("{},", pts.q(j)[k]);
+    text += fmt::format("{},{},{},{}\n", lo_pwa, bounds.lower(q.data()), bounds.upper(q.data()), up_pwa);
+  }
+  if (outside)
+    std::fprintf(stderr, "discern: %zu of %zu points lie outside the abstraction's domain (pwa bounds nan)\n",
+                 outside, pts.size());
+  if (eval_.out.empty()) {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    return kExitSolved;
+  }
+  const std::string tmp = eval_.out + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      std::fprintf(stderr, "discern: error: %s: cannot write\n", eval_.out.c_str());
+      return kExitFailure;
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, eval_.out, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    std::fprintf(stderr, "discern: error: %s: %s\n", eval_.out.c_str(), ec.message().c_str());
+    return kExitFailure;
+  }
+  std::printf("wrote %zu points to %s\n", pts.size(), eval_.out.c_str());
+  return kExitSolved;
+}
+
+}  // namespace discern::apps

@@ -1,0 +1,66 @@
+#pragma once
+/// \file abstract_command.hpp
+/// `discern abstract SAMPLES.csv --inputs c1,c2 --output c -o MODEL.json`: the data-driven and
+/// piecewise-affine abstraction of issue 4 (scaling, Alg. 1, eq. (3), Prop. 1, Alg. 3 with
+/// Alg. 2, soundness check), saved as JSON (abstraction_json.hpp) with a printed summary.
+/// `discern abstract eval MODEL.json POINTS.csv [-o OUT.csv]`: the bounds at given points.
+///
+/// \code
+///   discern::apps::AbstractCommand abstract;
+///   CLI::App* sub = abstract.attach(app);
+///   app.parse(argc, argv);
+///   if (sub->parsed()) return abstract.run();
+/// \endcode
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace discern::apps {
+
+struct AbstractSettings {
+  std::string samples;
+  std::vector<std::string> inputs;
+  std::string output;
+  std::string norm = "inf";
+  double lipschitz = -1.0;  ///< negative: estimate from the data
+  double delta_q = 0.0;
+  std::vector<int> pieces;
+  double resolution = 0.1;
+  bool incremental = false, one_shot = false;
+  std::string model_path;
+  double eps_q = 0.0, eps_p = 0.0;
+  std::string eps_q_column, eps_p_column;
+  std::string scaling = "data-range";
+  std::vector<double> scales;
+  int min_points = 1;
+  double margin = 0.02;
+  bool no_shrink = false;
+  int threads = 0;
+};
+
+struct AbstractEvalSettings {
+  std::string model;
+  std::string points;
+  std::string out;  ///< "" = stdout
+};
+
+class AbstractCommand {
+ public:
+  /// Adds `abstract` (and its `eval` subcommand) to `app`; returns the `abstract` subcommand.
+  CLI::App* attach(CLI::App& app);
+  /// Runs whichever was chosen; returns the exit code (exit_codes.hpp). Errors in the input
+  /// throw core::InputError (main reports them, exit 2).
+  int run() const;
+
+ private:
+  int runAbstract() const;
+  int runEval() const;
+  AbstractSettings settings_;
+  AbstractEvalSettings eval_;
+  CLI::App* eval_app_ = nullptr;
+};
+
+}  // namespace discern::apps

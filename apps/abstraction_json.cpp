@@ -1,0 +1,326 @@
+#include "apps/abstraction_json.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <system_error>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+
+namespace discern::apps {
+namespace {
+
+using nlohmann::json;
+using namespace discern::abstraction;
+
+constexpr const char* kFormat = "discern-pwa-abstraction";
+constexpr int kVersion = 1;
+
+/// JSON has no inf/NaN: those become the strings "inf", "-inf", "nan".
+json num(double x) {
+  if (std::isfinite(x)) return x;
+  if (std::isnan(x)) return "nan";
+  return x > 0 ? "inf" : "-inf";
+}
+json nums(const std::vector<double>& v) {
+  json a = json::array();
+  for (double x : v) a.push_back(num(x));
+  return a;
+}
+
+struct Reader {
+  const std::string& source;
+  [[noreturn]] void fail(const std::string& field, const std::string& msg) const {
+    throw core::InputError(source, 0, field, msg);
+  }
+  const json& at(const json& j, const char* key) const {
+    if (!j.is_object() || !j.contains(key)) fail(key, "missing field");
+    return j.at(key);
+  }
+  double toDouble(const json& v, const char* key) const {
+    if (v.is_number()) return v.get<double>();
+    if (v.is_string()) {
+      const std::string s = v.get<std::string>();
+      if (s == "inf") return std::numeric_limits<double>::infinity();
+      if (s == "-inf") return -std::numeric_limits<double>::infinity();
+      if (s == "nan") return std::numeric_limits<double>::quiet_NaN();
+    }
+    fail(key, "expected a number");
+  }
+  double d(const json& j, const char* key) const { return toDouble(at(j, key), key); }
+  long long i(const json& j, const char* key) const {
+    const json& v = at(j, key);
+    if (!v.is_number_integer()) fail(key, "expected an integer");
+    return v.get<long long>();
+  }
+  bool b(const json& j, const char* key) const {
+    const json& v = at(j, key);
+    if (!v.is_boolean()) fail(key, "expected true or false");
+    return v.get<bool>();
+  }
+  std::string s(const json& j, const char* key) const {
+    const json& v = at(j, key);
+    if (!v.is_string()) fail(key, "expected a string");
+    return v.get<std::string>();
+  }
+  std::vector<double> vd(const json& j, const char* key) const {
+    const json& v = at(j, key);
+    if (!v.is_array()) fail(key, "expected an array");
+    std::vector<double> out;
+    out.reserve(v.size());
+    for (const json& x : v) out.push_back(toDouble(x, key));
+    return out;
+  }
+  std::vector<int> vi(const json& j, const char* key) const {
+    const json& v = at(j, key);
+    if (!v.is_array()) fail(key, "expected an array");
+    std::vector<int> out;
+    for (const json& x : v) {
+      if (!x.is_number_integer()) fail(key, "expected integers");
+      out.push_back(x.get<int>());
+    }
+    return out;
+  }
+  std::vector<std::string> vs(const json& j, const char* key) const {
+    const json& v = at(j, key);
+    if (!v.is_array()) fail(key, "expected an array");
+    std::vector<std::string> out;
+    for (const json& x : v) {
+      if (!x.is_string()) fail(key, "expected strings");
+      out.push_back(x.get<std::string>());
+    }
+    return out;
+  }
+};
+
+const char* modeName(AbstractionMode m) { return m == AbstractionMode::OneShot ? "one_shot" : "incremental"; }
+const char* errorName(ErrorNorm e) { return e == ErrorNorm::One ? "1" : "inf"; }
+const char* sigmaName(SigmaRule r) { return r == SigmaRule::BoxCentre ? "box_centre" : "proposition2"; }
+const char* scalingName(ScalingMode m) {
+  switch (m) {
+    case ScalingMode::DataRange: return "data_range";
+    case ScalingMode::User: return "user";
+    case ScalingMode::Raw: break;
+  }
+  return "raw";
+}
+
+json boxJson(const Box& b) { return json{{"lo", nums(b.lo)}, {"hi", nums(b.hi)}}; }
+Box boxFrom(const Reader& r, const json& j) {
+  Box b;
+  b.lo = r.vd(j, "lo");
+  b.hi = r.vd(j, "hi");
+  if (b.lo.size() != b.hi.size()) r.fail("box", "lo and hi differ in size");
+  return b;
+}
+
+}  // namespace
+
+json toJson(const AbstractionModel& m) {
+  const PwaAbstraction& p = m.pwa;
+  json j;
+  j["format"] = kFormat;
+  j["version"] = kVersion;
+  j["source"] = m.source;
+  j["inputs"] = m.input_names;
+  j["output"] = m.output_name;
+  j["parameters"] = {
+      {"norm", std::string(toString(p.norm))},
+      {"lipschitz", num(p.lipschitz)},
+      {"eps_q", num(m.eps_q)},
+      {"eps_p", num(m.eps_p)},
+      {"eps_q_column", m.eps_q_column},
+      {"eps_p_column", m.eps_p_column},
+      {"delta_q", num(p.delta_q)},
+      {"resolution", num(p.resolution)},
+      {"pieces", p.pieces},
+      {"mode", modeName(p.mode)},
+      {"error", errorName(p.error)},
+      {"sigma_rule", sigmaName(p.sigma_rule)},
+      {"min_points", p.min_points},
+      {"shrink_to_data", p.shrink_to_data},
+      {"margin", num(p.margin)},
+      {"output_range", num(p.output_range)}};
+  j["scaling"] = {{"mode", scalingName(p.scaling.mode)},
+                  {"offset", nums(p.scaling.offset)},
+                  {"scale", nums(p.scaling.scale)}};
+  j["bound"] = boxJson(p.bound);
+  json regions = json::array();
+  for (const PwaRegion& r : p.regions) {
+    regions.push_back({{"box", boxJson(r.box)},
+                       {"S", nums(r.S)},
+                       {"beta", nums(r.beta)},
+                       {"cell", r.cell},
+                       {"intervals", r.intervals},
+                       {"E_lo", nums(r.planes.E_lo)},
+                       {"F_lo", num(r.planes.F_lo)},
+                       {"E_up", nums(r.planes.E_up)},
+                       {"F_up", num(r.planes.F_up)},
+                       {"theta", num(r.theta)},
+                       {"theta_lp", num(r.theta_lp)},
+                       {"sigma", num(r.sigma)},
+                       {"lp_solves", r.lp_solves},
+                       {"lp_iterations", r.lp_iterations},
+                       {"stats",
+                        {{"data_points", r.stats.data_points},
+                         {"band_mean", num(r.stats.band_mean)},
+                         {"band_max", num(r.stats.band_max)},
+                         {"band_mean_relative", num(r.stats.band_mean_relative)},
+                         {"band_max_relative", num(r.stats.band_max_relative)}}}});
+  }
+  j["regions"] = std::move(regions);
+  const SampleSet& s = m.samples;
+  json q = json::array();
+  for (std::size_t k = 0; k < s.size(); ++k)
+    q.push_back(nums(std::vector<double>(s.q(k), s.q(k) + s.dim())));
+  j["samples"] = {{"dim", s.dim()},
+                  {"q_scaled", std::move(q)},
+                  {"p", nums(s.outputs())},
+                  {"eps_q", nums(s.epsQ())},
+                  {"eps_p", nums(s.epsP())}};
+  return j;
+}
+
+AbstractionModel fromJson(const json& j, const std::string& source) {
+  const Reader r{source};
+  if (!j.is_object()) r.fail({}, "not a JSON object");
+  if (r.s(j, "format") != kFormat) r.fail("format", "not a discern abstraction model");
+  if (r.i(j, "version") != kVersion) r.fail("version", "unsupported version");
+  AbstractionModel m;
+  m.source = r.s(j, "source");
+  m.input_names = r.vs(j, "inputs");
+  m.output_name = r.s(j, "output");
+  PwaAbstraction& p = m.pwa;
+  const json& par = r.at(j, "parameters");
+  p.norm = parseNorm(r.s(par, "norm"));
+  p.lipschitz = r.d(par, "lipschitz");
+  m.eps_q = r.d(par, "eps_q");
+  m.eps_p = r.d(par, "eps_p");
+  m.eps_q_column = r.s(par, "eps_q_column");
+  m.eps_p_column = r.s(par, "eps_p_column");
+  p.delta_q = r.d(par, "delta_q");
+  p.resolution = r.d(par, "resolution");
+  p.pieces = r.vi(par, "pieces");
+  const std::string mode = r.s(par, "mode");
+  if (mode == "one_shot") p.mode = AbstractionMode::OneShot;
+  else if (mode == "incremental") p.mode = AbstractionMode::Incremental;
+  else r.fail("mode", "expected incremental or one_shot");
+  const std::string err = r.s(par, "error");
+  if (err == "1") p.error = ErrorNorm::One;
+  else if (err == "inf") p.error = ErrorNorm::Inf;
+  else r.fail("error", "expected 1 or inf");
+  const std::string sig = r.s(par, "sigma_rule");
+  if (sig == "box_centre") p.sigma_rule = SigmaRule::BoxCentre;
+  else if (sig == "proposition2") p.sigma_rule = SigmaRule::Proposition2;
+  else r.fail("sigma_rule", "expected proposition2 or box_centre");
+  p.min_points = static_cast<int>(r.i(par, "min_points"));
+  p.shrink_to_data = r.b(par, "shrink_to_data");
+  p.margin = r.d(par, "margin");
+  p.output_range = r.d(par, "output_range");
+
+  const json& sc = r.at(j, "scaling");
+  const std::string smode = r.s(sc, "mode");
+  if (smode == "data_range") p.scaling.mode = ScalingMode::DataRange;
+  else if (smode == "user") p.scaling.mode = ScalingMode::User;
+  else if (smode == "raw") p.scaling.mode = ScalingMode::Raw;
+  else r.fail("scaling.mode", "expected data_range, raw or user");
+  p.scaling.offset = r.vd(sc, "offset");
+  p.scaling.scale = r.vd(sc, "scale");
+  p.bound = boxFrom(r, r.at(j, "bound"));
+  const int n = p.bound.dim();
+  if (p.scaling.dim() != n || static_cast<int>(p.scaling.offset.size()) != n ||
+      static_cast<int>(m.input_names.size()) != n)
+    r.fail("scaling", "dimensions do not match the bound box / inputs");
+
+  const json& regions = r.at(j, "regions");
+  if (!regions.is_array()) r.fail("regions", "expected an array");
+  for (const json& rj : regions) {
+    PwaRegion g;
+    g.box = boxFrom(r, r.at(rj, "box"));
+    g.S = r.vd(rj, "S");
+    g.beta = r.vd(rj, "beta");
+    g.cell = r.vi(rj, "cell");
+    g.intervals = r.vi(rj, "intervals");
+    g.planes.E_lo = r.vd(rj, "E_lo");
+    g.planes.F_lo = r.d(rj, "F_lo");
+    g.planes.E_up = r.vd(rj, "E_up");
+    g.planes.F_up = r.d(rj, "F_up");
+    g.theta = r.d(rj, "theta");
+    g.theta_lp = r.d(rj, "theta_lp");
+    g.sigma = r.d(rj, "sigma");
+    g.lp_solves = static_cast<int>(r.i(rj, "lp_solves"));
+    g.lp_iterations = static_cast<long>(r.i(rj, "lp_iterations"));
+    const json& st = r.at(rj, "stats");
+    g.stats.data_points = static_cast<std::size_t>(r.i(st, "data_points"));
+    g.stats.band_mean = r.d(st, "band_mean");
+    g.stats.band_max = r.d(st, "band_max");
+    g.stats.band_mean_relative = r.d(st, "band_mean_relative");
+    g.stats.band_max_relative = r.d(st, "band_max_relative");
+    if (g.box.dim() != n || static_cast<int>(g.planes.E_lo.size()) != n ||
+        static_cast<int>(g.planes.E_up.size()) != n)
+      r.fail("regions", "region dimension does not match the bound box");
+    p.regions.push_back(std::move(g));
+  }
+
+  const json& sj = r.at(j, "samples");
+  const int dim = static_cast<int>(r.i(sj, "dim"));
+  if (dim != n) r.fail("samples.dim", "does not match the bound box");
+  const json& q = r.at(sj, "q_scaled");
+  if (!q.is_array()) r.fail("samples.q_scaled", "expected an array");
+  const std::vector<double> pv = r.vd(sj, "p"), eq = r.vd(sj, "eps_q"), ep = r.vd(sj, "eps_p");
+  if (pv.size() != q.size() || eq.size() != q.size() || ep.size() != q.size())
+    r.fail("samples", "q_scaled, p, eps_q, eps_p differ in length");
+  m.samples = SampleSet(dim);
+  m.samples.reserve(q.size());
+  m.samples.input_names = m.input_names;
+  m.samples.output_name = m.output_name;
+  std::vector<double> row;
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    if (!q[k].is_array() || static_cast<int>(q[k].size()) != dim) r.fail("samples.q_scaled", "bad row");
+    row.clear();
+    for (const json& x : q[k]) row.push_back(r.toDouble(x, "samples.q_scaled"));
+    m.samples.add(row, pv[k], eq[k], ep[k]);
+  }
+  return m;
+}
+
+void saveAbstractionJson(const std::string& path, const AbstractionModel& model) {
+  const std::string text = toJson(model).dump(1);
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw core::InputError(path, 0, {}, "cannot open for writing");
+    out << text << '\n';
+    out.flush();
+    if (!out) {
+      out.close();
+      std::remove(tmp.c_str());
+      throw core::InputError(path, 0, {}, "write failed");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw core::InputError(path, 0, {}, "cannot rename the temporary file: " + ec.message());
+  }
+}
+
+AbstractionModel loadAbstractionJson(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw core::InputError(path, 0, {}, "cannot open file");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw core::InputError(path, 0, {}, std::string("not valid JSON: ") + e.what());
+  }
+  return fromJson(j, path);
+}
+
+}  // namespace discern::apps

@@ -1,0 +1,44 @@
+#pragma once
+/// \file abstraction_json.hpp
+/// JSON save/load of a piecewise-affine abstraction (issue 4; the design keeps JSON in apps/).
+/// The file holds every parameter that produced the abstraction (norm, L, epsilons, delta_q,
+/// r, pieces, scales), per region S, beta, planes, sigma, theta and band statistics, and the
+/// pre-processed samples (scaled inputs) so that `discern abstract eval` can recompute the
+/// data-driven bounds. Doubles are written with round-trip precision: load(save(x)) == x.
+///
+/// \code
+///   AbstractionModel m;  m.pwa = ...;  m.samples = ...;
+///   saveAbstractionJson("model.json", m);          // temp file + rename
+///   AbstractionModel back = loadAbstractionJson("model.json");
+/// \endcode
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "abstraction/pwa_abstraction.hpp"
+#include "abstraction/sample_set.hpp"
+
+namespace discern::apps {
+
+struct AbstractionModel {
+  abstraction::PwaAbstraction pwa;
+  abstraction::SampleSet samples;       ///< pre-processed samples, scaled inputs
+  std::vector<std::string> input_names; ///< CSV input columns, in the order of q
+  std::string output_name;
+  double eps_q = 0.0;                   ///< noise bounds given for the raw samples (constant ones)
+  double eps_p = 0.0;
+  std::string eps_q_column, eps_p_column;  ///< per-point noise columns ("" = none)
+  std::string source;                   ///< the sample file
+};
+
+nlohmann::json toJson(const AbstractionModel& model);
+/// Throws core::InputError (naming `source`) on a missing or ill-typed field.
+AbstractionModel fromJson(const nlohmann::json& j, const std::string& source = "model");
+
+/// Writes through `path + ".tmp"` renamed at the end. Throws core::InputError if it cannot write.
+void saveAbstractionJson(const std::string& path, const AbstractionModel& model);
+/// Throws core::InputError naming the file (and line/column for a JSON syntax error).
+AbstractionModel loadAbstractionJson(const std::string& path);
+
+}  // namespace discern::apps
