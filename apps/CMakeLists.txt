@@ -15,6 +15,33 @@ target_link_libraries(discern PRIVATE
 # Start-up time counts for a command-line solver run once per file: with the C++ runtime linked
 # statically and fmt header-only the loader maps and relocates fewer shared objects.
 target_link_options(discern PRIVATE -static-libstdc++ -static-libgcc)
+
+# The same for SuiteSparse: the program (not the libraries, which embedders link as they like)
+# takes the static archives when Debian ships them, which saves about 1 ms of loader time per run
+# (five shared objects). KLU is LGPL-2.1+: a static link is allowed since discern's whole source
+# is available to relink against a modified KLU (LGPL-2.1 section 6). The archives follow the
+# discern libraries on the link line, so they resolve the KLU symbols; --as-needed then drops the
+# shared copies from the program's dependencies.
+option(DISCERN_STATIC_SUITESPARSE_CLI "Link SuiteSparse (and zlib) statically into the discern program" ON)
+if(DISCERN_STATIC_SUITESPARSE_CLI)
+  set(_ss_archives)
+  foreach(_lib klu amd colamd btf suitesparseconfig)
+    find_library(DISCERN_${_lib}_ARCHIVE NAMES lib${_lib}.a)
+    if(DISCERN_${_lib}_ARCHIVE)
+      list(APPEND _ss_archives ${DISCERN_${_lib}_ARCHIVE})
+    endif()
+  endforeach()
+  list(LENGTH _ss_archives _ss_count)
+  # zlib (zlib license) likewise.
+  find_library(DISCERN_z_ARCHIVE NAMES libz.a)
+  if(_ss_count EQUAL 5)
+    target_link_libraries(discern PRIVATE ${_ss_archives})
+    if(DISCERN_z_ARCHIVE)
+      target_link_libraries(discern PRIVATE ${DISCERN_z_ARCHIVE})
+    endif()
+    target_link_options(discern PRIVATE -Wl,--as-needed)
+  endif()
+endif()
 target_compile_definitions(discern PRIVATE DISCERN_VERSION="${PROJECT_VERSION}")
 target_compile_options(discern PRIVATE -Wall -Wextra)
 
