@@ -260,6 +260,27 @@ void printError(const SolveSettings& s, const std::string& status, const std::st
 }
 
 /// `discern solve` on a model with integer columns or SOS sets: branch-and-bound (milp/).
+// Writes --solution OUT when the run has a primal feasible point; returns the note printed about
+// it. A failed write leaves no partial file (temp + rename) and makes the run fail (exit 1).
+std::string writeSolutionIfAny(const SolveSettings& s, const core::Model& model,
+                               const lp::Result& result, bool has_point, int& code) {
+  if (s.solution_path.empty()) return {};
+  if (!has_point || result.x.size() != static_cast<std::size_t>(model.numColumns())) {
+    const std::string note = fmt::format("not written: status {} has no feasible point",
+                                         core::toString(result.status));
+    std::fprintf(stderr, "discern solve: warning: solution %s\n", note.c_str());
+    return note;
+  }
+  try {
+    writeSolutionFile(s.solution_path, s.file, model, result);
+    return fmt::format("written to {}", s.solution_path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "discern solve: error: solution %s\n", e.what());
+    code = kExitFailure;
+    return fmt::format("FAILED: {}", e.what());
+  }
+}
+
 int runMilp(const SolveSettings& s, const core::Model& model, Clock::time_point t0,
             double read_seconds) {
   milp::Options options;
@@ -287,25 +308,12 @@ int runMilp(const SolveSettings& s, const core::Model& model, Clock::time_point 
   }
 
   std::string solution_note;
-  if (!s.solution_path.empty()) {
-    if (result.has_solution && result.x.size() == static_cast<std::size_t>(model.numColumns())) {
-      lp::Result as_lp;
-      as_lp.status = result.status;
-      as_lp.objective = result.objective;
-      as_lp.x = result.x;
-      try {
-        writeSolutionFile(s.solution_path, s.file, model, as_lp);
-        solution_note = fmt::format("written to {}", s.solution_path);
-      } catch (const std::exception& e) {
-        solution_note = fmt::format("FAILED: {}", e.what());
-        std::fprintf(stderr, "discern solve: error: solution %s\n", e.what());
-        code = kExitFailure;
-      }
-    } else {
-      solution_note = fmt::format("not written: status {} has no feasible point",
-                                  core::toString(result.status));
-      std::fprintf(stderr, "discern solve: warning: solution %s\n", solution_note.c_str());
-    }
+  {
+    lp::Result as_lp;
+    as_lp.status = result.status;
+    as_lp.objective = result.objective;
+    as_lp.x = result.x;
+    solution_note = writeSolutionIfAny(s, model, as_lp, result.has_solution, code);
   }
 
   const bool verified = verification && verification->ok;
@@ -452,26 +460,12 @@ int SolveCommand::run() const {
     }
 
     std::string solution_note;
-    if (!s.solution_path.empty()) {
-      // Only a primal feasible point is written (a dual simplex stopped at a limit has none).
-      if (result.x.size() == static_cast<std::size_t>(model.numColumns()) &&
-          (result.status == core::Status::Optimal || result.status == core::Status::Feasible ||
-           result.status == core::Status::Unbounded)) {
-        try {
-          writeSolutionFile(s.solution_path, s.file, model, result);
-          solution_note = fmt::format("written to {}", s.solution_path);
-        } catch (const std::exception& e) {
-          // The result is still printed; the run fails (exit 1) and no partial file is left.
-          solution_note = fmt::format("FAILED: {}", e.what());
-          std::fprintf(stderr, "discern solve: error: solution %s\n", e.what());
-          code = kExitFailure;
-        }
-      } else {
-        solution_note = fmt::format("not written: status {} has no feasible point",
-                                    core::toString(result.status));
-        std::fprintf(stderr, "discern solve: warning: solution %s\n", solution_note.c_str());
-      }
-    }
+    // Only a primal feasible point is written (a dual simplex stopped at a limit has none).
+    solution_note = writeSolutionIfAny(
+        s, model, result,
+        result.status == core::Status::Optimal || result.status == core::Status::Feasible ||
+            result.status == core::Status::Unbounded,
+        code);
 
     const bool verified = verification && verification->ok;
     // The objective of a primal feasible point; none for infeasible, unbounded or stopped runs.
