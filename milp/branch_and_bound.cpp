@@ -472,9 +472,15 @@ void BranchAndBound::progress(bool force) {
   const double t = elapsed();
   if (!force && t - last_log_ < 5.0) return;
   last_log_ = t;
-  std::fprintf(stderr, "milp: %8lld nodes %7zu open  incumbent %.10g  bound %.10g  %.1fs\n",
+  // The same gap as the result's: |incumbent - bound| / max(1, |incumbent|).
+  const double bound = std::min({queue_.bestBound(), gap_pruned_min_, has_inc_ ? inc_ : kInf});
+  const double gap = has_inc_ && std::isfinite(bound)
+                         ? std::abs(inc_ - bound) / std::max(1.0, std::abs(inc_))
+                         : std::numeric_limits<double>::infinity();
+  std::fprintf(stderr,
+               "milp: %8lld nodes %7zu open  incumbent %.10g  bound %.10g  gap %.2e  %.1fs\n",
                static_cast<long long>(res_.nodes), queue_.size(),
-               has_inc_ ? sigma_ * inc_ : std::nan(""), sigma_ * queue_.bestBound(), t);
+               has_inc_ ? sigma_ * inc_ : std::nan(""), sigma_ * bound, gap, t);
 }
 
 Result BranchAndBound::run() {
