@@ -260,6 +260,26 @@ void printError(const SolveSettings& s, const std::string& status, const std::st
 }
 
 /// `discern solve` on a model with integer columns or SOS sets: branch-and-bound (milp/).
+/// Wall-clock seconds of a run: whole, reading, solving.
+struct RunTimes {
+  double whole, read, solve;
+};
+
+// The keys every --json report ends with (LP and MILP alike), then the report itself.
+void printJsonReport(nlohmann::json& j, const SolveSettings& s, const RunTimes& t,
+                     const std::optional<Verification>& verification,
+                     const std::string& solution_note, int code) {
+  j["seconds"] = t.whole;
+  j["read_seconds"] = t.read;
+  j["solve_seconds"] = t.solve;
+  j["verified"] = verification && verification->ok;
+  j["verification"] =
+      verification ? nlohmann::json(verification->summary) : nlohmann::json(nullptr);
+  if (!s.solution_path.empty()) j["solution"] = solution_note;
+  j["exit_code"] = code;
+  std::printf("%s\n", j.dump(2).c_str());
+}
+
 // Writes --solution OUT when the run has a primal feasible point; returns the note printed about
 // it. A failed write leaves no partial file (temp + rename) and makes the run fail (exit 1).
 std::string writeSolutionIfAny(const SolveSettings& s, const core::Model& model,
@@ -342,15 +362,8 @@ int runMilp(const SolveSettings& s, const core::Model& model, Clock::time_point 
                    {"propagation", result.pruned_propagation}, {"sos", result.pruned_sos},
                    {"feasible", result.pruned_feasible}};
     j["undecided_nodes"] = result.undecided_nodes;
-    j["seconds"] = seconds;
-    j["read_seconds"] = read_seconds;
-    j["solve_seconds"] = solve_seconds;
-    j["verified"] = verified;
-    j["verification"] =
-        verification ? nlohmann::json(verification->summary) : nlohmann::json(nullptr);
-    if (!s.solution_path.empty()) j["solution"] = solution_note;
-    j["exit_code"] = code;
-    std::printf("%s\n", j.dump(2).c_str());
+    printJsonReport(j, s, {seconds, read_seconds, solve_seconds}, verification, solution_note,
+                    code);
   } else {
     std::string out;
     out += fmt::format("file        {}\n", s.file);
@@ -483,15 +496,8 @@ int SolveCommand::run() const {
       j["status"] = std::string(core::toString(result.status));
       j["objective"] = has_objective ? finiteOrNull(result.objective) : nlohmann::json(nullptr);
       j["iterations"] = result.iterations;
-      j["seconds"] = seconds;
-      j["read_seconds"] = read_seconds;
-      j["solve_seconds"] = solve_seconds;
-      j["verified"] = verified;
-      j["verification"] =
-          verification ? nlohmann::json(verification->summary) : nlohmann::json(nullptr);
-      if (!s.solution_path.empty()) j["solution"] = solution_note;
-      j["exit_code"] = code;
-      std::printf("%s\n", j.dump(2).c_str());
+      printJsonReport(j, s, {seconds, read_seconds, solve_seconds}, verification, solution_note,
+                      code);
     } else {
       std::string out;
       out += fmt::format("file        {}\n", s.file);

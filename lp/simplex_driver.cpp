@@ -31,13 +31,12 @@ SimplexRun decideDualInfeasible(SimplexState& s, const Options& opt, SolveBudget
   s.cost.assign(s.numVariables(), 0.0);
   DualSimplex dual(s, opt, budget);
   SimplexOutcome o = dual.runPhase2();
+  s.cost = s.original_cost;
   if (o == SimplexOutcome::Infeasible) {
     run.outcome = o;
     run.farkas_row = dual.farkasRow();
-    s.cost = s.original_cost;
     return run;
   }
-  s.cost = s.original_cost;
   if (o != SimplexOutcome::Optimal) {
     run.outcome = o;
     return run;
@@ -93,19 +92,18 @@ SimplexRun runSimplex(SimplexState& s, const Options& opt, SolveBudget& budget) 
   for (int round = 0; round < kMaxRounds; ++round) {
     if (opt.perturb_costs && round == 0) perturbCosts(s, opt);
     SimplexOutcome o = dual.runPhase2();
+    // Perturbation and shifts end here: the true costs for the verdict or the clean-up.
+    s.cost = s.original_cost;
     if (o == SimplexOutcome::Infeasible) {
       run.outcome = o;
       run.farkas_row = dual.farkasRow();
-      s.cost = s.original_cost;
       return run;
     }
     if (o != SimplexOutcome::Optimal) {
-      s.cost = s.original_cost;
       run.outcome = o;
       return run;
     }
-    // Clean-up: the true costs, then the primal simplex from this primal feasible basis.
-    s.cost = s.original_cost;
+    // Clean-up: the primal simplex from this primal feasible basis.
     run = runPrimal(s, opt, budget);
     // (Unbounded cannot happen in exact arithmetic after dual phase 2; it is reported as found.)
     if (run.outcome != SimplexOutcome::Optimal) return run;
