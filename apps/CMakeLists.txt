@@ -4,14 +4,27 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(fmt REQUIRED CONFIG)
 
-add_executable(discern
-  main.cpp
-  solve_command.cpp
-  solution_writer.cpp
-  abstract_command.cpp
-  abstraction_json.cpp)
-target_link_libraries(discern PRIVATE
-  discern_abstraction discern_milp discern_lp discern_core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt-header-only)
+# Everything but main.cpp is the library discern_apps (subcommands, JSON formats, report
+# writers), so tests can link the same code the program runs. New files join by the glob.
+file(GLOB DISCERN_APPS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/intent/*.cpp)
+list(REMOVE_ITEM DISCERN_APPS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(discern_apps STATIC ${DISCERN_APPS_SOURCES})
+set(_apps_layers)
+foreach(layer discern_discrimination discern_abstraction discern_milp)
+  if(TARGET ${layer})
+    list(APPEND _apps_layers ${layer})
+  endif()
+endforeach()
+target_link_libraries(discern_apps PUBLIC
+  ${_apps_layers} discern_lp discern_core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt-header-only
+  Threads::Threads)
+target_include_directories(discern_apps PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(discern_apps PRIVATE DISCERN_VERSION="${PROJECT_VERSION}")
+target_compile_options(discern_apps PRIVATE -Wall -Wextra)
+
+add_executable(discern main.cpp)
+target_link_libraries(discern PRIVATE discern_apps)
 # Start-up time counts for a command-line solver run once per file: with the C++ runtime linked
 # statically and fmt header-only the loader maps and relocates fewer shared objects.
 target_link_options(discern PRIVATE -static-libstdc++ -static-libgcc)

@@ -25,7 +25,8 @@
 
 namespace discern::lp {
 
-enum class SimplexOutcome { Optimal, Infeasible, Unbounded, IterationLimit, TimeLimit, NumericalTrouble };
+enum class SimplexOutcome { Optimal, Infeasible, Unbounded, IterationLimit, TimeLimit, Interrupted,
+                            NumericalTrouble };
 
 /// Clock and iteration budget shared by all phases of one solve.
 struct SolveBudget {
@@ -33,6 +34,15 @@ struct SolveBudget {
   double time_limit = 0.0;
   std::int64_t iteration_limit = 0;
   std::int64_t iterations = 0;
+  const std::atomic<bool>* interrupt = nullptr;
+  bool interrupted() const { return interrupt && interrupt->load(std::memory_order_relaxed); }
+  /// The limit outcome due now, if any (checked every 32 iterations: the clock is not free).
+  bool limitReached(SimplexOutcome& why) const {
+    if ((iterations & 31) != 0) return false;
+    if (interrupted()) { why = SimplexOutcome::Interrupted; return true; }
+    if (elapsed() > time_limit) { why = SimplexOutcome::TimeLimit; return true; }
+    return false;
+  }
   double elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }

@@ -1,6 +1,7 @@
 #pragma once
 /// \file lp_options.hpp
 /// Every tolerance and switch of the LP engine, in one plain struct (no literals in the loops).
+#include <atomic>
 #include <cstdint>
 #include <limits>
 
@@ -21,6 +22,9 @@ struct Options {
   // Limits.
   double time_limit = std::numeric_limits<double>::infinity();  ///< seconds
   std::int64_t iteration_limit = std::numeric_limits<std::int64_t>::max();
+  /// When set and true, the solve stops at the next check with Status::Interrupted (a SIGINT
+  /// handler sets it). Checked where the time limit is.
+  const std::atomic<bool>* interrupt = nullptr;
 
   // Algorithmic choices.
   DualPricing pricing = DualPricing::SteepestEdge;

@@ -108,8 +108,7 @@ SimplexOutcome PrimalSimplex::run() {
   bool fresh = true;
   while (true) {
     if (budget_.iterations >= budget_.iteration_limit) return SimplexOutcome::IterationLimit;
-    if ((budget_.iterations & 31) == 0 && budget_.elapsed() > budget_.time_limit)
-      return SimplexOutcome::TimeLimit;
+    if (SimplexOutcome why; budget_.limitReached(why)) return why;
     if (s_.refactorDue(opt_.refactor_interval, opt_.refactor_eta_ratio)) {
       refresh();
       fresh = true;

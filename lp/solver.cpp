@@ -22,6 +22,7 @@ core::Status toStatus(SimplexOutcome o) {
     case SimplexOutcome::Unbounded: return core::Status::Unbounded;
     case SimplexOutcome::IterationLimit: return core::Status::IterationLimit;
     case SimplexOutcome::TimeLimit: return core::Status::TimeLimit;
+    case SimplexOutcome::Interrupted: return core::Status::Interrupted;
     case SimplexOutcome::NumericalTrouble: return core::Status::NumericalTrouble;
   }
   return core::Status::NumericalTrouble;
@@ -213,6 +214,7 @@ Result Solver::Impl::solve() {
   SolveBudget budget;
   budget.time_limit = options.time_limit;
   budget.iteration_limit = options.iteration_limit;
+  budget.interrupt = options.interrupt;
   const bool cold = !loaded && pending_basis.empty();
   if (cold && options.presolve) {
     Result r;

@@ -28,6 +28,7 @@ constexpr int kSosBranch = -2;  ///< Node::branch_col of an SOS child
 
 lp::Options nodeLpOptions(const Options& o) {
   lp::Options l = o.lp;
+  if (o.interrupt) l.interrupt = o.interrupt;
   return l;
 }
 
@@ -265,7 +266,8 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
     if (r.status == core::Status::Infeasible) { ++res_.pruned_infeasible; return; }
     if (core::isLimit(r.status)) {
       stop_ = true;
-      stop_status_ = core::Status::TimeLimit;
+      stop_status_ = r.status == core::Status::Interrupted ? core::Status::Interrupted
+                                                            : core::Status::TimeLimit;
       queue_.push(std::move(node));
       return;
     }
@@ -507,9 +509,12 @@ Result BranchAndBound::run() {
       current.reset();
       continue;
     }
-    if (res_.nodes >= opt_.node_limit || elapsed() >= opt_.time_limit) {
+    const bool interrupted = opt_.interrupt && opt_.interrupt->load(std::memory_order_relaxed);
+    if (interrupted || res_.nodes >= opt_.node_limit || elapsed() >= opt_.time_limit) {
       stop_ = true;
-      stop_status_ = res_.nodes >= opt_.node_limit ? core::Status::NodeLimit : core::Status::TimeLimit;
+      stop_status_ = interrupted                         ? core::Status::Interrupted
+                     : res_.nodes >= opt_.node_limit ? core::Status::NodeLimit
+                                                     : core::Status::TimeLimit;
       queue_.push(std::move(*current));
       current.reset();
       break;

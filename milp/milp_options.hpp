@@ -1,6 +1,7 @@
 #pragma once
 /// \file milp_options.hpp
 /// Every tolerance, limit and switch of the MILP engine, in one plain struct.
+#include <atomic>
 #include <cstdint>
 #include <limits>
 
@@ -36,6 +37,9 @@ struct Options {
   /// Only solutions strictly better than this are sought (model's sense; +inf for min / -inf
   /// for max means none). "Infeasible" then means "no solution better than the cutoff".
   double objective_cutoff = std::numeric_limits<double>::quiet_NaN();
+  /// When set and true, the search stops at the next node with Status::Interrupted and the best
+  /// incumbent so far (a SIGINT handler sets it); also handed to every node LP.
+  const std::atomic<bool>* interrupt = nullptr;
 
   // ---- modes ----------------------------------------------------------------------------
   bool feasibility_mode = false;  ///< stop at the first verified feasible point (Status::Feasible)

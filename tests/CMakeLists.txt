@@ -23,12 +23,15 @@ foreach(src IN LISTS DISCERN_TEST_SOURCES)
   catch_discover_tests(${name} TEST_PREFIX "${name}:")
 endforeach()
 
-# apps/abstraction_json.cpp (JSON save/load of an abstraction) is compiled into its test.
-if(TARGET test_abstraction_json)
-  find_package(nlohmann_json 3 REQUIRED CONFIG)
-  target_sources(test_abstraction_json PRIVATE ${PROJECT_SOURCE_DIR}/apps/abstraction_json.cpp)
-  target_link_libraries(test_abstraction_json PRIVATE nlohmann_json::nlohmann_json)
-  target_include_directories(test_abstraction_json PRIVATE ${PROJECT_SOURCE_DIR})
+# Tests of apps/ code (JSON formats, readers of the intent pipeline, report writers) link the
+# library discern_apps, the program's code without its main().
+if(TARGET discern_apps)
+  foreach(src IN LISTS DISCERN_TEST_SOURCES)
+    if(src MATCHES "/tests/apps/")
+      get_filename_component(name ${src} NAME_WE)
+      target_link_libraries(${name} PRIVATE discern_apps)
+    endif()
+  endforeach()
 endif()
 
 # LibLip (Debian liblip-dev) computes the Lipschitz interpolation of Prop. 1 independently; the
