@@ -24,7 +24,9 @@ target_compile_definitions(discern_apps PRIVATE DISCERN_VERSION="${PROJECT_VERSI
 target_compile_options(discern_apps PRIVATE -Wall -Wextra)
 
 add_executable(discern main.cpp)
-target_link_libraries(discern PRIVATE discern_apps)
+# The layers are named again here so that the SuiteSparse archives below follow them on the link
+# line (a static archive only resolves symbols of the objects before it).
+target_link_libraries(discern PRIVATE discern_apps ${_apps_layers} discern_lp discern_core)
 # Start-up time counts for a command-line solver run once per file: with the C++ runtime linked
 # statically and fmt header-only the loader maps and relocates fewer shared objects.
 target_link_options(discern PRIVATE -static-libstdc++ -static-libgcc)
