@@ -18,6 +18,9 @@ struct Options {
   double zero_tol = 1e-12;               ///< entries below this are treated as zero in work vectors
   double gap_target = 1e-9;    ///< relative duality gap above which an optimum is polished
   double polish_factor = 1e-2; ///< the polish runs with the tolerances times this factor
+  /// "Infeasible" is reported only if the Farkas certificate's relative margin on the unscaled
+  /// LP exceeds this (lp/farkas_test.hpp; the certificate checker's default too).
+  double farkas_margin = 1e-9;
 
   // Limits.
   double time_limit = std::numeric_limits<double>::infinity();  ///< seconds

@@ -19,6 +19,12 @@ double geometricFactor(double lo, double hi) {
   return 1.0 / (std::sqrt(lo) * std::sqrt(hi));  // not sqrt(lo * hi): that can under/overflow
 }
 
+/// Entries with |a_ij| below this take no part in the scale statistics (HiGHS drops them as
+/// "tiny matrix values" altogether). Modelling round-off such as 1e-36 next to entries of order
+/// 1 would otherwise set r_i = 1 / sqrt(1e-36) = 1e18, and the scaled bounds of 1e17 that follow
+/// defeat every absolute tolerance of the simplex. They stay in the matrix, scaled like the rest.
+constexpr double kIgnoreBelow = 1e-9;
+
 }  // namespace
 
 Scaling Scaling::identity(int rows, int cols) {
@@ -40,6 +46,7 @@ Scaling Scaling::compute(const LpProblem& problem, int passes) {
     std::fill(hi.begin(), hi.end(), 0.0);
     for (int j = 0; j < a.cols; ++j) {
       for (int k = a.start[j]; k < a.start[j + 1]; ++k) {
+        if (std::abs(a.value[k]) < kIgnoreBelow) continue;
         const double v = std::abs(a.value[k]) * s.col[j];
         lo[a.index[k]] = std::min(lo[a.index[k]], v);
         hi[a.index[k]] = std::max(hi[a.index[k]], v);
@@ -51,6 +58,7 @@ Scaling Scaling::compute(const LpProblem& problem, int passes) {
     for (int j = 0; j < a.cols; ++j) {
       double cmin = inf, cmax = 0.0;
       for (int k = a.start[j]; k < a.start[j + 1]; ++k) {
+        if (std::abs(a.value[k]) < kIgnoreBelow) continue;
         const double v = std::abs(a.value[k]) * s.row[a.index[k]];
         cmin = std::min(cmin, v);
         cmax = std::max(cmax, v);
@@ -68,7 +76,8 @@ Scaling Scaling::compute(const LpProblem& problem, int passes) {
   for (int j = 0; j < a.cols; ++j) {
     double cmax = 0.0;
     for (int k = a.start[j]; k < a.start[j + 1]; ++k)
-      cmax = std::max(cmax, std::abs(a.value[k]) * s.row[a.index[k]]);
+      if (std::abs(a.value[k]) >= kIgnoreBelow)
+        cmax = std::max(cmax, std::abs(a.value[k]) * s.row[a.index[k]]);
     s.col[j] = cmax > 0.0 ? 1.0 / cmax : 1.0;
   }
 

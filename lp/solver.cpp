@@ -7,6 +7,8 @@
 #include "lp/lp_problem.hpp"
 #include "lp/postsolve_stack.hpp"
 #include "lp/presolve.hpp"
+#include "core/log.hpp"
+#include "lp/farkas_test.hpp"
 #include "lp/scaling.hpp"
 #include "lp/simplex_driver.hpp"
 #include "lp/simplex_state.hpp"
@@ -170,6 +172,8 @@ struct Solver::Impl {
   }
 
   Result solve();
+  /// The Farkas row of `run` (scaled) passes farkasMargin on the unscaled LP.
+  bool certificateHolds(const SimplexRun& run) const;
   bool solvePresolved(SolveBudget& budget, Result& result);
   Result finish(const LpSolution& s, SimplexOutcome outcome, SolveBudget& budget) const;
 };
@@ -221,11 +225,28 @@ Result Solver::Impl::solve() {
     if (solvePresolved(budget, r)) return r;
   }
   ensureLoaded();
-  const SimplexRun run = lp.run(options, budget);
+  SimplexRun run = lp.run(options, budget);
+  // "Infeasible" leaves the solver only with a certificate that holds on the unscaled LP. A
+  // failed one (a tolerance decision of the ratio test on a badly scaled LP) gets one more try
+  // on the unscaled LP from the final basis; failing again, the answer is numerical trouble.
+  if (run.outcome == SimplexOutcome::Infeasible && !certificateHolds(run)) {
+    core::logf(core::LogLevel::Debug, "Farkas certificate failed its test: retrying unscaled");
+    if (lp.scaled()) lp.restartUnscaled();
+    run = lp.run(options, budget);
+    if (run.outcome == SimplexOutcome::Infeasible && !certificateHolds(run)) {
+      run.outcome = SimplexOutcome::NumericalTrouble;
+      run.farkas_row.clear();
+    }
+  }
   Result r = finish(lp.solution(), run.outcome, budget);
   if (!run.farkas_row.empty()) r.farkas_row = lp.unscaleFarkas(run.farkas_row);
   if (!run.primal_ray.empty()) r.primal_ray = lp.unscaleRay(run.primal_ray);
   return r;
+}
+
+bool Solver::Impl::certificateHolds(const SimplexRun& run) const {
+  if (run.farkas_row.empty()) return false;
+  return farkasMargin(problem, lp.unscaleFarkas(run.farkas_row)) > options.farkas_margin;
 }
 
 Solver::Solver(Options options) : impl_(std::make_unique<Impl>()) { impl_->options = options; }

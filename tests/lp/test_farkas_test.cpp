@@ -1,0 +1,98 @@
+// The solver's own Farkas test (lp/farkas_test.hpp) and the regressions that made it necessary.
+// References: the independent certificate checker (lp/certificate_checker.hpp) and CLP's
+// answer on the regression file (optimal, i.e. feasible).
+#include "lp/farkas_test.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "core/mps.hpp"
+#include "lp/certificate_checker.hpp"
+#include "lp/scaling.hpp"
+#include "lp/solver.hpp"
+
+using namespace discern;
+
+namespace {
+
+/// A random LP that is infeasible by construction for a known y: rows a_i^T x >= b_i for
+/// i < m-1 and the last row -(sum of them) x >= -(sum of b) + gap with gap > 0.
+core::Model infeasibleModel(std::mt19937& rng, int m, int n, double gap) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  core::Model model;
+  for (int j = 0; j < n; ++j) model.addColumn("x" + std::to_string(j), -10.0, 10.0, u(rng));
+  std::vector<double> sum(n, 0.0);
+  double bsum = 0.0;
+  std::vector<int> cols(n);
+  for (int j = 0; j < n; ++j) cols[j] = j;
+  for (int i = 0; i + 1 < m; ++i) {
+    std::vector<double> a(n);
+    for (int j = 0; j < n; ++j) sum[j] += (a[j] = u(rng));
+    const double b = u(rng);
+    bsum += b;
+    model.addRow("r" + std::to_string(i), b, core::kInf, cols, a);
+  }
+  // sum_i a_i^T x >= bsum from the rows above; this row asks sum_i a_i^T x <= bsum - gap.
+  model.addRow("last", -core::kInf, bsum - gap, cols, sum);
+  return model;
+}
+
+}  // namespace
+
+TEST_CASE("the Farkas margin agrees with the certificate checker's", "[farkas]") {
+  std::mt19937 rng(11);
+  int infeasible = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    const core::Model model = infeasibleModel(rng, 2 + trial % 5, 2 + trial % 4, 0.5);
+    const lp::Result r = lp::solve(model);
+    REQUIRE(r.status == core::Status::Infeasible);
+    ++infeasible;
+    const lp::CheckReport rep = lp::checkResult(model, r);
+    REQUIRE(rep.ok);
+    const double margin = lp::farkasMargin(lp::LpProblem::fromModel(model), r.farkas_row);
+    CHECK(margin == Approx(rep.farkas_margin).epsilon(1e-9).margin(1e-12));
+    CHECK(margin > 1e-9);
+    // A perturbed y that is no certificate fails: flipping its sign makes lower < upper.
+    std::vector<double> flipped = r.farkas_row;
+    for (double& v : flipped) v = -v;
+    CHECK(!(lp::farkasMargin(lp::LpProblem::fromModel(model), flipped) > 1e-9));
+  }
+  CHECK(infeasible == 100);
+}
+
+TEST_CASE("weight on an infinite bound or a zero vector is no certificate", "[farkas]") {
+  core::Model model;
+  const int x = model.addColumn("x", 0.0, core::kInf, 0.0);
+  model.addRow("r", 1.0, core::kInf, {x}, {1.0});  // x >= 1: feasible
+  const lp::LpProblem p = lp::LpProblem::fromModel(model);
+  CHECK(lp::farkasMargin(p, {0.0}) == -std::numeric_limits<double>::infinity());
+  // y = 1: lower = 1, z = 1 towards x's upper bound +inf: no proof.
+  CHECK(lp::farkasMargin(p, {1.0}) == -std::numeric_limits<double>::infinity());
+  // y = -1: puts weight on the row's upper bound +inf: no proof.
+  CHECK(lp::farkasMargin(p, {-1.0}) == -std::numeric_limits<double>::infinity());
+}
+
+// Regression (found by the intent pipeline, 2026-12-15): a feasible LP relaxation of a
+// discrimination MILP with coefficients down to 4e-36 beside entries of order 300. The
+// geometric-mean scale factors reached 1e18, the scaled column bounds 1e17, and the dual
+// simplex's ratio test (no pivot above pivot_tol) declared the LP infeasible with a Farkas row
+// the checker rejected. CLP and the unscaled solve find it feasible.
+TEST_CASE("an LP with 1e-36 coefficients is solved, not declared infeasible", "[farkas][scaling]") {
+  const core::Model model =
+      core::readMps(std::string(DISCERN_TEST_DIR) + "/lp/data/tiny_coefficients_feasible.mps");
+  for (bool scale : {false, true})
+    for (bool presolve : {false, true}) {
+      lp::Options opt;
+      opt.scale = scale;
+      opt.presolve = presolve;
+      const lp::Result r = lp::solve(model, opt);
+      INFO("scale " << scale << " presolve " << presolve);
+      REQUIRE(r.status == core::Status::Optimal);
+      CHECK(lp::checkResult(model, r).ok);
+    }
+  // The scale factors stay moderate: tiny entries take no part in the statistics.
+  const lp::Scaling s = lp::Scaling::compute(lp::LpProblem::fromModel(model));
+  for (double f : s.row) CHECK((f <= 1e6 && f >= 1e-6));
+  for (double f : s.col) CHECK((f <= 1e6 && f >= 1e-6));
+}
