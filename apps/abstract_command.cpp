@@ -23,6 +23,8 @@
 #include "abstraction/soundness_check.hpp"
 #include "apps/abstraction_json.hpp"
 #include "apps/exit_codes.hpp"
+#include "apps/gnuplot.hpp"
+#include "apps/intent/abstraction_slice.hpp"
 #include "core/error.hpp"
 
 namespace discern::apps {
@@ -52,6 +54,51 @@ struct Range {
   }
   std::string str() const { return lo > hi ? "-" : fmt::format("[{:.6g}, {:.6g}]", lo, hi); }
 };
+
+/// "--slice v_x=30,v_y=0": the raw point of the slices (unnamed inputs at the data median).
+std::vector<double> slicePoint(const std::string& text, const std::vector<std::string>& inputs, const SampleSet& raw) {
+  std::vector<double> point = intent::medianInputs(raw);
+  std::size_t start = 0;
+  while (!text.empty() && start <= text.size()) {
+    const std::size_t pos = text.find(',', start);
+    const std::string item = text.substr(start, pos == std::string::npos ? std::string::npos : pos - start);
+    const std::size_t eq = item.find('=');
+    const auto it = eq == std::string::npos ? inputs.end() : std::find(inputs.begin(), inputs.end(), item.substr(0, eq));
+    char* end = nullptr;
+    const double v = it == inputs.end() ? 0.0 : std::strtod(item.c_str() + eq + 1, &end);
+    if (it == inputs.end() || end == item.c_str() + eq + 1 || *end != '\0' || !std::isfinite(v))
+      throw core::InputError("abstract: --slice expects NAME=VALUE items with NAME one of --inputs, got '" + item + "'");
+    point[static_cast<std::size_t>(it - inputs.begin())] = v;
+    if (pos == std::string::npos) break;
+    start = pos + 1;
+  }
+  return point;
+}
+
+/// One Fig. 1-style picture per input (--plot).
+int drawSlices(const AbstractSettings& s, const SampleSet& raw, const PwaAbstraction& pwa, const DataDrivenBounds& bounds) {
+  const std::vector<double> fixed = slicePoint(s.slice, s.inputs, raw);
+  std::vector<double> lo, hi;
+  raw.inputRange(lo, hi);
+  for (std::size_t k = 0; k < s.inputs.size(); ++k) {
+    const intent::SliceCurve c = intent::evaluateSlice(pwa, bounds, static_cast<int>(k), fixed, lo[k], hi[k], 500);
+    std::string where;
+    for (std::size_t j = 0; j < s.inputs.size(); ++j)
+      if (j != k) where += fmt::format("{}{} = {:.4g}", where.empty() ? ", " : ", ", s.inputs[j], fixed[j]);
+    const GnuplotFigure f = intent::sliceFigure("slice_" + s.inputs[k], s.output + " along " + s.inputs[k] + where,
+                                                s.inputs[k], s.output, c, raw);
+    try {
+      for (const std::string& p : renderFigure(f, s.plot_dir)) std::printf("plot          %s\n", p.c_str());
+    } catch (const GnuplotMissing& e) {
+      std::fprintf(stderr, "discern: error: %s\n", e.what());
+      return kExitFailure;
+    } catch (const std::runtime_error& e) {
+      std::fprintf(stderr, "discern: error: %s\n", e.what());
+      return kExitFailure;
+    }
+  }
+  return kExitSolved;
+}
 
 }  // namespace
 
@@ -95,6 +142,11 @@ CLI::App* AbstractCommand::attach(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--no-shrink", s.no_shrink, "keep whole partition cells (do not shrink to the data)");
   sub->add_option("--threads", s.threads, "threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--plot", s.plot_dir,
+                  "draw Fig. 1-style pictures into DIR: per input, the data, f_lo_D/f_up_D and the piecewise-affine "
+                  "band along it (gnuplot, PNG and SVG)");
+  sub->add_option("--slice", s.slice,
+                  "with --plot: fix the other inputs at these raw values, e.g. v_x=30,v_y=0 (default: the data median)");
   sub->footer(std::string(kExitCodeHelp));
 
   eval_app_ = sub->add_subcommand("eval", "Evaluate a saved abstraction at the points of a CSV file");
@@ -130,6 +182,7 @@ int AbstractCommand::runAbstract() const {
   cols.eps_p = s.eps_p;
   const SampleSet raw = readSamplesCsv(s.samples, cols);
   if (raw.empty()) throw core::InputError(s.samples, 0, {}, "no samples");
+  if (!s.plot_dir.empty()) slicePoint(s.slice, s.inputs, raw);  // a bad --slice fails before any work
   const double t_read = secondsSince(t0);
 
   // Scale and pre-process.
@@ -240,6 +293,7 @@ int AbstractCommand::runAbstract() const {
               "check %.3f s, write %.3f s, total %.3f s\n",
               t_read, t_pre, t_lip, t_abs, t_check, t_write, secondsSince(t_all));
   std::printf("wrote         %s\n", s.model_path.c_str());
+  if (!s.plot_dir.empty()) return drawSlices(s, raw, model.pwa, bounds);
   return kExitSolved;
 }
 

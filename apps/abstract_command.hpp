@@ -39,6 +39,8 @@ struct AbstractSettings {
   double margin = 0.02;
   bool no_shrink = false;
   int threads = 0;
+  std::string plot_dir;  ///< --plot: Fig. 1-style slices (gnuplot) into this folder
+  std::string slice;     ///< --slice name=value,...: where the other inputs are fixed (default: median)
 };
 
 struct AbstractEvalSettings {

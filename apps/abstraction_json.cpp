@@ -56,7 +56,27 @@ struct Reader {
   long long i(const json& j, const char* key) const {
     const json& v = at(j, key);
     if (!v.is_number_integer()) fail(key, "expected an integer");
+    if (v.is_number_unsigned() && v.get<unsigned long long>() > std::numeric_limits<long long>::max())
+      fail(key, "integer out of range");
     return v.get<long long>();
+  }
+  /// A count or size: an integer in [0, INT_MAX].
+  int count(const json& j, const char* key) const {
+    const long long v = i(j, key);
+    if (v < 0 || v > std::numeric_limits<int>::max()) fail(key, "expected an integer in [0, 2^31)");
+    return static_cast<int>(v);
+  }
+  /// A finite number (planes, scales, offsets: NaN or inf there would make every bound NaN).
+  double finite(const json& j, const char* key) const {
+    const double v = d(j, key);
+    if (!std::isfinite(v)) fail(key, "expected a finite number");
+    return v;
+  }
+  std::vector<double> finiteVector(const json& j, const char* key) const {
+    std::vector<double> v = vd(j, key);
+    for (double x : v)
+      if (!std::isfinite(x)) fail(key, "expected finite numbers");
+    return v;
   }
   bool b(const json& j, const char* key) const {
     const json& v = at(j, key);
@@ -82,6 +102,10 @@ struct Reader {
     std::vector<int> out;
     for (const json& x : v) {
       if (!x.is_number_integer()) fail(key, "expected integers");
+      if (x.get<long long>() < std::numeric_limits<int>::min() ||
+          x.get<long long>() > std::numeric_limits<int>::max() ||
+          (x.is_number_unsigned() && x.get<unsigned long long>() > std::numeric_limits<int>::max()))
+        fail(key, "integer out of range");
       out.push_back(x.get<int>());
     }
     return out;
@@ -116,6 +140,8 @@ Box boxFrom(const Reader& r, const json& j) {
   b.lo = r.vd(j, "lo");
   b.hi = r.vd(j, "hi");
   if (b.lo.size() != b.hi.size()) r.fail("box", "lo and hi differ in size");
+  for (std::size_t k = 0; k < b.lo.size(); ++k)
+    if (!(b.lo[k] <= b.hi[k])) r.fail("box", "needs lo <= hi (no NaN)");
   return b;
 }
 
@@ -194,11 +220,18 @@ AbstractionModel fromJson(const json& j, const std::string& source) {
   AbstractionModel m;
   m.source = r.s(j, "source");
   m.input_names = r.vs(j, "inputs");
+  if (m.input_names.empty()) r.fail("inputs", "needs at least one input");
   m.output_name = r.s(j, "output");
   PwaAbstraction& p = m.pwa;
   const json& par = r.at(j, "parameters");
-  p.norm = parseNorm(r.s(par, "norm"));
+  try {
+    p.norm = parseNorm(r.s(par, "norm"));
+  } catch (const core::InputError& e) {
+    r.fail("norm", e.what());
+  }
   p.lipschitz = r.d(par, "lipschitz");
+  if (!(std::isfinite(p.lipschitz) && p.lipschitz >= 0.0))
+    r.fail("lipschitz", "Lipschitz constant must be finite and >= 0");
   m.eps_q = r.d(par, "eps_q");
   m.eps_p = r.d(par, "eps_p");
   m.eps_q_column = r.s(par, "eps_q_column");
@@ -218,7 +251,7 @@ AbstractionModel fromJson(const json& j, const std::string& source) {
   if (sig == "box_centre") p.sigma_rule = SigmaRule::BoxCentre;
   else if (sig == "proposition2") p.sigma_rule = SigmaRule::Proposition2;
   else r.fail("sigma_rule", "expected proposition2 or box_centre");
-  p.min_points = static_cast<int>(r.i(par, "min_points"));
+  p.min_points = r.count(par, "min_points");
   p.shrink_to_data = r.b(par, "shrink_to_data");
   p.margin = r.d(par, "margin");
   p.output_range = r.d(par, "output_range");
@@ -229,8 +262,10 @@ AbstractionModel fromJson(const json& j, const std::string& source) {
   else if (smode == "user") p.scaling.mode = ScalingMode::User;
   else if (smode == "raw") p.scaling.mode = ScalingMode::Raw;
   else r.fail("scaling.mode", "expected data_range, raw or user");
-  p.scaling.offset = r.vd(sc, "offset");
-  p.scaling.scale = r.vd(sc, "scale");
+  p.scaling.offset = r.finiteVector(sc, "offset");
+  p.scaling.scale = r.finiteVector(sc, "scale");
+  for (double x : p.scaling.scale)
+    if (!(x > 0.0)) r.fail("scaling.scale", "scales must be > 0");
   p.bound = boxFrom(r, r.at(j, "bound"));
   const int n = p.bound.dim();
   if (p.scaling.dim() != n || static_cast<int>(p.scaling.offset.size()) != n ||
@@ -246,17 +281,18 @@ AbstractionModel fromJson(const json& j, const std::string& source) {
     g.beta = r.vd(rj, "beta");
     g.cell = r.vi(rj, "cell");
     g.intervals = r.vi(rj, "intervals");
-    g.planes.E_lo = r.vd(rj, "E_lo");
-    g.planes.F_lo = r.d(rj, "F_lo");
-    g.planes.E_up = r.vd(rj, "E_up");
-    g.planes.F_up = r.d(rj, "F_up");
+    g.planes.E_lo = r.finiteVector(rj, "E_lo");
+    g.planes.F_lo = r.finite(rj, "F_lo");
+    g.planes.E_up = r.finiteVector(rj, "E_up");
+    g.planes.F_up = r.finite(rj, "F_up");
     g.theta = r.d(rj, "theta");
     g.theta_lp = r.d(rj, "theta_lp");
     g.sigma = r.d(rj, "sigma");
-    g.lp_solves = static_cast<int>(r.i(rj, "lp_solves"));
+    g.lp_solves = r.count(rj, "lp_solves");
     g.lp_iterations = static_cast<long>(r.i(rj, "lp_iterations"));
+    if (g.lp_iterations < 0) r.fail("lp_iterations", "expected an integer >= 0");
     const json& st = r.at(rj, "stats");
-    g.stats.data_points = static_cast<std::size_t>(r.i(st, "data_points"));
+    g.stats.data_points = static_cast<std::size_t>(r.count(st, "data_points"));
     g.stats.band_mean = r.d(st, "band_mean");
     g.stats.band_max = r.d(st, "band_max");
     g.stats.band_mean_relative = r.d(st, "band_mean_relative");
@@ -268,7 +304,7 @@ AbstractionModel fromJson(const json& j, const std::string& source) {
   }
 
   const json& sj = r.at(j, "samples");
-  const int dim = static_cast<int>(r.i(sj, "dim"));
+  const int dim = r.count(sj, "dim");
   if (dim != n) r.fail("samples.dim", "does not match the bound box");
   const json& q = r.at(sj, "q_scaled");
   if (!q.is_array()) r.fail("samples.q_scaled", "expected an array");

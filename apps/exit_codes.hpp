@@ -23,7 +23,8 @@ inline constexpr std::string_view kExitCodeHelp =
     "  1  --verify found a wrong certificate, or an internal error\n"
     "  2  bad input: malformed or missing file (the message names file, line, field),\n"
     "     or a bad command line\n"
-    "  3  a limit was hit (time, iteration or node limit)\n"
+    "  3  a limit was hit (time, iteration or node limit), or the solve was interrupted\n"
+    "     (SIGINT: the best result so far is reported, status interrupted)\n"
     "  4  numerical trouble\n";
 
 /// True for the statuses that count as a proven answer of an LP solve.

@@ -8,7 +8,11 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/abstract_command.hpp"
+#include "apps/detect_command.hpp"
 #include "apps/exit_codes.hpp"
+#include "apps/generate_command.hpp"
+#include "apps/intent_command.hpp"
+#include "apps/invalidate_command.hpp"
 #include "apps/solve_command.hpp"
 #include "core/error.hpp"
 
@@ -31,6 +35,14 @@ int runMain(int argc, char** argv) {
   CLI::App* solve_app = solve.attach(app);
   AbstractCommand abstract;
   CLI::App* abstract_app = abstract.attach(app);
+  DetectCommand detect;
+  CLI::App* detect_app = detect.attach(app);
+  InvalidateCommand invalidate;
+  CLI::App* invalidate_app = invalidate.attach(app);
+  IntentCommand intent;
+  CLI::App* intent_app = intent.attach(app);
+  GenerateCommand generate;
+  CLI::App* generate_app = generate.attach(app);
 
   try {
     app.parse(argc, argv);
@@ -40,6 +52,10 @@ int runMain(int argc, char** argv) {
   }
   if (solve_app->parsed()) return solve.run();
   if (abstract_app->parsed()) return abstract.run();
+  if (detect_app->parsed()) return detect.run();
+  if (invalidate_app->parsed()) return invalidate.run();
+  if (intent_app->parsed()) return intent.run();
+  if (generate_app->parsed()) return generate.run();
   std::fprintf(stderr, "discern: no subcommand given (try --help)\n");
   return kExitBadInput;
 }

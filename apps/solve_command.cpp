@@ -1,7 +1,9 @@
 #include "apps/solve_command.hpp"
 
+#include <atomic>
 #include <cctype>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -47,6 +49,40 @@ namespace discern::apps {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// ---- SIGINT during a solve -------------------------------------------------------------------
+// The handler only stores to a lock-free atomic (the one thing a signal handler may do safely);
+// lp::Options::interrupt / milp::Options::interrupt point at it, so the solver stops at its next
+// check with Status::Interrupted and the best result so far (exit 3, like a limit). Output files
+// are written after the solve, through a temporary file renamed when complete.
+std::atomic<bool> g_interrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void onSigint(int) { g_interrupted.store(true, std::memory_order_relaxed); }
+
+/// Installs the SIGINT handler for the duration of a solve and restores the previous one. The
+/// handler is reset to the default after the first signal (SA_RESETHAND): a second Ctrl-C ends
+/// the program at once, still without a partial output file (only the temporary one may stay).
+class SigintGuard {
+ public:
+  SigintGuard() {
+    g_interrupted.store(false);
+    struct sigaction action {};
+    action.sa_handler = onSigint;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND;
+    installed_ = sigaction(SIGINT, &action, &previous_) == 0;
+  }
+  ~SigintGuard() {
+    if (installed_) sigaction(SIGINT, &previous_, nullptr);
+  }
+  SigintGuard(const SigintGuard&) = delete;
+  SigintGuard& operator=(const SigintGuard&) = delete;
+
+ private:
+  struct sigaction previous_ {};
+  bool installed_ = false;
+};
 
 double secondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -313,9 +349,13 @@ int runMilp(const SolveSettings& s, const core::Model& model, Clock::time_point 
   // milp prints a progress line every few seconds (nodes, open nodes, incumbent, bound, time)
   // and each new incumbent on stderr; off with --log-level quiet or error.
   options.verbosity = core::logEnabled(core::LogLevel::Warning) ? 1 : 0;
+  options.interrupt = &g_interrupted;
 
   const auto t1 = Clock::now();
-  const milp::Result result = milp::solve(model, options);
+  const milp::Result result = [&] {
+    const SigintGuard guard;
+    return milp::solve(model, options);
+  }();
   const double solve_seconds = secondsSince(t1);
   const double seconds = secondsSince(t0);
 
@@ -346,6 +386,7 @@ int runMilp(const SolveSettings& s, const core::Model& model, Clock::time_point 
     j["columns"] = model.numColumns();
     j["integers"] = model.numIntegers();
     j["sos_sets"] = model.sosSets().size();
+    j["indicators"] = model.indicators().size();
     j["nonzeros"] = model.matrix().nonzeros();
     j["objective_constant"] = model.objectiveConstant();
     j["status"] = std::string(core::toString(result.status));
@@ -459,9 +500,13 @@ int SolveCommand::run() const {
     if (s.time_limit >= 0) options.time_limit = s.time_limit;
     options.presolve = !s.no_presolve;
     options.scale = !s.no_scale;
+    options.interrupt = &g_interrupted;
 
     const auto t1 = Clock::now();
-    const lp::Result result = lp::solve(model, options);
+    const lp::Result result = [&] {
+      const SigintGuard guard;
+      return lp::solve(model, options);
+    }();
     const double solve_seconds = secondsSince(t1);
     const double seconds = secondsSince(t0);
 

@@ -5,6 +5,7 @@
 /// the next section starts.
 #include "core/lp_format_reader.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -99,8 +100,21 @@ class LpParser {
   void readIntegers(bool binary);
   void readSos();
 
+  /// Indicators are added after all sections: their binary is declared in Binaries later.
+  struct PendingIndicator {
+    std::string name;
+    std::string binary;
+    int active_value = 1;
+    long line = 0;
+    double lower = -kInf, upper = kInf;
+    std::vector<int> cols;
+    std::vector<double> vals;
+  };
+  void addIndicators();
+
   LineReader& in_;
   Model model_;
+  std::vector<PendingIndicator> indicators_;
   ObjectiveSense sense_ = ObjectiveSense::Minimize;
   Section section_ = Section::None;
   std::vector<Token> tokens_;
@@ -140,8 +154,35 @@ Model LpParser::parse() {
     tokenize(text);
   }
   if (section_ != Section::End) fail(in_.lineNumber(), "End", "file ends before End");
+  addIndicators();
   model_.setSense(sense_);
   return std::move(model_);
+}
+
+// Each indicator "name: z = v -> a x op rhs": z must be a binary column by now; repeated
+// columns in the row are summed.
+void LpParser::addIndicators() {
+  for (PendingIndicator& p : indicators_) {
+    const std::string field = "indicator '" + p.name + "'";
+    const auto z = model_.findColumn(p.binary);
+    if (!z) fail(p.line, field, "unknown indicator column '" + p.binary + "'");
+    std::vector<int> cols;
+    std::vector<double> vals;
+    for (std::size_t k = 0; k < p.cols.size(); ++k) {
+      auto it = std::find(cols.begin(), cols.end(), p.cols[k]);
+      if (it == cols.end()) {
+        cols.push_back(p.cols[k]);
+        vals.push_back(p.vals[k]);
+      } else {
+        vals[it - cols.begin()] += p.vals[k];
+      }
+    }
+    try {
+      model_.addIndicator(p.name, *z, p.active_value, p.lower, p.upper, cols, vals);
+    } catch (const InputError& e) {
+      fail(p.line, field, e.what());
+    }
+  }
 }
 
 // Tokens: numbers (start with a digit or '.'), names (up to a blank or one of : < > = + -),
@@ -234,6 +275,15 @@ int LpParser::column(const std::string& name) {
   return model_.addColumn(name, 0.0, kInf, 0.0);
 }
 
+// |v| >= 1e30 in a right-hand side or a bound means infinity, as in MPS (core/mps.hpp): a
+// finite 1e119 there could not be written to MPS and read back (fuzz finding, issue 3).
+constexpr double kLpInfinity = 1e30;
+double lpInfinity(double v) {
+  if (v >= kLpInfinity) return kInf;
+  if (v <= -kLpInfinity) return -kInf;
+  return v;
+}
+
 double LpParser::signedNumber(const std::string& field) {
   double sign = 1.0;
   while (is(0, Token::Plus) || is(0, Token::Minus))
@@ -307,17 +357,42 @@ void LpParser::readConstraints() {
     const std::string field =
         "constraint '" + (name.empty() ? "R" + std::to_string(model_.numRows()) : name) + "'";
     const long line = here();
+    // Indicator: "z = 0|1 -> row" ('->' arrives as the tokens '-' '>').
+    std::optional<PendingIndicator> indicator;
+    if (is(0, Token::Name) && is(1, Token::Equal) && is(2, Token::Number) && is(3, Token::Minus) &&
+        is(4, Token::Greater)) {
+      const double v = tokens_[pos_ + 2].value;
+      if (v != 0.0 && v != 1.0) fail(line, field, "indicator value must be 0 or 1");
+      indicator.emplace();
+      indicator->name = name;
+      indicator->binary = tokens_[pos_].text;
+      indicator->active_value = static_cast<int>(v);
+      indicator->line = line;
+      pos_ += 5;
+    }
     std::vector<int> cols;
     std::vector<double> vals;
     double constant = 0.0;
     expression(field, cols, vals, constant);
     const char op = comparison(field);
-    const double rhs = signedNumber(field) - constant;
+    const double rhs = lpInfinity(signedNumber(field) - constant);
     if (std::isnan(rhs)) fail(line, field, "right-hand side is NaN");
     const double lo = op == '<' ? -kInf : rhs, up = op == '>' ? kInf : rhs;
     if (!name.empty() && model_.findRow(name))
       fail(line, field, "duplicate row name '" + name + "'");
     if (lo == kInf || up == -kInf) fail(line, field, "infinite right-hand side on the wrong side");
+    if (indicator) {
+      indicator->lower = lo;
+      indicator->upper = up;
+      indicator->cols = std::move(cols);
+      indicator->vals = std::move(vals);
+      if (!name.empty()) {
+        for (const PendingIndicator& p : indicators_)
+          if (p.name == name) fail(line, field, "duplicate row name '" + name + "'");
+      }
+      indicators_.push_back(std::move(*indicator));
+      continue;
+    }
     model_.addRow(name, lo, up, cols, vals);
   }
 }
@@ -335,7 +410,7 @@ void LpParser::readBounds() {
         continue;
       }
       const char op = comparison(field);
-      const double v = signedNumber(field);
+      const double v = lpInfinity(signedNumber(field));
       double lo = model_.colLower()[j], up = model_.colUpper()[j];
       if (op != '<') lo = v;
       if (op != '>') up = v;
@@ -343,7 +418,7 @@ void LpParser::readBounds() {
       model_.setColumnBounds(j, lo, up);
       continue;
     }
-    const double first = signedNumber("bounds");
+    const double first = lpInfinity(signedNumber("bounds"));
     const char op1 = comparison("bounds");
     const int j = column(take(Token::Name, "bounds", "a column name").text);
     const std::string field = "bounds of '" + model_.columnNames()[j] + "'";
@@ -353,7 +428,7 @@ void LpParser::readBounds() {
     if (op1 != '<') up = first;
     if (is(0, Token::Less) || is(0, Token::Greater) || is(0, Token::Equal)) {
       const char op2 = comparison(field);
-      const double second = signedNumber(field);
+      const double second = lpInfinity(signedNumber(field));
       if (op2 != '<') lo = second;
       if (op2 != '>') up = second;
     }

@@ -9,6 +9,7 @@
 ///   Subject To
 ///    c1: x + y <= 4              (<=, =<, <, >=, =>, >, =; the right side is a signed number)
 ///    x - y >= -2                 (unnamed rows are called R<index>)
+///    i1: b = 1 -> x + y <= 3     (indicator: binary b = 1 (or 0) implies the row)
 ///   Bounds
 ///    0 <= x <= 3     y >= -1     z free     -inf <= w <= +inf     v = 2
 ///   General                      (also Generals, Gen, Integer, Integers: integer columns)
@@ -21,7 +22,8 @@
 /// \endcode
 /// Section keywords (case-insensitive) must stand alone on their line. Columns are created in
 /// order of first appearance with bounds [0, +inf]; "inf"/"infinity" (with a sign) are
-/// infinite. Errors throw core::InputError naming the file, the line and the field.
+/// infinite, and so are values of magnitude >= 1e30 in right-hand sides and bounds (as in MPS).
+/// Errors throw core::InputError naming the file, the line and the field.
 #include <string>
 
 #include "core/model.hpp"

@@ -50,7 +50,7 @@ int Model::addRow(std::string name, double lower, double upper, std::span<const 
     checkColumn(cols[k]);
     checkFinite("coefficient in row", name, values[k]);
   }
-  if (!row_index_.emplace(name, i).second)
+  if (indicator_index_.count(name) || !row_index_.emplace(name, i).second)
     throw InputError({}, 0, "row '" + name + "'", "duplicate row name");
   row_lower_.push_back(lower);
   row_upper_.push_back(upper);
@@ -84,6 +84,33 @@ int Model::addSos(SosType type, std::string name, std::vector<int> columns,
   }
   sos_.push_back({type, std::move(name), std::move(columns), std::move(weights), priority});
   return static_cast<int>(sos_.size()) - 1;
+}
+
+int Model::addIndicator(std::string name, int binary, int active_value, double lower,
+                        double upper, std::vector<int> columns, std::vector<double> values) {
+  const int k = static_cast<int>(indicators_.size());
+  if (name.empty()) name = "IND" + std::to_string(k);
+  const std::string field = "indicator '" + name + "'";
+  checkBounds("indicator", name, lower, upper);
+  if (binary < 0 || binary >= numColumns())
+    throw InputError({}, 0, field, "unknown indicator column " + std::to_string(binary));
+  if (type_[binary] != VarType::Integer || col_lower_[binary] < 0.0 || col_upper_[binary] > 1.0)
+    throw InputError({}, 0, field, "indicator column '" + col_names_[binary] + "' is not binary");
+  if (active_value != 0 && active_value != 1)
+    throw InputError({}, 0, field, "active value " + std::to_string(active_value) + " is not 0 or 1");
+  if (columns.size() != values.size())
+    throw InputError({}, 0, field, "index and value lists differ in length");
+  std::set<int> seen;
+  for (std::size_t q = 0; q < columns.size(); ++q) {
+    checkColumn(columns[q]);
+    checkFinite("coefficient in indicator", name, values[q]);
+    if (!seen.insert(columns[q]).second) throw InputError({}, 0, field, "repeated column");
+  }
+  if (row_index_.count(name) || !indicator_index_.emplace(name, k).second)
+    throw InputError({}, 0, field, "duplicate row or indicator name");
+  indicators_.push_back({std::move(name), binary, active_value, lower, upper, std::move(columns),
+                         std::move(values)});
+  return k;
 }
 
 void Model::setObjectiveConstant(double c0) {

@@ -5,7 +5,8 @@
 ///
 ///     min/max  c^T x + c0
 ///     s.t.     row_lower <= A x <= row_upper
-///              col_lower <=  x  <= col_upper,   x_j integer for j in I,   SOS-1/SOS-2 sets.
+///              col_lower <=  x  <= col_upper,   x_j integer for j in I,   SOS-1/SOS-2 sets,
+///              indicator constraints  z = v  =>  lower <= a x <= upper  (z binary).
 ///
 /// \code
 ///   using namespace discern::core;
@@ -45,6 +46,20 @@ struct SosSet {
   int priority = 0;
 };
 
+/// An indicator constraint: when the binary column `binary` takes `active_value` (0 or 1),
+///     lower <= sum_k values[k] x_{columns[k]} <= upper
+/// must hold; for the other value the row is not imposed (CPLEX LP format: `c: z = 1 -> x + y
+/// <= 3`; MPS: a row named in the INDICATORS section).
+struct IndicatorConstraint {
+  std::string name;
+  int binary = -1;
+  int active_value = 1;
+  double lower = -kInf;
+  double upper = kInf;
+  std::vector<int> columns;
+  std::vector<double> values;
+};
+
 class Model {
  public:
   // ---- building -------------------------------------------------------------------------
@@ -65,6 +80,12 @@ class Model {
   int addSos(SosType type, std::string name, std::vector<int> columns, std::vector<double> weights,
              int priority = 0);
 
+  /// Adds an indicator constraint (binary -> row). `binary` must be an integer column with
+  /// bounds inside [0, 1]; active_value 0 or 1; the name must differ from every row's and
+  /// indicator's name. Returns its index.
+  int addIndicator(std::string name, int binary, int active_value, double lower, double upper,
+                   std::vector<int> columns, std::vector<double> values);
+
   void setName(std::string name) { name_ = std::move(name); }
   void setSense(ObjectiveSense sense) { sense_ = sense; }
   void setObjectiveConstant(double c0);
@@ -82,7 +103,7 @@ class Model {
   int numColumns() const { return static_cast<int>(col_lower_.size()); }
   int numRows() const { return static_cast<int>(row_lower_.size()); }
   int numIntegers() const;
-  bool isMip() const { return numIntegers() > 0 || !sos_.empty(); }
+  bool isMip() const { return numIntegers() > 0 || !sos_.empty() || !indicators_.empty(); }
 
   const std::vector<double>& colLower() const { return col_lower_; }
   const std::vector<double>& colUpper() const { return col_upper_; }
@@ -93,6 +114,7 @@ class Model {
   const std::vector<std::string>& columnNames() const { return col_names_; }
   const std::vector<std::string>& rowNames() const { return row_names_; }
   const std::vector<SosSet>& sosSets() const { return sos_; }
+  const std::vector<IndicatorConstraint>& indicators() const { return indicators_; }
 
   /// The constraint matrix in CSC form (rows x columns); built on first use after a change.
   const SparseMatrix& matrix() const;
@@ -123,6 +145,8 @@ class Model {
 
   std::vector<Triplet> entries_;
   std::vector<SosSet> sos_;
+  std::vector<IndicatorConstraint> indicators_;
+  std::unordered_map<std::string, int> indicator_index_;
 
   mutable SparseMatrix matrix_;
   mutable bool matrix_valid_ = true;

@@ -10,7 +10,9 @@
 ///
 /// Reader rules (see mps_reader.cpp for the details):
 ///  - Sections NAME, OBJSENSE (MAX/MAXIMIZE/MIN/MINIMIZE on the same line or the next),
-///    OBJNAME, ROWS, COLUMNS, RHS, RANGES, BOUNDS, SOS, ENDATA; `*` lines and blank lines skipped.
+///    OBJNAME, ROWS, COLUMNS, RHS, RANGES, BOUNDS, SOS, INDICATORS (CPLEX: "IF row column value",
+///    the row becomes an indicator constraint of the binary column), ENDATA; `*` lines and blank
+///    lines skipped.
 ///  - Each data line is split at white space (free MPS); when that split has the wrong number of
 ///    fields or names no known row/column, the line is re-split at the fixed MPS columns
 ///    2-3, 5-12, 15-22, 25-36, 40-47, 50-61 (names with spaces, blank RHS/RANGES/BOUNDS set names).
@@ -25,7 +27,8 @@
 /// same way if it collides with a constraint name. A row with both bounds infinite is written as an
 /// L row with RHS 1e30. Ranged rows are written as G or L rows with a RANGES entry chosen so that
 /// reading the file back gives bit-identical bounds (for the rare pairs no range value can give
-/// exactly, one bound is exact and the other within one ulp). Paths ending in ".gz" are gzip'd.
+/// exactly, one bound is exact and the other within one ulp). Indicator constraints are written
+/// as rows after the linear rows plus an INDICATORS section. Paths ending in ".gz" are gzip'd.
 #include <string>
 
 #include "core/model.hpp"

@@ -12,6 +12,8 @@
 ///   BOUNDS   lines "type [set] column [value]", type UP LO FX FR MI PL BV LI UI
 ///   SOS      header lines "S1 SOS name [priority]" (or S2), then member lines
 ///            "column weight" or "setname column weight"
+///   INDICATORS  lines "IF row column value" (CPLEX): the row (E, L, G or ranged) becomes an
+///            indicator constraint, imposed only when the binary column equals value (0 or 1)
 ///   ENDATA
 ///
 /// Section names start in column 1, data lines with a blank. Lines starting with '*' are
@@ -39,7 +41,7 @@ namespace {
 /// Values of at least this magnitude in RHS, RANGES and BOUNDS mean infinity.
 constexpr double kMpsInfinity = 1e30;
 
-enum class Section { None, Name, ObjSense, ObjName, Rows, Columns, Rhs, Ranges, Bounds, Sos };
+enum class Section { None, Name, ObjSense, ObjName, Rows, Columns, Rhs, Ranges, Bounds, Sos, Indicators };
 
 /// A data line cut into the six positional MPS fields (index 1..6; index 0 unused).
 /// A blank field is an empty view.
@@ -182,6 +184,7 @@ class MpsParser {
   void readRhsOrRangesLine(std::string_view line, bool is_rhs);
   void readBoundsLine(std::string_view line);
   void readSosLine();
+  void readIndicatorLine();
 
   std::optional<Failure> readRowsFields(const Fields& f, char& type, std::string_view& name) const;
   std::optional<Failure> readPairFields(const Fields& f, PairLine& out) const;
@@ -198,6 +201,7 @@ class MpsParser {
   // ---- at the end ----
   void finishRows();
   void finishColumns();
+  void finishIndicators();
 
   LineReader& in_;
   Model model_;
@@ -244,6 +248,15 @@ class MpsParser {
     long line = 0;
   };
   std::optional<PendingSos> sos_;
+
+  // INDICATORS lines: row, binary column, active value.
+  struct PendingIndicator {
+    int row;
+    int binary;
+    int value;
+    long line;
+  };
+  std::vector<PendingIndicator> indicators_;
   std::unordered_set<std::string> sos_names_;
 };
 
@@ -264,6 +277,7 @@ Model MpsParser::parse() {
   if (!ended_) fail("ENDATA", "file ends before ENDATA");
   finishRows();
   finishColumns();
+  finishIndicators();
   return std::move(model_);
 }
 
@@ -302,6 +316,8 @@ void MpsParser::handleSectionHeader(std::string_view line) {
     section_ = Section::Bounds;
   } else if (key == "SOS") {
     section_ = Section::Sos;
+  } else if (key == "INDICATORS") {
+    section_ = Section::Indicators;
   } else if (key == "ENDATA") {
     ended_ = true;
   } else {
@@ -333,6 +349,9 @@ void MpsParser::handleDataLine(std::string_view line) {
     case Section::Sos:
       splitFree(line, tokens_);
       return readSosLine();
+    case Section::Indicators:
+      splitFree(line, tokens_);
+      return readIndicatorLine();
   }
 }
 
@@ -699,6 +718,65 @@ void MpsParser::finishSos() {
   model_.addSos(sos_->type, sos_->name, std::move(sos_->columns), std::move(sos_->weights),
                 sos_->priority);
   sos_.reset();
+}
+
+// ---- INDICATORS: "IF row column value" ------------------------------------------------------
+
+void MpsParser::readIndicatorLine() {
+  const auto& t = tokens_;
+  if (t.size() != 4 || upper(t[0]) != "IF")
+    fail("fields", "expected 'IF row column value', got " + std::to_string(t.size()) + " fields");
+  const std::string row(t[1]), column(t[2]);
+  const auto i = model_.findRow(row);
+  if (!i) fail("row name", "unknown row '" + row + "' in INDICATORS");
+  const auto j = model_.findColumn(column);
+  if (!j) fail("column name", "unknown column '" + column + "' in INDICATORS");
+  double v;
+  if (auto bad = readNumber(t[3], 3, "value", true, v)) fail(*bad);
+  if (v != 0.0 && v != 1.0) fail("value", "indicator value must be 0 or 1");
+  for (const PendingIndicator& p : indicators_)
+    if (p.row == *i) fail("row name", "row '" + row + "' named twice in INDICATORS");
+  indicators_.push_back({*i, *j, static_cast<int>(v), in_.lineNumber()});
+}
+
+// The rows named in INDICATORS leave the linear rows and become indicator constraints: the
+// model is rebuilt without them (columns, other rows, SOS sets unchanged).
+void MpsParser::finishIndicators() {
+  if (indicators_.empty()) return;
+  std::vector<int> role(model_.numRows(), -1);
+  for (std::size_t k = 0; k < indicators_.size(); ++k) role[indicators_[k].row] = static_cast<int>(k);
+  const SparseMatrix rows = model_.matrix().transposed();
+  Model out;
+  out.setName(model_.name());
+  out.setSense(model_.sense());
+  out.setObjectiveName(model_.objectiveName());
+  out.setObjectiveConstant(model_.objectiveConstant());
+  for (int j = 0; j < model_.numColumns(); ++j)
+    out.addColumn(model_.columnNames()[j], model_.colLower()[j], model_.colUpper()[j],
+                  model_.cost()[j], model_.types()[j]);
+  auto rowEntries = [&](int i, std::vector<int>& cols, std::vector<double>& vals) {
+    cols.assign(rows.index.begin() + rows.start[i], rows.index.begin() + rows.start[i + 1]);
+    vals.assign(rows.value.begin() + rows.start[i], rows.value.begin() + rows.start[i + 1]);
+  };
+  std::vector<int> cols;
+  std::vector<double> vals;
+  for (int i = 0; i < model_.numRows(); ++i) {
+    if (role[i] >= 0) continue;
+    rowEntries(i, cols, vals);
+    out.addRow(model_.rowNames()[i], model_.rowLower()[i], model_.rowUpper()[i], cols, vals);
+  }
+  for (const SosSet& set : model_.sosSets())
+    out.addSos(set.type, set.name, set.columns, set.weights, set.priority);
+  for (const PendingIndicator& p : indicators_) {
+    rowEntries(p.row, cols, vals);
+    try {
+      out.addIndicator(model_.rowNames()[p.row], p.binary, p.value, model_.rowLower()[p.row],
+                       model_.rowUpper()[p.row], cols, vals);
+    } catch (const InputError& e) {
+      throw InputError(in_.sourceName(), p.line, "INDICATORS", e.what());
+    }
+  }
+  model_ = std::move(out);
 }
 
 // ---- at the end -----------------------------------------------------------------------------

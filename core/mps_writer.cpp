@@ -10,6 +10,8 @@
 ///   RANGES    "    RNG  row  value" for rows with two finite, different bounds
 ///   BOUNDS    "    BND" entries; see writeBounds for the rules
 ///   SOS       " S1 SOS name priority" then "    col weight"
+///   INDICATORS " IF row col value": indicator constraints, written as rows (with the
+///             indicators' names) after the linear rows, from a copy of the model that holds them
 ///   ENDATA
 ///
 /// Numbers are printed with std::to_chars (shortest text that reads back to the same double).
@@ -89,7 +91,8 @@ RangedRow rangedRow(double lower, double upper) {
 
 class MpsWriter {
  public:
-  explicit MpsWriter(const Model& m) : m_(m) {}
+  explicit MpsWriter(const Model& m, int first_indicator_row = -1)
+      : m_(m), first_indicator_row_(first_indicator_row) {}
   std::string write();
 
  private:
@@ -99,8 +102,10 @@ class MpsWriter {
   void writeRhsAndRanges();
   void writeBounds();
   void writeSos();
+  void writeIndicators();
 
   const Model& m_;
+  int first_indicator_row_;  ///< rows from here on are the indicators' rows (-1: none)
   std::string out_;
   std::vector<std::string> row_names_, col_names_;
   std::string objective_;
@@ -119,7 +124,11 @@ void MpsWriter::line(std::initializer_list<std::string_view> fields) {
 
 std::string MpsWriter::write() {
   std::unordered_set<std::string> row_taken, col_taken;
-  row_names_ = safeNames(m_.rowNames(), "R", row_taken);
+  std::vector<std::string> rows = m_.rowNames();
+  if (first_indicator_row_ >= 0)
+    for (std::size_t k = 0; k < m_.indicators().size(); ++k)
+      rows[first_indicator_row_ + k] = m_.indicators()[k].name;
+  row_names_ = safeNames(rows, "R", row_taken);
   col_names_ = safeNames(m_.columnNames(), "C", col_taken);
   // The objective shares the row namespace: it gets a suffix if a constraint has its name.
   std::unordered_set<std::string> none;
@@ -138,6 +147,7 @@ std::string MpsWriter::write() {
   writeRhsAndRanges();
   writeBounds();
   writeSos();
+  writeIndicators();
   out_ += "ENDATA\n";
   return std::move(out_);
 }
@@ -256,6 +266,15 @@ void MpsWriter::writeSos() {
   }
 }
 
+void MpsWriter::writeIndicators() {
+  if (first_indicator_row_ < 0) return;
+  out_ += "INDICATORS\n";
+  const auto& ind = m_.indicators();
+  for (std::size_t k = 0; k < ind.size(); ++k)
+    out_ += " IF  " + row_names_[first_indicator_row_ + k] + "  " + col_names_[ind[k].binary] +
+            "  " + std::to_string(ind[k].active_value) + "\n";
+}
+
 bool endsWith(const std::string& s, std::string_view suffix) {
   return s.size() >= suffix.size() &&
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -285,7 +304,17 @@ bool writeAll(int fd, const std::string& text, bool gzip) {
 
 }  // namespace
 
-std::string writeMpsString(const Model& model) { return MpsWriter(model).write(); }
+std::string writeMpsString(const Model& model) {
+  if (model.indicators().empty()) return MpsWriter(model).write();
+  // The indicators' rows join a copy of the model as ordinary rows; the writer names them
+  // after the indicators.
+  Model copy = model;
+  const int first = copy.numRows();
+  for (const IndicatorConstraint& c : model.indicators())
+    copy.addRow("~indicator" + std::to_string(copy.numRows()), c.lower, c.upper, c.columns,
+                c.values);
+  return MpsWriter(copy, first).write();
+}
 
 // The text goes to a temporary file in the target's folder (mkstemp), which is renamed onto the
 // target only when complete: a failure leaves no partial file.

@@ -5,14 +5,21 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numeric>
 #include <optional>
+#include <string>
 
 #include "milp/branching.hpp"
 #include "milp/coefficient_tightening.hpp"
 #include "milp/cover_cuts.hpp"
+#include "milp/cut_pool.hpp"
+#include "milp/cut_rows.hpp"
+#include "milp/gomory_cuts.hpp"
+#include "milp/mir_cuts.hpp"
 #include "milp/domain_propagation.hpp"
 #include "milp/heuristics.hpp"
 #include "milp/incumbent_check.hpp"
+#include "milp/indicator_reformulation.hpp"
 #include "milp/node_lp.hpp"
 #include "milp/node_queue.hpp"
 #include "milp/pseudocosts.hpp"
@@ -30,6 +37,32 @@ lp::Options nodeLpOptions(const Options& o) {
   lp::Options l = o.lp;
   if (o.interrupt) l.interrupt = o.interrupt;
   return l;
+}
+
+/// The objective's granularity: if every column with a nonzero cost is integer and, for the
+/// smallest s <= max_denominator, every s c_j is an integer, every objective value lies in
+/// c0 + (g / s) Z with g = gcd_j(s c_j); returns g / s (0 if there is no such s).
+double objectiveStep(const core::Model& model, const std::vector<char>& is_int,
+                     int max_denominator) {
+  std::vector<double> costs;
+  for (int j = 0; j < model.numColumns(); ++j) {
+    const double c = model.cost()[j];
+    if (c == 0.0) continue;
+    if (!is_int[j]) return 0.0;
+    costs.push_back(std::abs(c));
+  }
+  if (costs.empty()) return 0.0;
+  for (int s = 1; s <= max_denominator; ++s) {
+    long long g = 0;
+    bool ok = true;
+    for (double c : costs) {
+      const double v = c * s;
+      if (std::abs(v - std::round(v)) > 1e-9 * std::max(1.0, v) || v > 1e15) { ok = false; break; }
+      g = std::gcd(g, std::llround(v));
+    }
+    if (ok && g > 0) return static_cast<double>(g) / s;
+  }
+  return 0.0;
 }
 
 /// The search itself; one object per solve. Everything internal is in minimisation form
@@ -54,17 +87,7 @@ class BranchAndBound {
         mark_(n_, 0),
         dmin_(n_, 0.0) {
     for (int j = 0; j < n_; ++j) is_int_[j] = model.types()[j] == core::VarType::Integer;
-    // Objective integrality: integer costs on integer columns only => every solution value is
-    // an integer plus c0, so a node whose bound exceeds incumbent - 1 can be pruned.
-    obj_integral_ = false;
-    bool any = false, ok = true;
-    for (int j = 0; j < n_ && ok; ++j) {
-      const double c = model.cost()[j];
-      if (c == 0.0) continue;
-      any = true;
-      ok = is_int_[j] && std::abs(c - std::round(c)) <= 1e-12;
-    }
-    obj_integral_ = any && ok;
+    obj_step_ = objectiveStep(model, is_int_, opt_.max_objective_denominator);
     user_cutoff_ = std::isnan(opt_.objective_cutoff) ? kInf : sigma_ * opt_.objective_cutoff;
     tol_.feasibility = opt_.feasibility_tol;
     tol_.integrality = opt_.integrality_tol;
@@ -83,8 +106,8 @@ class BranchAndBound {
     if (has_inc_) {
       const double scale = std::max(1.0, std::abs(inc_));
       double g = inc_ - std::max(opt_.abs_gap, opt_.rel_gap * scale);
-      if (obj_integral_)
-        g = std::min(g, inc_ - 1.0 + opt_.integral_objective_margin + 1e-9 * std::abs(inc_));
+      if (obj_step_ > 0.0)
+        g = std::min(g, inc_ - obj_step_ + opt_.integral_objective_margin + 1e-9 * std::abs(inc_));
       t = std::min(t, g);
     }
     return t;
@@ -95,7 +118,8 @@ class BranchAndBound {
   void pruneByBound(double bound) {
     ++res_.pruned_bound;
     if (!has_inc_ || bound >= inc_) return;
-    if (obj_integral_ && bound > inc_ - 1.0 + opt_.integral_objective_margin + 1e-9 * std::abs(inc_))
+    if (obj_step_ > 0.0 &&
+        bound > inc_ - obj_step_ + opt_.integral_objective_margin + 1e-9 * std::abs(inc_))
       return;
     gap_pruned_min_ = std::min(gap_pruned_min_, bound);
   }
@@ -112,6 +136,11 @@ class BranchAndBound {
   void offerChildren(Node preferred, bool have_pref, Node other, bool have_other,
                      std::optional<Node>& next);
   void progress(bool force);
+  /// The node LP; after numerical trouble it is solved again from the root's final basis,
+  /// then from the slack basis.
+  lp::Result solveNodeLp();
+  /// One root separation round at the LP solution r; true if cuts were added to the LP.
+  bool separateRootCuts(const lp::Result& r);
 
   const core::Model& model_;
   const Options& opt_;
@@ -129,13 +158,18 @@ class BranchAndBound {
   SimpleRounding rounding_;
   CoverSeparator covers_;
   std::vector<Cut> cuts_;
+  std::optional<CutRows> cut_rows_;  ///< the root LP's rows (model rows, then cuts)
+  CutPool pool_;
+  std::vector<double> root_bounds_;  ///< root LP value after each cut round (min form)
+  std::shared_ptr<const lp::Basis> root_basis_;  ///< last optimal basis of the root LP
   NodeLp lp_;
   NodeQueue queue_;
   IncumbentTolerances tol_;
   Result res_;
   Clock::time_point start_ = Clock::now();
   double last_log_ = 0.0;
-  bool obj_integral_ = false;
+  /// Every solution's objective lies in c0 + obj_step_ * Z (0: no such step is known).
+  double obj_step_ = 0.0;
   double user_cutoff_ = kInf;
   bool has_inc_ = false;
   double inc_ = kInf;
@@ -257,12 +291,13 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
   SosBranch sos_branch;
   BranchDecision decision;
   int cut_round = 0;
-  double last_cut_z = -kInf;
   bool heuristics_done = false;
   int sb_resolves = 0;
   double sos_left_bound = -kInf, sos_right_bound = -kInf;
   for (int pass = 0;; ++pass) {
-    r = lp_.solve(timeLeft(), std::numeric_limits<std::int64_t>::max());
+    r = solveNodeLp();
+    if (node.depth == 0 && r.status == core::Status::Optimal)
+      root_basis_ = std::make_shared<const lp::Basis>(r.basis);
     if (r.status == core::Status::Infeasible) { ++res_.pruned_infeasible; return; }
     if (core::isLimit(r.status)) {
       stop_ = true;
@@ -291,8 +326,15 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
     }
     if (r.status != core::Status::Optimal) {
       ++res_.undecided_nodes;
+      if (opt_.verbosity > 0)
+        std::fprintf(stderr, "milp: node LP undecided (%s) at depth %d\n",
+                     std::string(core::toString(r.status)).c_str(), node.depth);
       return;
     }
+    // A fixed column takes its value exactly (a basic one may be off by the LP tolerance, and
+    // an SOS member fixed to zero must read as zero, else the set stays "violated").
+    for (int j = 0; j < n_; ++j)
+      if (lo_[j] == up_[j]) r.x[j] = lo_[j];
     z = sigma_ * r.objective;
     if (pass == 0 && node.branch_col >= 0 && node.branch_delta > 0)
       pc_.update(node.branch_col, node.branch_up, (z - node.parent_objective) / node.branch_delta);
@@ -319,22 +361,19 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
       else ++res_.undecided_nodes;  // no verified point here: no proof is claimed
       return;
     }
-    // Root cutting planes: cover cuts until none is violated or the bound stalls.
-    if (node.depth == 0 && opt_.cover_cuts && cut_round < opt_.cut_rounds && !cands_.empty() &&
-        (cut_round == 0 || z > last_cut_z + 1e-6 * std::max(1.0, std::abs(z)))) {
-      cuts_.clear();
-      covers_.separate(r.x, lo_, up_, opt_.cut_min_violation, opt_.max_cuts_per_round, cuts_);
+    // Root cutting planes: rounds of cover, Gomory and c-MIR cuts until none is violated,
+    // the bound stalls or the cut budget is spent.
+    if (node.depth == 0 && cut_round < opt_.cut_rounds && !cands_.empty()) {
+      root_bounds_.push_back(z);
+      const double scale = opt_.cut_min_progress * std::max(1.0, std::abs(z));
+      const int k = static_cast<int>(root_bounds_.size()) - 1;
+      const bool progress = k == 0 || (z > root_bounds_[k - 1] + scale &&
+                                       (k < opt_.cut_stall_rounds ||
+                                        z > root_bounds_[k - opt_.cut_stall_rounds] +
+                                                opt_.cut_stall_rounds * scale));
       ++cut_round;
-      last_cut_z = z;
-      if (!cuts_.empty()) {
-        std::vector<lp::Solver::NewRow> rows;
-        rows.reserve(cuts_.size());
-        for (const Cut& c : cuts_) rows.push_back({-kInf, c.upper, c.cols, c.values});
-        lp_.addRows(rows);
-        res_.cuts_added += static_cast<std::int64_t>(cuts_.size());
-        if (opt_.verbosity > 0) std::fprintf(stderr, "milp: root round %d: z %.10g, %zu cuts\n", cut_round, sigma_ * z, cuts_.size());
-        continue;  // re-solve the root with the cuts
-      }
+      if (progress && separateRootCuts(r)) continue;  // re-solve the root with the cuts
+      cut_round = opt_.cut_rounds;
     }
     if (!heuristics_done) {
       heuristics_done = true;
@@ -433,6 +472,9 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
     c->parent_objective = z;
   }
   if (sos_branch.set >= 0 && (opt_.sos_first || cands_.empty())) {
+    if (opt_.verbosity > 1)
+      std::fprintf(stderr, "milp: node %lld depth %d z %.10g SOS branch on set %d\n",
+                   static_cast<long long>(res_.nodes), node.depth, sigma_ * z, sos_branch.set);
     auto left = std::make_shared<NodeData>();
     auto right = std::make_shared<NodeData>();
     left->parent = right->parent = processed;
@@ -451,6 +493,9 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
   }
   const int j = decision.col;
   const double v = decision.value, f = v - std::floor(v);
+  if (opt_.verbosity > 1)
+    std::fprintf(stderr, "milp: node %lld depth %d z %.10g branch x%d = %.12g in [%g, %g]\n",
+                 static_cast<long long>(res_.nodes), node.depth, sigma_ * z, j, v, lo_[j], up_[j]);
   auto dpath = std::make_shared<NodeData>();
   auto upath = std::make_shared<NodeData>();
   dpath->parent = upath->parent = processed;
@@ -467,6 +512,69 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
   up.bound = std::max(z, decision.up_bound);
   if (f >= 0.5) offerChildren(std::move(up), true, std::move(down), true, next);
   else offerChildren(std::move(down), true, std::move(up), true, next);
+}
+
+lp::Result BranchAndBound::solveNodeLp() {
+  constexpr std::int64_t kNoLimit = std::numeric_limits<std::int64_t>::max();
+  lp::Result r = lp_.solve(timeLeft(), kNoLimit);
+  for (int attempt = 0; r.status == core::Status::NumericalTrouble && attempt < 3; ++attempt) {
+    ++res_.lp_restarts;
+    if (attempt == 0 && root_basis_) {
+      lp_.setBasis(*root_basis_);
+    } else if (attempt == 2 && cut_rows_ && res_.cuts_added > 0) {
+      // Last resort: the LP without the cuts (a relaxation, so its bound stays valid).
+      const int first = work_.numRows();
+      for (int i = first; i < cut_rows_->size(); ++i) lp_.setRowBounds(i, -kInf, kInf);
+      r = lp_.solve(timeLeft(), kNoLimit);
+      for (int i = first; i < cut_rows_->size(); ++i)
+        lp_.setRowBounds(i, cut_rows_->lower(i), cut_rows_->upper(i));
+      break;
+    } else {
+      lp::Basis slack;
+      slack.rows.assign(static_cast<std::size_t>(work_.numRows() + res_.cuts_added), lp::BasisStatus::Basic);
+      if (slack.rows.empty()) break;
+      for (int j = 0; j < n_; ++j)
+        slack.columns.push_back(std::isfinite(lo_[j])   ? lp::BasisStatus::AtLower
+                                : std::isfinite(up_[j]) ? lp::BasisStatus::AtUpper
+                                                        : lp::BasisStatus::Free);
+      lp_.setBasis(slack);
+    }
+    r = lp_.solve(timeLeft(), kNoLimit);
+  }
+  return r;
+}
+
+bool BranchAndBound::separateRootCuts(const lp::Result& r) {
+  if (!cut_rows_) cut_rows_.emplace(work_);
+  const std::int64_t budget = opt_.max_root_cuts +
+      static_cast<std::int64_t>(opt_.cut_rows_factor * work_.numRows()) - res_.cuts_added;
+  if (budget <= 0) return false;
+  cuts_.clear();
+  if (opt_.cover_cuts)
+    covers_.separate(r.x, lo_, up_, opt_.cut_min_violation, opt_.max_cuts_per_round, cuts_);
+  const MirPoint point{r.x, lo_, up_};
+  if (opt_.gomory_cuts)
+    separateGomory(*cut_rows_, r.basis, point, opt_.integrality_tol, opt_.gomory_max_rows,
+                   opt_.mir, cuts_);
+  if (opt_.mir_cuts) separateCmir(*cut_rows_, point, opt_.integrality_tol, opt_.mir, cuts_);
+  for (Cut& c : cuts_) pool_.add(std::move(c));
+  const int take = static_cast<int>(std::min<std::int64_t>(opt_.max_cuts_per_round, budget));
+  const std::vector<Cut> chosen =
+      pool_.select(r.x, take, opt_.mir.min_efficacy, opt_.cut_max_parallelism);
+  if (chosen.empty()) return false;
+  std::vector<lp::Solver::NewRow> rows;
+  rows.reserve(chosen.size());
+  for (const Cut& c : chosen) {
+    rows.push_back({-kInf, c.upper, c.cols, c.values});
+    cut_rows_->addCut(c);
+    if (opt_.keep_root_cuts) res_.root_cuts.push_back(c);
+  }
+  lp_.addRows(rows);
+  res_.cuts_added += static_cast<std::int64_t>(chosen.size());
+  if (opt_.verbosity > 0)
+    std::fprintf(stderr, "milp: root round %zu: z %.10g, %zu cuts (pool %zu)\n",
+                 root_bounds_.size(), sigma_ * root_bounds_.back(), chosen.size(), pool_.size());
+  return true;
 }
 
 void BranchAndBound::progress(bool force) {
@@ -563,9 +671,36 @@ Result BranchAndBound::run() {
 
 }  // namespace
 
+// A model with indicator constraints is solved in its reformulation (SOS-1 pairs or big-M
+// rows; the original columns first); the point is cut back to the original columns and checked
+// once more against the original model, indicators included.
 Result Solver::solve(const core::Model& model) {
-  BranchAndBound bb(model, options_);
-  return bb.run();
+  if (model.indicators().empty()) {
+    BranchAndBound bb(model, options_);
+    return bb.run();
+  }
+  const IndicatorReformulation ref =
+      reformulateIndicators(model, options_.indicator_big_m, options_.max_big_m);
+  BranchAndBound bb(ref.model, options_);
+  Result r = bb.run();
+  r.indicators_native = ref.native;
+  r.indicators_big_m = ref.big_m;
+  if (!r.has_solution) return r;
+  r.x.resize(ref.original_columns);
+  IncumbentTolerances tol;
+  tol.feasibility = options_.feasibility_tol;
+  tol.integrality = options_.integrality_tol;
+  tol.sos_zero = options_.sos_zero_tol;
+  const IncumbentCheck c = checkIncumbent(model, r.x, tol);
+  r.max_row_violation = std::max(c.max_row_violation, c.max_indicator_violation);
+  if (!c.ok) {
+    // cannot happen for an exact reformulation; claim nothing rather than a wrong point
+    if (options_.verbosity > 0) std::fprintf(stderr, "milp: point fails the original model: %s\n", c.message.c_str());
+    r.status = core::Status::NumericalTrouble;
+    r.has_solution = false;
+    r.x.clear();
+  }
+  return r;
 }
 
 Result solve(const core::Model& model, const Options& options) {

@@ -13,14 +13,9 @@
 #include <vector>
 
 #include "core/model.hpp"
+#include "milp/cut.hpp"
 
 namespace discern::milp {
-
-struct Cut {
-  std::vector<int> cols;
-  std::vector<double> values;
-  double upper;  ///< the cut is  values . x[cols] <= upper
-};
 
 class CoverSeparator {
  public:

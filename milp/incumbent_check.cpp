@@ -88,6 +88,17 @@ IncumbentCheck checkIncumbent(const core::Model& model, std::span<const double> 
       break;
     }
   }
+  // Indicators: where the binary sits at its active value, the row must hold.
+  const auto& ind = model.indicators();
+  for (int k = 0; k < static_cast<int>(ind.size()); ++k) {
+    const core::IndicatorConstraint& q = ind[k];
+    if (std::abs(x[q.binary] - q.active_value) > tol.integrality) continue;
+    double a = 0.0;
+    for (std::size_t t = 0; t < q.columns.size(); ++t) a += q.values[t] * x[q.columns[t]];
+    const double v = violation(a, q.lower, q.upper);
+    c.max_indicator_violation = std::max(c.max_indicator_violation, v);
+    if (v > tol.feasibility && c.violated_indicator < 0) c.violated_indicator = k;
+  }
   if (c.max_bound_violation > tol.feasibility)
     c.message += "bound violation " + std::to_string(c.max_bound_violation) + " at column " +
                  std::to_string(c.worst_column) + "; ";
@@ -97,6 +108,9 @@ IncumbentCheck checkIncumbent(const core::Model& model, std::span<const double> 
   if (c.max_integrality_violation > tol.integrality)
     c.message += "integrality violation " + std::to_string(c.max_integrality_violation) + "; ";
   if (c.violated_sos >= 0) c.message += "SOS " + sets[c.violated_sos].name + " violated; ";
+  if (c.violated_indicator >= 0)
+    c.message += "indicator " + ind[c.violated_indicator].name + " violated by " +
+                 std::to_string(c.max_indicator_violation) + "; ";
   c.ok = c.message.empty();
   return c;
 }

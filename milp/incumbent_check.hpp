@@ -7,7 +7,8 @@
 ///                 a = A x recomputed here
 ///   integrality   |x_j - round(x_j)| <= integrality, j integer
 ///   SOS-1         at most one member with |x_j| > sos_zero
-///   SOS-2         at most two such members, adjacent in the order of the weights.
+///   SOS-2         at most two such members, adjacent in the order of the weights
+///   indicators    where |z - active value| <= integrality, the row as above.
 #include <span>
 #include <string>
 #include <vector>
@@ -30,6 +31,8 @@ struct IncumbentCheck {
   int worst_column = -1;   ///< worst bound / integrality offender
   int worst_row = -1;
   int violated_sos = -1;   ///< first violated SOS set, or -1
+  double max_indicator_violation = 0.0;  ///< relative, over the active indicators
+  int violated_indicator = -1;  ///< first violated indicator constraint, or -1
   std::string message;     ///< empty when ok
 };
 

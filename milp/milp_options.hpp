@@ -9,6 +9,19 @@
 
 namespace discern::milp {
 
+/// Tolerances of the mixed-integer rounding step (mir_cuts.hpp) and of c-MIR's aggregation.
+struct MirOptions {
+  double min_fraction = 0.01;     ///< f = beta - floor(beta) must lie in [this, 1 - this]
+  double min_efficacy = 1e-4;     ///< distance of x* to the cut
+  double max_dynamism = 1e4;      ///< max |pi_j| / min |pi_j| of the final cut
+  double zero_coefficient = 1e-9; ///< |pi_j| <= this * max |pi| is removed over the bounds
+  double rhs_safety = 1e-9;       ///< upper += this * max(1, |upper|)
+  double max_density = 0.05;      ///< at most this fraction of the columns (plus 20) in a cut
+  double max_bound = 1e9;         ///< bounds beyond this count as infinite for substitution
+  int max_aggregations = 5;       ///< c-MIR: rows added to eliminate continuous columns
+  int max_starts = 400;           ///< c-MIR: starting rows per round
+};
+
 enum class BranchingRule {
   MostFractional,  ///< the variable whose fractional part is closest to 1/2 (baseline)
   Pseudocost,      ///< pseudocost product score, no strong branching
@@ -23,9 +36,12 @@ struct Options {
   double abs_gap = 1e-6;          ///< stop when incumbent - bound <= abs_gap
   double rel_gap = 1e-6;          ///< ... or when (incumbent - bound) <= rel_gap * max(1, |incumbent|)
   double improvement_tol = 1e-9;  ///< a new incumbent must improve by this times max(1, |inc|)
-  /// With an integral objective a node is pruned once bound > incumbent - 1 + this margin
+  /// With an objective in steps of size t (integer costs on integer columns, possibly after
+  /// scaling, see max_objective_denominator) a node is pruned once bound > incumbent - t + this margin
   /// (plus 1e-9 |incumbent|): the LP bound's rounding error must stay below it.
   double integral_objective_margin = 1e-6;
+  /// The objective step is sought among denominators s = 1..this (s c_j integral for all j).
+  int max_objective_denominator = 100;
   double reduced_cost_tol = 1e-9;   ///< |d_j| below this is not used for reduced-cost tightening
   double max_derived_bound = 1e12;  ///< propagated bounds beyond this magnitude are dropped
   /// A continuous bound is tightened only if it moves by this fraction of max(1, range).
@@ -43,6 +59,10 @@ struct Options {
 
   // ---- modes ----------------------------------------------------------------------------
   bool feasibility_mode = false;  ///< stop at the first verified feasible point (Status::Feasible)
+
+  // ---- indicator constraints (indicator_reformulation.hpp) -------------------------------
+  bool indicator_big_m = false;  ///< big-M rows where finite bounds give M (else SOS-1 + slack)
+  double max_big_m = 1e6;        ///< a larger M keeps the SOS-1 form
 
   // ---- branching ------------------------------------------------------------------------
   BranchingRule branching = BranchingRule::Reliability;
@@ -70,9 +90,22 @@ struct Options {
 
   // ---- cutting planes (root only) -------------------------------------------------------
   bool cover_cuts = true;           ///< extended knapsack cover cuts (cover_cuts.hpp)
+  bool gomory_cuts = true;          ///< Gomory mixed-integer cuts from the tableau (gomory_cuts.hpp)
+  bool mir_cuts = true;             ///< c-MIR on aggregated rows (mir_cuts.hpp)
   int cut_rounds = 20;              ///< separation rounds at the root
   int max_cuts_per_round = 200;
+  int gomory_max_rows = 200;        ///< tableau rows tried per round
+  /// All root cuts together at most this many plus cut_rows_factor times the model's rows.
+  int max_root_cuts = 200;
+  double cut_rows_factor = 1.0;
   double cut_min_violation = 1e-4;  ///< a cut must cut x* off by more than this
+  double cut_max_parallelism = 0.98;  ///< cosine above which two cuts of one round are parallel
+  /// A round must raise the root bound by this fraction of max(1, |z|) to go on (after the
+  /// first cut_stall_rounds rounds, by this fraction over the last cut_stall_rounds rounds).
+  double cut_min_progress = 1e-5;
+  int cut_stall_rounds = 3;
+  MirOptions mir;                   ///< the MIR procedure shared by GMI and c-MIR
+  bool keep_root_cuts = false;      ///< copy every root cut added to the LP into Result::root_cuts
 
   // ---- heuristics -----------------------------------------------------------------------
   bool rounding = true;       ///< simple (lock-based) rounding at every node
@@ -85,7 +118,7 @@ struct Options {
   lp::Options lp;
 
   // ---- output ---------------------------------------------------------------------------
-  int verbosity = 0;  ///< 0 silent; 1 a progress line every few seconds (stderr)
+  int verbosity = 0;  ///< 0 silent; 1 a progress line every few seconds (stderr); 2 also each branching
 };
 
 }  // namespace discern::milp

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/status.hpp"
+#include "milp/cut.hpp"
 
 namespace discern::milp {
 
@@ -20,7 +21,7 @@ struct Result {
   double objective = std::numeric_limits<double>::quiet_NaN();  ///< of x, model's sense
   double bound = std::numeric_limits<double>::quiet_NaN();      ///< dual bound, model's sense
   double gap = std::numeric_limits<double>::infinity();  ///< |objective - bound| / max(1, |objective|)
-  std::vector<double> x;  ///< verified incumbent (every bound, row, integrality, SOS)
+  std::vector<double> x;  ///< verified incumbent (every bound, row, integrality, SOS, indicator)
 
   // ---- verification of x against the original model ------------------------------------
   double max_bound_violation = 0.0;     ///< relative: violation / (1 + |bound|)
@@ -32,8 +33,11 @@ struct Result {
   std::int64_t open_nodes = 0;     ///< left in the queue at the end
   std::int64_t lp_iterations = 0;  ///< all simplex iterations (nodes, strong branching, dives)
   std::int64_t strong_branch_lps = 0;
-  std::int64_t cuts_added = 0;
-  int coefficients_tightened = 0;  ///< by the coefficient tightening presolve  ///< cover cuts added to the root LP
+  std::vector<Cut> root_cuts;      ///< with Options::keep_root_cuts: the cuts added at the root
+  std::int64_t cuts_added = 0;     ///< root cuts (cover, Gomory, c-MIR) added to the LP
+  int indicators_native = 0;       ///< indicator constraints as SOS-1 pairs with a slack
+  int indicators_big_m = 0;        ///< indicator constraints as big-M rows
+  int coefficients_tightened = 0;  ///< by the coefficient tightening presolve
   int max_depth = 0;
   double seconds = 0.0;
   double time_in_lp = 0.0;
@@ -45,6 +49,7 @@ struct Result {
   std::int64_t pruned_feasible = 0;     ///< node LP solution was itself a new or worse solution
   std::int64_t solutions_found = 0;     ///< accepted incumbents (improving)
   std::int64_t solutions_rejected = 0;  ///< candidate points that failed the check
+  std::int64_t lp_restarts = 0;        ///< node LPs solved again after numerical trouble
   std::int64_t undecided_nodes = 0;     ///< LP failed (numerical); any proof claim is then withdrawn
   std::int64_t heuristic_solutions = 0; ///< incumbents found by rounding or diving
 };

@@ -21,6 +21,8 @@ class NodeLp {
   /// Solves from the current basis within the given time and iteration limits.
   lp::Result solve(double time_limit, std::int64_t iteration_limit);
   void setBasis(const lp::Basis& basis) { solver_.setBasis(basis); }
+  /// Changes the bounds of a row (e.g. relaxes a cut to (-inf, +inf) and back).
+  void setRowBounds(int row, double lower, double upper) { solver_.setRowBounds(row, lower, upper); }
   /// Appends a row (a cut) to the LP; the current basis extends with its logical basic.
   void addRow(double lower, double upper, const std::vector<int>& cols,
               const std::vector<double>& values) {

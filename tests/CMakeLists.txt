@@ -149,6 +149,22 @@ if(TARGET discern)
     discern_cli_test(milp_gap "solve|${DISCERN_DATA_DIR}/miplib3/p0201.mps.gz|--gap|0.5|--json"
       EXPECT_RC 0 JSON_EXPECT "status=optimal|exit_code=0" JSON_KEYS "gap|bound")
   endif()
+  # SIGINT during a long solve and wall-clock time limits (tests/cli/sigint.sh, issue 3).
+  foreach(_case IN ITEMS "sigint_lp|interrupt|netlib/dfl001.mps.gz|2"
+                         "sigint_milp|interrupt|miplib3/markshare1.mps.gz|2"
+                         "time_limit_lp|timelimit|netlib/dfl001.mps.gz|1"
+                         "time_limit_milp|timelimit|miplib3/markshare1.mps.gz|1")
+    string(REPLACE "|" ";" _c "${_case}")
+    list(GET _c 0 _name)
+    list(GET _c 1 _mode)
+    list(GET _c 2 _file)
+    list(GET _c 3 _arg)
+    if(EXISTS ${DISCERN_DATA_DIR}/${_file})
+      add_test(NAME cli.${_name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sigint.sh ${_mode}
+               $<TARGET_FILE:discern> ${DISCERN_DATA_DIR}/${_file} ${_cli_out}/${_name} ${_arg})
+      set_tests_properties(cli.${_name} PROPERTIES TIMEOUT 120 LABELS cli)
+    endif()
+  endforeach()
 endif()
 
 # ---- `discern abstract` and `discern abstract eval` (tests/cli/abstract) ---------------------
@@ -193,6 +209,96 @@ if(TARGET discern AND TARGET discern_abstraction)
     STDOUT_REGEX "--inputs.*--output.*--norm.*--lipschitz.*--delta-q.*--pieces.*--resolution.*--one-shot")
   discern_cli_test(abstract.eval_missing_model "abstract|eval|${_cli_out}/no_model.json|${_abs}/sin_points.csv"
     EXPECT_RC 2 STDERR_REGEX "no_model\\.json")
+endif()
+
+# ---- `discern detect` and `discern invalidate` (tests/cli/discrimination) ---------------------
+if(TARGET discern AND TARGET discern_discrimination)
+  set(_dis ${CMAKE_CURRENT_SOURCE_DIR}/cli/discrimination)
+  # scalar_pair.json: x+ = x + 1 (two regions) and x+ = x + 2, |w| <= 0.1, |v| <= 0.5: a common
+  # behaviour of length T needs (T - 1)(1 - 0.2) <= 2, so T = 4 (by hand) for every option.
+  foreach(_variant IN ITEMS "hull|bisect" "sos1|linear" "bigm|bisect")
+    string(REPLACE "|" ";" _v "${_variant}")
+    list(GET _v 0 _form)
+    list(GET _v 1 _search)
+    discern_cli_test(detect.scalar_${_form}_${_search}
+      "detect|${_dis}/scalar_pair.json|--formulation|${_form}|--search|${_search}|--quiet"
+      EXPECT_RC 0 STDOUT_REGEX "pair slow / fast: T = 4\n")
+  endforeach()
+  discern_cli_test(detect.json "detect|${_dis}/scalar_pair.json|--pair|0,1|--json|--quiet"
+    EXPECT_RC 0 JSON_EXPECT "exit_code=0" STDOUT_REGEX "\"T\": 4,.*\"detected\": true")
+  discern_cli_test(detect.t_max_too_small "detect|${_dis}/scalar_pair.json|--t-max|3|--quiet"
+    EXPECT_RC 0 STDOUT_REGEX "not distinguishable up to T_max = 3")
+  discern_cli_test(detect.progress "detect|${_dis}/scalar_pair.json"
+    EXPECT_RC 0 STDERR_REGEX "pair slow/fast T=4 infeasible")
+  # Every MILP written as MPS; `discern solve` on the T = 4 file agrees (infeasible), T = 3 feasible.
+  discern_cli_test(detect.export_mps
+    "detect|${_dis}/scalar_pair.json|--formulation|sos1|--export-mps|${_cli_out}/detect_mps|--quiet"
+    EXPECT_RC 0 FILE ${_cli_out}/detect_mps/detect_slow_fast_T4_sos1.mps FILE_REGEX "SOS")
+  set_tests_properties(cli.detect.export_mps PROPERTIES FIXTURES_SETUP detect_mps)
+  discern_cli_test(detect.solve_exported_T4
+    "solve|${_cli_out}/detect_mps/detect_slow_fast_T4_sos1.mps|--json"
+    EXPECT_RC 0 JSON_EXPECT "status=infeasible")
+  discern_cli_test(detect.solve_exported_T3
+    "solve|${_cli_out}/detect_mps/detect_slow_fast_T3_sos1.mps|--feasibility|--verify|--json"
+    EXPECT_RC 0 JSON_EXPECT "status=feasible|verified=ON")
+  set_tests_properties(cli.detect.solve_exported_T4 cli.detect.solve_exported_T3
+    PROPERTIES FIXTURES_REQUIRED detect_mps)
+  # fast_trajectory.csv: y_t = 1 + 2t. "slow" needs x_0 in [0.5, 1.5] and x_2 in [4.5, 5.5]
+  # with x_2 <= x_0 + 2.2: invalidated at t = 2 (not at t = 1); "fast" never.
+  foreach(_mode IN ITEMS "--window|4" "--all-data")
+    string(REPLACE "|" "_" _name "${_mode}")
+    discern_cli_test(invalidate.scalar${_name}
+      "invalidate|${_dis}/scalar_pair.json|${_dis}/fast_trajectory.csv|${_mode}|--quiet"
+      EXPECT_RC 0 STDOUT_REGEX "slow: invalidated at t_max = 2\nfast: never invalidated")
+  endforeach()
+  discern_cli_test(invalidate.json
+    "invalidate|${_dis}/scalar_pair.json|${_dis}/fast_trajectory.csv|--json|--quiet"
+    EXPECT_RC 0 JSON_EXPECT "exit_code=0|steps=10" STDOUT_REGEX "\"t_max\": 2")
+  # Bad input: exit 2, the message names the file and the field (or line).
+  discern_cli_test(detect.missing_field "detect|${_dis}/missing_field.json"
+    EXPECT_RC 2 STDERR_REGEX "missing_field\\.json.*models\\[0\\]\\.regions\\[1\\]\\.A_lo")
+  discern_cli_test(detect.bad_row "detect|${_dis}/bad_row.json"
+    EXPECT_RC 2 STDERR_REGEX "bad_row\\.json.*models\\[1\\]\\.regions\\[0\\]\\.S\\[0\\]")
+  discern_cli_test(detect.bad_noise "detect|${_dis}/bad_noise.json"
+    EXPECT_RC 2 STDERR_REGEX "bad_noise\\.json.*models\\[0\\]\\.W")
+  discern_cli_test(detect.syntax_error "detect|${_dis}/syntax_error.json"
+    EXPECT_RC 2 STDERR_REGEX "syntax_error\\.json:4:")
+  discern_cli_test(detect.missing_file "detect|${_cli_out}/no_models.json"
+    EXPECT_RC 2 STDERR_REGEX "no_models\\.json")
+  discern_cli_test(detect.bad_pair "detect|${_dis}/scalar_pair.json|--pair|0,5"
+    EXPECT_RC 2 STDERR_REGEX "--pair")
+  discern_cli_test(invalidate.bad_number
+    "invalidate|${_dis}/scalar_pair.json|${_dis}/bad_number.csv"
+    EXPECT_RC 2 STDERR_REGEX "bad_number\\.csv:3: field 'y'")
+  discern_cli_test(invalidate.missing_column
+    "invalidate|${_dis}/scalar_pair.json|${_dis}/missing_column.csv"
+    EXPECT_RC 2 STDERR_REGEX "missing_column\\.csv:1: field 'y'")
+  discern_cli_test(invalidate.window_and_all_data
+    "invalidate|${_dis}/scalar_pair.json|${_dis}/fast_trajectory.csv|--window|3|--all-data"
+    EXPECT_RC 2)
+endif()
+
+# ---- `discern intent`, `discern generate-highway`, `discern abstract --plot` (tests/cli/intent) --
+if(TARGET discern AND TARGET discern_discrimination)
+  add_test(NAME cli.intent.report
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:discern> -DWORK=${_cli_out}/intent
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/intent/intent_report.cmake)
+  set_tests_properties(cli.intent.report PROPERTIES TIMEOUT 900 LABELS cli)
+  discern_cli_test(intent.help "intent|--help" EXPECT_RC 0
+    STDOUT_REGEX "--data.*--regions.*--out.*--seed.*--split-states.*--dt")
+  discern_cli_test(intent.missing_data "intent|--data|${_cli_out}/no_such_highd|--out|${_cli_out}/intent_none"
+    EXPECT_RC 2 STDERR_REGEX "no_such_highd")
+  discern_cli_test(intent.bad_number "intent|--data|${CMAKE_CURRENT_SOURCE_DIR}/apps/data/highd_bad|--out|${_cli_out}/intent_bad"
+    EXPECT_RC 2 STDERR_REGEX "01_tracks\\.csv:3: field 'x'")
+  discern_cli_test(intent.bad_regions "intent|--regions|0|--out|${_cli_out}/intent_r0" EXPECT_RC 2)
+  discern_cli_test(generate.no_out "generate-highway" EXPECT_RC 2)
+  discern_cli_test(abstract.plot
+    "abstract|${CMAKE_CURRENT_SOURCE_DIR}/cli/abstract/sin_noise.csv|--inputs|x|--output|y|--eps-p-column|eps_p|--pieces|4|-o|${_cli_out}/plot_sin.json|--plot|${_cli_out}/plot_sin"
+    EXPECT_RC 0 STDOUT_REGEX "plot +.*slice_x\\.png"
+    FILE ${_cli_out}/plot_sin/slice_x_slice.dat FILE_REGEX "# x f_lo_d f_up_d f_lo_pwa f_up_pwa\n[-0-9]")
+  discern_cli_test(abstract.plot_bad_slice
+    "abstract|${CMAKE_CURRENT_SOURCE_DIR}/cli/abstract/sin_noise.csv|--inputs|x|--output|y|-o|${_cli_out}/plot_bad.json|--plot|${_cli_out}/plot_bad|--slice|z=1"
+    EXPECT_RC 2 STDERR_REGEX "--slice" ABSENT_FILE ${_cli_out}/plot_bad.json)
 endif()
 
 # ---- the benchmark runner, on one small problem with the peers --------------------------------

@@ -1,5 +1,11 @@
-# discern_miplib_runner: the MILP engine on MIPLIB-style files, one row per instance.
-add_executable(discern_miplib_runner milp_runner.cpp)
-target_link_libraries(discern_miplib_runner PRIVATE discern_milp discern_lp discern_core)
+# discern_miplib_runner: discern's MILP engine, CBC and GLPK on MIPLIB-style files, one row per
+# instance and solver, with a summary (solved counts, shifted geometric means, ratios).
+add_executable(discern_miplib_runner
+  milp_runner.cpp
+  mip_peers.cpp
+  ${PROJECT_SOURCE_DIR}/benchmarks/netlib/process_runner.cpp)
+target_link_libraries(discern_miplib_runner PRIVATE discern_milp discern_lp discern_core fmt::fmt
+  CLI11::CLI11)
 target_compile_definitions(discern_miplib_runner PRIVATE
   DISCERN_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+target_compile_options(discern_miplib_runner PRIVATE -Wall -Wextra)

@@ -1,57 +1,163 @@
-// A small runner (not a test): solves MIPLIB 3 instances with milp::solve and prints one row
-// per instance: status, objective, relative error to OPTIMA.txt, nodes, seconds.
-// Usage: milp_runner DIR TIME_LIMIT name...   (MILP_VERBOSE=1 for progress lines,
-// MILP_MOSTFRAC=1 for most-fractional branching). CMake target: discern_miplib_runner.
+// discern_miplib_runner: discern's MILP engine, CBC and GLPK on the same MIPLIB files, one row
+// per instance and solver (status, objective, relative error to OPTIMA.txt, nodes, seconds),
+// then a summary: instances solved to the reference optimum (relative error <= 1e-6) and the
+// shifted geometric mean of the times (shift 1 s; an unsolved instance counts the time limit),
+// with the ratios discern / peer. Every solver runs as its own process (discern in a forked
+// child) with a wall-clock guard, so a crash or an overrun never stops the run.
+//
+// Usage: discern_miplib_runner DIR TIME_LIMIT [name...] [--solvers discern,cbc,glpk]
+// (no names: every instance of DIR/OPTIMA.txt with a file). MILP_VERBOSE=1 shows discern's
+// progress; MILP_NO_GOMORY / MILP_NO_MIR / MILP_NO_CUTS switch cut families off.
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include "benchmarks/miplib/mip_peers.hpp"
+#include "benchmarks/netlib/process_runner.hpp"
 #include "core/mps.hpp"
 #include "milp/branch_and_bound.hpp"
 
-int main(int argc, char** argv) {
-  if (argc < 4) {
-    std::fprintf(stderr, "usage: %s DIR TIME_LIMIT name...\n", argv[0]);
-    return 2;
+using namespace discern;
+
+namespace {
+
+constexpr double kGrace = 30.0;       ///< seconds past the limit before a process is killed
+constexpr double kOptimumTol = 1e-6;  ///< relative error that counts as the reference optimum
+constexpr double kShift = 1.0;        ///< shifted geometric mean shift (seconds)
+
+/// Runs milp::solve in a forked child; the child prints "status objective nodes".
+bench::MipRun runDiscern(const std::string& file, double time_limit) {
+  const bench::ProcessResult p = bench::runForked(
+      [&]() {
+        const core::Model m = core::readMps(file);
+        milp::Options o;
+        o.time_limit = time_limit;
+        o.verbosity = std::getenv("MILP_VERBOSE") ? 1 : 0;
+        if (std::getenv("MILP_NO_GOMORY")) o.gomory_cuts = false;
+        if (std::getenv("MILP_NO_MIR")) o.mir_cuts = false;
+        if (std::getenv("MILP_NO_CUTS")) o.gomory_cuts = o.mir_cuts = o.cover_cuts = false;
+        const milp::Result r = milp::solve(m, o);
+        std::printf("%s %.17g %lld\n", std::string(core::toString(r.status)).c_str(),
+                    r.has_solution ? r.objective : NAN, static_cast<long long>(r.nodes));
+        std::fflush(stdout);
+      },
+      time_limit + kGrace);
+  bench::MipRun run;
+  run.seconds = p.seconds;
+  if (p.timed_out) { run.status = "killed"; return run; }
+  std::istringstream in(p.output);
+  std::string status, obj;
+  long long nodes = -1;
+  if (!(in >> status >> obj >> nodes) || p.exit_code != 0) { run.status = "failed"; return run; }
+  run.status = status;
+  run.nodes = nodes;
+  try {
+    const double v = std::stod(obj);
+    if (!std::isnan(v)) run.objective = v;
+  } catch (...) {
   }
-  const std::string dir = argv[1];
-  const double tl = std::stod(argv[2]);
-  std::map<std::string, double> optima;
-  std::ifstream in(dir + "/OPTIMA.txt");
+  return run;
+}
+
+std::map<std::string, double> readOptima(const std::string& path) {
+  std::map<std::string, double> out;
+  std::ifstream in(path);
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#') continue;
     std::istringstream ss(line);
     std::string name, st, opt;
     ss >> name >> st >> opt;
-    try { optima[name] = std::stod(opt); } catch (...) {}
+    try { out[name] = std::stod(opt); } catch (...) { out[name] = NAN; }
   }
-  int solved = 0, total = 0;
-  for (int k = 3; k < argc; ++k) {
-    const std::string name = argv[k];
-    discern::core::Model m = discern::core::readMps(dir + "/" + name + ".mps.gz");
-    discern::milp::Options o;
-    o.time_limit = tl;
-    o.verbosity = std::getenv("MILP_VERBOSE") ? 1 : 0;
-    if (std::getenv("MILP_MOSTFRAC")) o.branching = discern::milp::BranchingRule::MostFractional;
-    const discern::milp::Result r = discern::milp::solve(m, o);
-    const double ref = optima.count(name) ? optima[name] : NAN;
-    const double err = std::abs(r.objective - ref) / std::max(1.0, std::abs(ref));
-    const bool ok = r.status == discern::core::Status::Optimal && err <= 1e-6;
+  return out;
+}
+
+struct Tally {
+  int solved = 0;
+  double log_sum = 0.0;
+  int count = 0;
+  void add(bool ok, double seconds, double time_limit) {
     solved += ok;
-    ++total;
-    std::printf("%-10s %-14s obj %-16.10g ref %-16.10g err %.1e nodes %8lld lpit %9lld sb %6lld depth %4d  lp %.1fs  %.2fs %s\n",
-                name.c_str(), std::string(discern::core::toString(r.status)).c_str(), r.objective, ref,
-                err, (long long)r.nodes, (long long)r.lp_iterations, (long long)r.strong_branch_lps,
-                r.max_depth, r.time_in_lp, r.seconds, ok ? "OK" : "--");
-    std::printf("           bound %.10g gap %.2e cuts %lld pruned: infeasible %lld bound %lld propagation %lld sos %lld\n",
-                r.bound, r.gap, (long long)r.cuts_added, (long long)r.pruned_infeasible,
-                (long long)r.pruned_bound, (long long)r.pruned_propagation, (long long)r.pruned_sos);
-    std::fflush(stdout);
+    log_sum += std::log((ok ? std::min(seconds, time_limit) : time_limit) + kShift);
+    ++count;
   }
-  std::printf("solved %d / %d\n", solved, total);
+  double sgm() const { return count ? std::exp(log_sum / count) - kShift : 0.0; }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"discern vs CBC vs GLPK on MIPLIB files"};
+  std::string dir;
+  double tl = 60;
+  std::vector<std::string> names;
+  std::string solvers = "discern,cbc,glpk";
+  app.add_option("dir", dir, "folder with NAME.mps.gz and OPTIMA.txt")->required();
+  app.add_option("time_limit", tl, "seconds per instance and solver")->required();
+  app.add_option("names", names, "instances (default: all of OPTIMA.txt with a file)");
+  app.add_option("--solvers", solvers, "comma-separated subset of discern,cbc,glpk");
+  CLI11_PARSE(app, argc, argv);
+
+  const auto optima = readOptima(dir + "/OPTIMA.txt");
+  if (names.empty())
+    for (const auto& [name, v] : optima)
+      if (std::ifstream(dir + "/" + name + ".mps.gz")) names.push_back(name);
+  std::vector<std::string> which;
+  for (const char* s : {"discern", "cbc", "glpk"}) {
+    if (solvers.find(s) == std::string::npos) continue;
+    if (std::string(s) != "discern" && !bench::programExists(s == std::string("cbc") ? "cbc" : "glpsol")) {
+      fmt::print("# {} not installed: skipped\n", s);
+      continue;
+    }
+    which.push_back(s);
+  }
+  std::map<std::string, Tally> tally;
+  fmt::print("# time limit {} s per instance and solver; err = |obj - ref| / max(1, |ref|)\n", tl);
+  fmt::print("{:<10} {:<8} {:<14} {:>18} {:>9} {:>10} {:>8}\n", "instance", "solver", "status",
+             "objective", "err", "nodes", "seconds");
+  for (const std::string& name : names) {
+    const std::string file = dir + "/" + name + ".mps.gz";
+    bool maximize = false;
+    try {
+      maximize = core::readMps(file).sense() == core::ObjectiveSense::Maximize;
+    } catch (const std::exception& e) {
+      fmt::print("{:<10} unreadable: {}\n", name, e.what());
+      continue;
+    }
+    const double ref = optima.count(name) ? optima.at(name) : NAN;
+    for (const std::string& s : which) {
+      const bench::MipRun r = s == "discern" ? runDiscern(file, tl)
+                              : s == "cbc"   ? bench::runCbc(file, tl, maximize, kGrace)
+                                             : bench::runGlpk(file, tl, maximize, kGrace);
+      const double err = r.objective && std::isfinite(ref)
+                             ? std::abs(*r.objective - ref) / std::max(1.0, std::abs(ref))
+                             : NAN;
+      const bool ok = r.status == "optimal" && err <= kOptimumTol;
+      tally[s].add(ok, r.seconds, tl);
+      fmt::print("{:<10} {:<8} {:<14} {:>18} {:>9} {:>10} {:>8.2f} {}\n", name, s, r.status,
+                 r.objective ? fmt::format("{:.10g}", *r.objective) : "-",
+                 std::isnan(err) ? "-" : fmt::format("{:.1e}", err), r.nodes, r.seconds,
+                 ok ? "OK" : "--");
+      std::fflush(stdout);
+    }
+  }
+  fmt::print("\n# summary over {} instances (solved = optimal with err <= {:g}; shifted geometric "
+             "mean of seconds, shift {:g} s, unsolved = time limit)\n",
+             names.size(), kOptimumTol, kShift);
+  for (const std::string& s : which)
+    fmt::print("{:<8} solved {:>3} / {:<3}  sgm {:8.2f} s{}\n", s, tally[s].solved,
+               tally[s].count, tally[s].sgm(),
+               s == "discern" || !tally.count("discern") ? std::string()
+                              : fmt::format("   discern/{} = {:.2f}", s,
+                                            (tally["discern"].sgm() + kShift) /
+                                                (tally[s].sgm() + kShift)));
   return 0;
 }

@@ -1,0 +1,39 @@
+#pragma once
+/// \file detect_command.hpp
+/// `discern detect MODELS.json [--pair I,J] [--formulation sos1|bigm|hull|auto] [--t-max N]
+///  [--search bisect|linear] [--threads K] [--time-limit S] [--json] [--export-mps DIR] [--quiet]`:
+/// the smallest T of Theorem 1 for each pair of models (discrimination/detectability.hpp), with
+/// the table of every T tried. Progress (pair, T, answer, nodes, time) goes to stderr.
+/// Exit code: 0 if every answer is proven, 3 if some MILP stopped at a limit (answer unknown),
+/// 4 on numerical trouble, 2 on bad input.
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace discern::apps {
+
+struct DetectSettings {
+  std::string models;
+  std::string pair;  ///< "I,J" (0-based) or "" for all pairs
+  std::string formulation = "auto";
+  int t_max = 256;
+  std::string search = "bisect";
+  int threads = 0;
+  double time_limit = 1e30;  ///< per MILP
+  bool json = false;
+  std::string export_mps;
+  bool quiet = false;
+};
+
+class DetectCommand {
+ public:
+  CLI::App* attach(CLI::App& app);
+  int run() const;
+
+ private:
+  DetectSettings settings_;
+};
+
+}  // namespace discern::apps

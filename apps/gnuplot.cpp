@@ -1,0 +1,97 @@
+#include "apps/gnuplot.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "core/error.hpp"
+
+namespace discern::apps {
+namespace fs = std::filesystem;
+
+void writeTextFile(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw core::InputError(path, 0, {}, "cannot write file");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw core::InputError(path, 0, {}, "cannot write file: " + ec.message());
+  }
+}
+
+std::string gnuplotQuote(const std::string& text) {
+  std::string s = "'";
+  for (char c : text) s += c == '\'' ? std::string("''") : std::string(1, c);
+  return s + "'";
+}
+
+namespace {
+
+std::string shellQuote(const std::string& text) {
+  std::string s = "'";
+  for (char c : text) s += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return s + "'";
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+bool gnuplotAvailable() { return std::system("gnuplot --version >/dev/null 2>&1") == 0; }
+
+std::vector<std::string> renderFigure(const GnuplotFigure& f, const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw core::InputError(dir, 0, {}, "cannot create folder: " + ec.message());
+  for (const auto& [name, content] : f.data) writeTextFile((fs::path(dir) / name).string(), content);
+  const std::string gp = f.stem + ".gp";
+  // The script draws with the terminal and output given on the command line (variables).
+  writeTextFile((fs::path(dir) / gp).string(),
+                "# " + f.stem + ": gnuplot -e \"term='pngcairo'; out='" + f.stem + ".png'\" " + gp + "\n" +
+                    "if (!exists('term')) term = 'pngcairo'\nif (!exists('out')) out = '" + f.stem + ".png'\n" +
+                    "set terminal term size " + std::to_string(f.width) + "," + std::to_string(f.height) +
+                    "\nset termoption noenhanced\nset output out\n" + f.plot + "\nunset output\n");
+  if (!gnuplotAvailable())
+    throw GnuplotMissing("gnuplot is not installed (or not on PATH): the figures need it (Debian: apt-get "
+                         "install gnuplot-nox); the data files and " + gp + " are written in " + dir);
+  std::vector<std::string> written;
+  for (const char* term : {"pngcairo", "svg"}) {
+    const std::string ext = std::string(term) == "svg" ? ".svg" : ".png";
+    const std::string tmp = f.stem + ".tmp" + ext;
+    const std::string err = (fs::path(dir) / (f.stem + ".gnuplot.err")).string();
+    const std::string cmd = "cd " + shellQuote(dir) + " && gnuplot -e " +
+                            shellQuote("term='" + std::string(term) + "'; out='" + tmp + "'") + " " +
+                            shellQuote(gp) + " 2>" + shellQuote(err);
+    const int rc = std::system(cmd.c_str());
+    const std::string messages = readFile(err);
+    std::remove(err.c_str());
+    const fs::path tmp_path = fs::path(dir) / tmp, final_path = fs::path(dir) / (f.stem + ext);
+    if (rc != 0 || !fs::exists(tmp_path)) {
+      fs::remove(tmp_path, ec);
+      throw std::runtime_error("gnuplot failed on " + (fs::path(dir) / gp).string() + ": " + messages);
+    }
+    fs::rename(tmp_path, final_path, ec);
+    if (ec) throw std::runtime_error("cannot write " + final_path.string() + ": " + ec.message());
+    written.push_back(final_path.string());
+  }
+  return written;
+}
+
+}  // namespace discern::apps

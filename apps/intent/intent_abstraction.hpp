@@ -1,0 +1,64 @@
+#pragma once
+/// \file intent_abstraction.hpp
+/// The abstraction stage of the intent pipeline: for one intent's samples of f^x, f^y (inputs
+/// [p_x, v_x, p_y, v_y]) and f^c (inputs [p_x, v_x, v_y]): input scaling (each input to [0, 1]
+/// over the training data), Algorithm 1 (delta_q), the Lipschitz constant (eq. (3)), the
+/// data-driven bounds (Prop. 1), then for each number of regions N the piecewise-affine
+/// abstraction (Alg. 3 with Alg. 2) with N pieces along the split state dimensions (default
+/// p_x; NOTES.md: the paper leaves this open) and its soundness check (15).
+///
+/// Noise: the raw per-input noise bounds n_k (intent_samples.hpp) become, in scaled inputs,
+/// eps_q = ||(n_k / scale_k)_k|| in the chosen norm (exact for the norm, instead of the
+/// conservative 1/min scale of InputScaling::apply).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "abstraction/data_driven_bounds.hpp"
+#include "abstraction/norm.hpp"
+#include "abstraction/pwa_abstraction.hpp"
+#include "abstraction/soundness_check.hpp"
+#include "apps/intent/intent_samples.hpp"
+
+namespace discern::apps::intent {
+
+struct AbstractionStageOptions {
+  abstraction::Norm norm = abstraction::Norm::Inf;
+  double delta_q = 0.03;       ///< Alg. 1 merge radius (scaled inputs)
+  double resolution = 0.25;    ///< Alg. 2 grid resolution r (scaled inputs)
+  double margin = 0.25;        ///< region margin around the data (scaled), also added to the bound box
+  double lipschitz_factor = 1.0;  ///< L used = factor * estimate (3)
+  std::vector<int> split_states = {0};  ///< state indices split into N pieces (0 p_x)
+  int threads = 0;
+};
+
+/// One unknown function (f^x, f^y or f^c) of one intent.
+struct FunctionModel {
+  std::string name;                     ///< "a_x", "a_y", "p_y"
+  std::vector<int> state_of_input;      ///< state index of each input
+  abstraction::SampleSet raw;           ///< training samples, raw units
+  abstraction::InputScaling scaling;
+  std::size_t merged_points = 0;
+  double lipschitz_estimate = 0.0;      ///< eq. (3) on the merged samples (scaled inputs)
+  double lipschitz = 0.0;               ///< used: factor * estimate
+  double eps_q_scaled = 0.0;
+  std::shared_ptr<abstraction::DataDrivenBounds> bounds;  ///< scaled inputs
+  std::vector<abstraction::PwaAbstraction> pwa;           ///< per number of regions
+  std::vector<abstraction::SoundnessReport> soundness;    ///< per number of regions
+  std::vector<double> band_mean, band_max;                ///< at the raw training points, per N
+  std::vector<std::size_t> outside;                       ///< training points outside the domain, per N
+  double seconds_data = 0.0;                              ///< scaling + Alg. 1 + (3) + index
+  std::vector<double> seconds_pwa;                        ///< per N (abstraction + check)
+};
+
+/// Data side of one function: scaling, Alg. 1, (3), Prop. 1 bounds.
+FunctionModel buildFunctionData(std::string name, std::vector<int> state_of_input, const abstraction::SampleSet& raw,
+                                const std::vector<double>& input_noise, const AbstractionStageOptions& options);
+
+/// Adds the piecewise-affine abstraction with `regions` pieces along the split states.
+void addPwa(FunctionModel& f, int regions, const AbstractionStageOptions& options);
+
+/// The pieces per input for N regions (N on the inputs that are split states, 1 elsewhere).
+std::vector<int> piecesFor(const std::vector<int>& state_of_input, const std::vector<int>& split_states, int regions);
+
+}  // namespace discern::apps::intent

@@ -1,0 +1,73 @@
+#include "apps/intent/intent_figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "apps/intent/abstraction_slice.hpp"
+
+namespace discern::apps::intent {
+
+GnuplotFigure figureOne(const IntentRun& run, std::size_t n) {
+  const FunctionModel& fc = run.functions[0][2];
+  std::vector<double> lo, hi;
+  fc.raw.inputRange(lo, hi);
+  const std::vector<double> fixed = medianInputs(fc.raw);
+  const SliceCurve c = evaluateSlice(fc.pwa[n], *fc.bounds, 0, fixed, lo[0], hi[0], 600);
+  return sliceFigure("fig1",
+                     fmt::format("Fig. 1: f^c of Model I (left lane change), N = {}, slice at v_x = {:.2f} m/s, "
+                                 "v_y = {:.2f} m/s",
+                                 run.options.regions[n], fixed[1], fixed[2]),
+                     "p_x (m)", "p_y (m)", c, fc.raw);
+}
+
+GnuplotFigure figureTwo(const IntentRun& run, std::size_t n) {
+  GnuplotFigure f;
+  f.stem = "fig2";
+  f.width = 1400;
+  f.height = 800;
+  std::string plot = "set multiplot layout 2,3 title " +
+                     gnuplotQuote(fmt::format("Fig. 2: test trajectories with their model's f^c band (N = {}) "
+                                              "and the flags of Alg. 4", run.options.regions[n])) +
+                     "\nset grid\nset datafile missing 'nan'\n";
+  const double dt = run.dt;
+  for (int i = 0; i < kIntents; ++i) {
+    const OnlineTrace& tr = run.online[i];
+    const IntentWindow& w = run.windows[tr.window];
+    const FunctionModel& fc = run.functions[i][2];
+    std::string traj = "# t p_y f_lo_pwa f_up_pwa (model " + std::string(intentModel(tr.intent)) + ")\n";
+    for (std::size_t t = 0; t < w.x.size(); ++t) {
+      const double z[3] = {w.x[t][0], w.x[t][1], w.x[t][3]};
+      double l = NAN, u = NAN;
+      if (!fc.pwa[n].evaluateRaw(z, l, u)) l = u = NAN;
+      traj += fmt::format("{:.6g} {:.17g} {:.17g} {:.17g}\n", t * dt, w.x[t][2], l, u);
+    }
+    const std::string tf = fmt::format("fig2_trajectory_{}.dat", intentName(tr.intent));
+    f.data.push_back({tf, traj});
+    plot += "set title " + gnuplotQuote(fmt::format("Model {} ({}) test trajectory", intentModel(tr.intent),
+                                                    intentTitle(tr.intent))) +
+            "\nset xlabel 't (s)'\nset ylabel 'p_y (m)'\nset key bottom right\n" + "plot " + gnuplotQuote(tf) +
+            " using 1:3:4 with filledcurves fc rgb '#9ecae1' fs transparent solid 0.5 title 'f^c band', " +
+            gnuplotQuote(tf) + " using 1:2 with lines lw 2 lc rgb '#08519c' title 'p_y'\n";
+  }
+  for (int i = 0; i < kIntents; ++i) {
+    const OnlineTrace& tr = run.online[i];
+    const auto& flags = tr.result[n].flags;
+    std::string text = "# t flag_I flag_II flag_III (test trajectory of model " + std::string(intentModel(tr.intent)) + ")\n";
+    const std::size_t steps = flags.empty() ? 0 : flags[0].size();
+    for (std::size_t t = 0; t < steps; ++t)
+      text += fmt::format("{:.6g} {} {} {}\n", t * dt, flags[0][t], flags[1][t], flags[2][t]);
+    const std::string ff = fmt::format("fig2_flags_{}.dat", intentName(tr.intent));
+    f.data.push_back({ff, text});
+    plot += "set title " + gnuplotQuote(fmt::format("flags, test trajectory of Model {}", intentModel(tr.intent))) +
+            "\nset xlabel 't (s)'\nset ylabel 'flag'\nset yrange [-0.1:1.3]\nset key top right\n" + "plot " +
+            gnuplotQuote(ff) + " using 1:($2+0.04) with steps lw 2 title 'Flag I', " + gnuplotQuote(ff) +
+            " using 1:3 with steps lw 2 title 'Flag II', " + gnuplotQuote(ff) +
+            " using 1:($4-0.04) with steps lw 2 title 'Flag III'\nset autoscale y\n";
+  }
+  f.plot = plot + "unset multiplot";
+  return f;
+}
+
+}  // namespace discern::apps::intent

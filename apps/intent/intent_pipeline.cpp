@@ -1,0 +1,309 @@
+#include "apps/intent/intent_pipeline.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "apps/intent/highd_reader.hpp"
+#include "core/error.hpp"
+#include "discrimination/vehicle_model.hpp"
+
+namespace discern::apps::intent {
+namespace dd = discern::discrimination;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// Progress on stderr: "[intent] stage: what (elapsed 12.3 s)".
+class Progress {
+ public:
+  explicit Progress(const IntentOptions& o) : fn_(o.progress), t0_(Clock::now()) {}
+  void operator()(const std::string& stage, const std::string& what) const {
+    if (fn_) fn_(fmt::format("[intent {:7.1f} s] {}: {}", since(t0_), stage, what));
+  }
+
+ private:
+  std::function<void(const std::string&)> fn_;
+  Clock::time_point t0_;
+};
+
+struct StageTimer {
+  IntentRun& run;
+  std::string name;
+  Clock::time_point t0 = Clock::now();
+  ~StageTimer() { run.stages.push_back({name, since(t0)}); }
+};
+
+void loadData(IntentRun& run, const Progress& progress) {
+  const IntentOptions& o = run.options;
+  std::vector<std::string> paths = o.data;
+  if (paths.empty()) {
+    const std::string dir = (std::filesystem::path(o.out) / "data").string();
+    HighwayOptions h = o.highway;
+    h.seed = o.seed;
+    writeHighway(dir, h);
+    run.data_source = fmt::format("built-in synthetic highway (seed {}, {} vehicles x {} recording(s)), written to {}",
+                                  o.seed, h.vehicles, h.recordings, dir);
+    paths = {dir};
+    progress("data", "generated " + dir);
+  } else {
+    for (const std::string& p : paths) run.data_source += (run.data_source.empty() ? "" : ", ") + p;
+  }
+  const HighdData data = readHighd(paths);
+  run.tracks = data.tracks.size();
+  progress("data", fmt::format("{} recording(s), {} tracks read", data.recordings.size(), data.tracks.size()));
+  WindowOptions wo = o.windows;
+  wo.seed = o.seed;
+  run.windows = extractWindows(data.tracks, wo);
+  if (run.windows.empty()) throw core::InputError("intent: no lane-change or lane-keeping window in the data");
+  run.dt = run.windows.front().dt;
+  SplitOptions so = o.split;
+  so.seed = o.seed;
+  run.split = splitByVehicle(run.windows, so);
+  for (int i = 0; i < kIntents; ++i) {
+    if (run.split.train[i].empty() || run.split.test[i].empty())
+      throw core::InputError(fmt::format("intent: the data hold {} training and {} test windows of intent '{}'; "
+                                         "every intent needs both",
+                                         run.split.train[i].size(), run.split.test[i].size(),
+                                         intentName(static_cast<Intent>(i))));
+    progress("windows", fmt::format("{}: {} train, {} test", intentName(static_cast<Intent>(i)),
+                                    run.split.train[i].size(), run.split.test[i].size()));
+  }
+}
+
+/// The f^c band of the model: the abstraction of g^c widened by the relation half-width
+/// (NoiseBounds::py_relation). Applied after the soundness check of the abstraction of g^c.
+void widenBands(FunctionModel& f, double width) {
+  if (width <= 0) return;
+  for (std::size_t n = 0; n < f.pwa.size(); ++n) {
+    for (abstraction::PwaRegion& r : f.pwa[n].regions) {
+      r.planes.F_lo -= width;
+      r.planes.F_up += width;
+      r.theta += 2 * width;
+    }
+    f.band_mean[n] += 2 * width;
+    f.band_max[n] += 2 * width;
+  }
+}
+
+void buildAbstractions(IntentRun& run, const Progress& progress) {
+  const IntentOptions& o = run.options;
+  for (int i = 0; i < kIntents; ++i) {
+    run.samples[i] = buildSamples(run.split.train[i], o.noise);
+    const IntentSamples& s = run.samples[i];
+    const std::vector<double> nx(s.q_noise_x.begin(), s.q_noise_x.end()), nc(s.q_noise_c.begin(), s.q_noise_c.end());
+    auto& f = run.functions[i];
+    f[0] = buildFunctionData("a_x", kFxInputs, s.fx, nx, o.abstraction);
+    f[1] = buildFunctionData("a_y", kFxInputs, s.fy, nx, o.abstraction);
+    f[2] = buildFunctionData("p_y", kFcInputs, s.fc, nc, o.abstraction);
+    for (int k = 0; k < 3; ++k) {
+      for (int n : o.regions) addPwa(f[k], n, o.abstraction);
+      if (k == 2) widenBands(f[k], o.noise.py_relation);
+      progress("abstraction", fmt::format("{} {}: {} -> {} points, L = {:.4g}, band at N={} {:.3g}, soundness {:.2g}",
+                                          intentName(static_cast<Intent>(i)), f[k].name, f[k].raw.size(),
+                                          f[k].merged_points, f[k].lipschitz, o.regions.back(), f[k].band_mean.back(),
+                                          f[k].soundness.back().max_violation));
+    }
+  }
+}
+
+/// W and V of an intent's model (see IntentOptions::w_pos).
+void noiseBoxes(IntentRun& run) {
+  const IntentOptions& o = run.options;
+  for (int i = 0; i < kIntents; ++i) {
+    double a_max = 0.0;
+    for (int k = 0; k < 2; ++k) {
+      const auto& raw = run.functions[i][k].raw;
+      for (std::size_t j = 0; j < raw.size(); ++j) a_max = std::max(a_max, std::fabs(raw.p(j)) + raw.epsP(j));
+    }
+    const double w_pos = o.w_pos >= 0 ? o.w_pos : 0.5 * o.w_pos_factor * a_max * run.dt * run.dt;
+    run.W[i].lo = dd::Vector(4);
+    run.W[i].hi = dd::Vector(4);
+    run.W[i].hi << w_pos, o.w_vel + o.noise.a_relation * run.dt, w_pos, o.w_vel + o.noise.a_relation * run.dt;
+    run.W[i].lo = -run.W[i].hi;
+    run.V[i].hi = dd::Vector(4);
+    run.V[i].hi << o.noise.pos, o.noise.vel, o.noise.pos, o.noise.vel;
+    run.V[i].lo = -run.V[i].hi;
+  }
+}
+
+dd::DetectOptions detectOptions(const IntentOptions& o) {
+  dd::DetectOptions d;
+  d.t_max = o.t_max;
+  d.threads = o.threads;
+  d.horizon.formulation = o.formulation;
+  d.horizon.time_limit = o.milp_time_limit;
+  d.horizon.export_mps_dir = o.export_mps_dir;
+  return d;
+}
+
+void detection(IntentRun& run, const Progress& progress) {
+  const IntentOptions& o = run.options;
+  const std::vector<std::pair<int, int>> pairs = {{0, 1}, {1, 2}, {0, 2}};  // Table I order
+  run.pairs.clear();
+  for (auto [a, b] : pairs) run.pairs.push_back({a, b, {}, {}});
+  dd::DetectOptions d = detectOptions(o);
+  for (std::size_t n = 0; n < o.regions.size(); ++n) {
+    const auto& m = run.models[n];
+    const std::vector<dd::InclusionModel> list(m.begin(), m.end());
+    const std::vector<dd::PairResult> res = dd::detectPairs(list, pairs, d);
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      run.pairs[p].detect.push_back(res[p]);
+      progress("detectability", fmt::format("N={} pair {}&{}: T = {} ({}), {:.2f} s", o.regions[n],
+                                            intentModel(static_cast<Intent>(pairs[p].first)),
+                                            intentModel(static_cast<Intent>(pairs[p].second)),
+                                            res[p].detected ? std::to_string(res[p].T) : "none",
+                                            res[p].minimal ? "minimal" : "not proven minimal", res[p].seconds));
+    }
+  }
+  dd::DetectOptions dt = d;
+  dt.threads = 1;
+  for (std::size_t n = 0; n < o.regions.size(); ++n)
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      const auto& m = run.models[n];
+      run.pairs[p].transit.push_back(dd::pairTransitTime(m[pairs[p].first], m[pairs[p].second], dt));
+      progress("transit", fmt::format("N={} pair {}&{}: {} steps{}", o.regions[n],
+                                      intentModel(static_cast<Intent>(pairs[p].first)),
+                                      intentModel(static_cast<Intent>(pairs[p].second)), run.pairs[p].transit.back().T,
+                                      run.pairs[p].transit.back().bounded ? "" : " (not bounded within t_max)"));
+    }
+}
+
+void invalidation(IntentRun& run, const Progress& progress) {
+  const IntentOptions& o = run.options;
+  for (int i = 0; i < kIntents; ++i) {
+    OnlineTrace tr;
+    tr.intent = static_cast<Intent>(i);
+    const IntentWindow* w = run.split.test[i].front();
+    tr.window = static_cast<std::size_t>(w - run.windows.data());
+    const dd::Matrix y = windowOutputs(*w);
+    for (std::size_t n = 0; n < o.regions.size(); ++n) {
+      const auto& m = run.models[n];
+      dd::OnlineOptions on;
+      on.window = o.online_window;
+      on.T = static_cast<int>(w->x.size());
+      on.threads = o.threads;
+      on.horizon = detectOptions(o).horizon;
+      const auto t0 = Clock::now();
+      dd::OnlineResult r = dd::runOnline(std::vector<dd::InclusionModel>(m.begin(), m.end()), y, on);
+      tr.seconds.push_back(since(t0));
+      int at = 0;
+      for (int l = 0; l < kIntents; ++l)
+        if (l != i) at = r.t_max[l] < 0 || at < 0 ? -1 : std::max(at, r.t_max[l]);
+      tr.identified_at.push_back(at);
+      progress("invalidation", fmt::format("N={} test trajectory of model {}: t_max = {}, own model {}, {:.2f} s",
+                                           o.regions[n], intentModel(tr.intent), at,
+                                           r.t_max[i] < 0 ? "consistent" : "INVALIDATED", tr.seconds.back()));
+      tr.result.push_back(std::move(r));
+    }
+    run.online.push_back(std::move(tr));
+  }
+}
+
+int stepsOutside(const dd::InclusionModel& m, const IntentWindow& w) {
+  int out = 0;
+  for (const State& x : w.x) {
+    dd::Vector v(4);
+    v << x[0], x[1], x[2], x[3];
+    bool in = false;
+    for (const dd::StateRegion& r : m.regions)
+      if (((r.S * v).array() <= r.beta.array() + 1e-9).all()) in = true;
+    out += in ? 0 : 1;
+  }
+  return out;
+}
+
+void identification(IntentRun& run, const Progress& progress) {
+  const IntentOptions& o = run.options;
+  std::size_t done = 0, total = 0;
+  for (int i = 0; i < kIntents; ++i) total += run.split.test[i].size();
+  for (int i = 0; i < kIntents; ++i)
+    for (const IntentWindow* w : run.split.test[i]) {
+      Identification id;
+      id.window = static_cast<std::size_t>(w - run.windows.data());
+      id.intent = static_cast<Intent>(i);
+      const dd::Matrix y = windowOutputs(*w);
+      for (std::size_t n = 0; n < o.regions.size(); ++n) {
+        const auto& m = run.models[n];
+        const std::vector<int> valid =
+            dd::findModels(std::vector<dd::InclusionModel>(m.begin(), m.end()), y, detectOptions(o).horizon);
+        const bool own = std::find(valid.begin(), valid.end(), i) != valid.end();
+        id.valid.push_back(valid);
+        id.verdict.push_back(!own ? "wrong" : valid.size() == 1 ? "correct" : "ambiguous");
+        id.steps_outside.push_back(stepsOutside(m[i], *w));
+      }
+      run.identification.push_back(std::move(id));
+      ++done;
+      if (done % 5 == 0 || done == total) progress("identification", fmt::format("{} / {} test trajectories", done, total));
+    }
+}
+
+}  // namespace
+
+dd::Matrix windowOutputs(const IntentWindow& w) {
+  dd::Matrix y(static_cast<Eigen::Index>(w.x.size()), 4);
+  for (std::size_t t = 0; t < w.x.size(); ++t)
+    for (int k = 0; k < 4; ++k) y(static_cast<Eigen::Index>(t), k) = w.x[t][k];
+  return y;
+}
+
+dd::InclusionModel buildIntentModel(const IntentRun& run, int i, std::size_t n) {
+  dd::VehicleModelSpec spec;
+  spec.name = intentName(static_cast<Intent>(i));
+  spec.dt = run.dt;
+  spec.fx = &run.functions[i][0].pwa[n];
+  spec.fy = &run.functions[i][1].pwa[n];
+  spec.fc = &run.functions[i][2].pwa[n];
+  spec.fx_inputs = kFxInputs;
+  spec.fy_inputs = kFxInputs;
+  spec.fc_inputs = kFcInputs;
+  spec.W = run.W[i];
+  spec.V = run.V[i];
+  return dd::buildVehicleModel(spec);
+}
+
+IntentRun runIntentPipeline(const IntentOptions& options) {
+  IntentRun run;
+  run.options = options;
+  if (options.regions.empty()) throw core::InputError("intent: --regions needs at least one number");
+  for (int n : options.regions)
+    if (n < 1) throw core::InputError("intent: every number of regions must be >= 1");
+  const Progress progress(options);
+  {
+    StageTimer t{run, "data, windows, split"};
+    loadData(run, progress);
+  }
+  {
+    StageTimer t{run, "abstraction (Alg. 1, eq. 3, Prop. 1, Alg. 2/3, check)"};
+    buildAbstractions(run, progress);
+  }
+  {
+    StageTimer t{run, "inclusion models (18)-(21)"};
+    noiseBoxes(run);
+    for (std::size_t n = 0; n < options.regions.size(); ++n) {
+      std::array<dd::InclusionModel, kIntents> m;
+      for (int i = 0; i < kIntents; ++i) m[i] = buildIntentModel(run, i, n);
+      run.models.push_back(std::move(m));
+    }
+    progress("models", fmt::format("{} x {} inclusion models", options.regions.size(), kIntents));
+  }
+  {
+    StageTimer t{run, "T-detectability and transit times (Table I)"};
+    detection(run, progress);
+  }
+  {
+    StageTimer t{run, "invalidation over time (Table II)"};
+    invalidation(run, progress);
+  }
+  {
+    StageTimer t{run, "identification of the held-out trajectories"};
+    identification(run, progress);
+  }
+  return run;
+}
+
+}  // namespace discern::apps::intent

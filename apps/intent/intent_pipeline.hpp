@@ -1,0 +1,108 @@
+#pragma once
+/// \file intent_pipeline.hpp
+/// The driver intent identification pipeline of the paper's case study (Sec. V), stage by stage:
+///   data (highD files, or the built-in synthetic highway) -> windows aligned on the lane change
+///   -> per-intent sample sets, train/test split by vehicle -> abstractions of f^x, f^y, f^c
+///   (intent_abstraction.hpp) for each number of regions N -> inclusion models (18)-(21)
+///   -> T-detectability of every pair with its domain transit time (Table I)
+///   -> invalidation of one held-out trajectory per intent over time (Table II, Fig. 2)
+///   -> identification of every held-out trajectory (correct / ambiguous / wrong).
+/// `runIntentPipeline` returns every number; intent_report.hpp writes the report folder.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "apps/intent/highway_generator.hpp"
+#include "apps/intent/intent_abstraction.hpp"
+#include "apps/intent/intent_samples.hpp"
+#include "apps/intent/intent_windows.hpp"
+#include "discrimination/detectability.hpp"
+#include "discrimination/inclusion_model.hpp"
+#include "discrimination/invalidation.hpp"
+
+namespace discern::apps::intent {
+
+struct IntentOptions {
+  std::vector<std::string> data;  ///< highD folders/files; empty: generate the built-in data
+  std::string out = "intent_report";
+  std::uint64_t seed = 1;
+  std::vector<int> regions = {2, 3, 4};
+  HighwayOptions highway;         ///< built-in data (its seed is `seed`)
+  WindowOptions windows;
+  NoiseBounds noise;              ///< measurement noise bounds (also V)
+  SplitOptions split;
+  AbstractionStageOptions abstraction;
+  /// Process noise W = [w_px, w_vx, w_py, w_vy] (symmetric). w_pos < 0: automatic, the Euler
+  /// residual bound 1/2 a_max dt^2 with a_max = w_pos_factor * the largest |a| of the training data.
+  double w_pos = -1.0, w_pos_factor = 1.25;
+  double w_vel = 0.02;
+  int t_max = 150;                ///< largest T of the detection searches
+  discrimination::Formulation formulation = discrimination::Formulation::Sos1;
+  double milp_time_limit = 5.0;   ///< per MILP
+  discrimination::Window online_window = discrimination::Window::AllData;
+  int threads = 2;
+  std::string export_mps_dir;     ///< "" = none; else every MILP is written there (MPS)
+  bool figures = true;
+  /// Progress lines (stage, how far, elapsed); empty = silent.
+  std::function<void(const std::string&)> progress;
+};
+
+struct PairTable {
+  int a = 0, b = 0;
+  std::vector<discrimination::PairResult> detect;       ///< per N
+  std::vector<discrimination::TransitResult> transit;   ///< per N
+};
+
+struct OnlineTrace {
+  Intent intent = Intent::Keep;
+  std::size_t window = 0;  ///< index into IntentRun::windows
+  std::vector<discrimination::OnlineResult> result;  ///< per N
+  std::vector<int> identified_at;   ///< per N: max over the other models of t_max (-1: not all)
+  std::vector<double> seconds;      ///< per N
+};
+
+struct Identification {
+  std::size_t window = 0;
+  Intent intent = Intent::Keep;
+  std::vector<std::vector<int>> valid;  ///< per N: models not invalidated by the whole trajectory
+  std::vector<std::string> verdict;     ///< per N: correct, ambiguous, wrong
+  std::vector<int> steps_outside;       ///< per N: states outside the true model's domain
+};
+
+struct StageTime {
+  std::string stage;
+  double seconds = 0.0;
+};
+
+struct IntentRun {
+  IntentOptions options;
+  std::string data_source;  ///< "built-in synthetic highway (seed S)" or the paths
+  std::size_t tracks = 0;
+  std::vector<IntentWindow> windows;
+  Split split;
+  double dt = 0.0;
+  std::array<IntentSamples, kIntents> samples;
+  /// [intent][0 f^x, 1 f^y, 2 f^c]
+  std::array<std::array<FunctionModel, 3>, kIntents> functions;
+  std::array<discrimination::Box, kIntents> W, V;
+  std::vector<std::array<discrimination::InclusionModel, kIntents>> models;  ///< per N
+  std::vector<PairTable> pairs;            ///< (I,II), (II,III), (I,III) as in Table I
+  std::vector<OnlineTrace> online;         ///< one per intent (Table II, Fig. 2)
+  std::vector<Identification> identification;
+  std::vector<StageTime> stages;
+  std::vector<std::string> figures;        ///< files written
+  std::string figure_error;                ///< why figures are missing ("" if drawn)
+};
+
+/// Runs every stage; throws core::InputError on bad data or options.
+IntentRun runIntentPipeline(const IntentOptions& options);
+
+/// The vehicle inclusion model of intent i with the abstractions of regions index n.
+discrimination::InclusionModel buildIntentModel(const IntentRun& run, int intent, std::size_t n);
+
+/// The measured output trajectory (N x 4) of a window: its normalized states.
+discrimination::Matrix windowOutputs(const IntentWindow& w);
+
+}  // namespace discern::apps::intent

@@ -1,0 +1,278 @@
+#include "apps/intent/intent_report.hpp"
+
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "apps/gnuplot.hpp"
+#include "apps/intent/intent_figures.hpp"
+#include "core/error.hpp"
+
+namespace discern::apps::intent {
+namespace fs = std::filesystem;
+namespace {
+
+const char* kPairNames[3] = {"(i) Model I & Model II", "(ii) Model II & Model III", "(iii) Model I & Model III"};
+const char* kModelNames[3] = {"(i) Model I", "(ii) Model II", "(iii) Model III"};
+
+/// Index of N in the paper's columns (-1 if the paper has no such column).
+int paperColumn(int regions) {
+  for (int k = 0; k < 3; ++k)
+    if (PaperTables::kRegions[k] == regions) return k;
+  return -1;
+}
+
+double cpuSum(const IntentRun& run) {
+  double s = 0;
+  for (const PairTable& p : run.pairs)
+    for (const auto& d : p.detect) s += d.seconds;
+  return s;
+}
+
+std::string tString(const discrimination::PairResult& d) {
+  return d.detected ? std::to_string(d.T) + (d.minimal ? "" : "*") : fmt::format("> {}", d.t_max);
+}
+
+std::string modelList(const std::vector<int>& valid) {
+  std::string s;
+  for (int l : valid) s += std::string(s.empty() ? "" : "+") + intentModel(static_cast<Intent>(l));
+  return s.empty() ? "none" : s;
+}
+
+}  // namespace
+
+std::string tableOneText(const IntentRun& run) {
+  const auto& R = run.options.regions;
+  std::string s = "TABLE I: guaranteed detection time T (steps of dt = " + fmt::format("{:g}", run.dt) +
+                  " s), domain transit time, CPU time; paper's values in brackets\n\n";
+  s += "| pair | | " ;
+  for (int n : R) s += fmt::format("N = {} | ", n);
+  s += "\n|---|---|" + std::string(R.size() * 4, '-') + "\n";
+  for (std::size_t p = 0; p < run.pairs.size(); ++p) {
+    const PairTable& pt = run.pairs[p];
+    std::string rowT = fmt::format("| {} | T (steps) [paper] | ", kPairNames[p]);
+    std::string rowS = "| | T (s) | ", rowX = "| | transit time (steps) | ", rowC = "| | CPU time (s) [paper] | ";
+    for (std::size_t n = 0; n < R.size(); ++n) {
+      const int c = paperColumn(R[n]);
+      const auto& d = pt.detect[n];
+      rowT += tString(d) + (c >= 0 ? fmt::format(" [{}]", PaperTables::kT[p][c]) : "") + " | ";
+      rowS += (d.detected ? fmt::format("{:.2f}", d.T * run.dt) : "-") + " | ";
+      rowX += (pt.transit[n].bounded ? std::to_string(pt.transit[n].T) : fmt::format(">= {}", pt.transit[n].T)) + " | ";
+      rowC += fmt::format("{:.2f}", d.seconds) + (c >= 0 ? fmt::format(" [{}]", PaperTables::kTCpu[p][c]) : "") + " | ";
+    }
+    s += rowT + "\n" + rowS + "\n" + rowX + "\n" + rowC + "\n";
+  }
+  s += fmt::format("\nTable I CPU time, all {} searches: {:.2f} s. (* = an unknown answer left T not proven minimal)\n",
+                   run.pairs.size() * R.size(), cpuSum(run));
+  return s;
+}
+
+std::string tableTwoText(const IntentRun& run) {
+  const auto& R = run.options.regions;
+  std::string s = "TABLE II: invalidation of one held-out test trajectory per model: t_max = the step at which every "
+                  "other model is invalidated (Alg. 4, " +
+                  std::string(run.options.online_window == discrimination::Window::AllData ? "all data so far" : "sliding window") +
+                  "); paper's values in brackets\n\n| model | | ";
+  for (int n : R) s += fmt::format("N = {} | ", n);
+  s += "\n|---|---|" + std::string(R.size() * 4, '-') + "\n";
+  for (int i = 0; i < kIntents; ++i) {
+    const OnlineTrace& tr = run.online[i];
+    std::string rowT = fmt::format("| {} | t_max (steps) [paper] | ", kModelNames[i]);
+    std::string rowS = "| | t_max (s) | ", rowO = "| | own model | ", rowC = "| | CPU time (s) [paper] | ";
+    for (std::size_t n = 0; n < R.size(); ++n) {
+      const int c = paperColumn(R[n]);
+      const int at = tr.identified_at[n];
+      rowT += (at >= 0 ? std::to_string(at) : "not identified") + (c >= 0 ? fmt::format(" [{}]", PaperTables::kTmax[i][c]) : "") + " | ";
+      rowS += (at >= 0 ? fmt::format("{:.2f}", at * run.dt) : "-") + " | ";
+      rowO += std::string(tr.result[n].t_max[i] < 0 ? "consistent" : "INVALIDATED") + " | ";
+      rowC += fmt::format("{:.2f}", tr.seconds[n]) + (c >= 0 ? fmt::format(" [{}]", PaperTables::kTmaxCpu[i][c]) : "") + " | ";
+    }
+    s += rowT + "\n" + rowS + "\n" + rowO + "\n" + rowC + "\n";
+  }
+  return s;
+}
+
+std::string identificationText(const IntentRun& run, ReportSummary* sum) {
+  const auto& R = run.options.regions;
+  std::string s = "IDENTIFICATION of every held-out test trajectory (Thm 2 on the whole trajectory, each model)\n\n"
+                  "| N | model | trajectories | correct | ambiguous | wrong |\n|---|---|---|---|---|---|\n";
+  for (std::size_t n = 0; n < R.size(); ++n)
+    for (int i = 0; i < kIntents; ++i) {
+      int c = 0, a = 0, w = 0;
+      for (const Identification& id : run.identification) {
+        if (static_cast<int>(id.intent) != i) continue;
+        const std::string& v = id.verdict[n];
+        (v == "correct" ? c : v == "ambiguous" ? a : w)++;
+      }
+      if (sum) sum->correct += c, sum->ambiguous += a, sum->wrong += w;
+      s += fmt::format("| {} | {} | {} | {} | {} | {} |\n", R[n], intentModel(static_cast<Intent>(i)), c + a + w, c, a, w);
+    }
+  return s;
+}
+
+namespace {
+
+std::string abstractionText(const IntentRun& run) {
+  const auto& R = run.options.regions;
+  std::string s = "| model | function | samples | after Alg. 1 | L (scaled) | eps_q (scaled) |";
+  for (int n : R) s += fmt::format(" band N={} (mean / max) |", n);
+  s += " largest soundness violation |\n|---|---|---|---|---|---|" + std::string(R.size() * 4 + 4, '-') + "\n";
+  for (int i = 0; i < kIntents; ++i)
+    for (const FunctionModel& f : run.functions[i]) {
+      s += fmt::format("| {} | {} | {} | {} | {:.4g} | {:.3g} |", intentModel(static_cast<Intent>(i)), f.name, f.raw.size(),
+                       f.merged_points, f.lipschitz, f.eps_q_scaled);
+      double worst = -1e300;
+      for (std::size_t n = 0; n < R.size(); ++n) {
+        s += fmt::format(" {:.3g} / {:.3g} |", f.band_mean[n], f.band_max[n]);
+        worst = std::max(worst, f.soundness[n].max_violation);
+      }
+      s += fmt::format(" {:.3g} |\n", worst);
+    }
+  return s;
+}
+
+nlohmann::json parametersJson(const IntentRun& run) {
+  const IntentOptions& o = run.options;
+  nlohmann::json j;
+  j["data"] = run.data_source;
+  j["seed"] = o.seed;
+  j["regions"] = o.regions;
+  j["split_states"] = o.abstraction.split_states;
+  j["split_states_names"] = nlohmann::json::array();
+  const char* names[4] = {"p_x", "v_x", "p_y", "v_y"};
+  for (int k : o.abstraction.split_states) j["split_states_names"].push_back(names[k]);
+  j["dt"] = run.dt;
+  j["window"] = {{"before_s", o.windows.before}, {"length_s", o.windows.length}, {"dt_s", o.windows.dt}};
+  j["noise"] = {{"pos_m", o.noise.pos}, {"vel_mps", o.noise.vel}};
+  j["split"] = {{"test_fraction", o.split.test_fraction}, {"max_train", o.split.max_train}, {"max_test", o.split.max_test}};
+  j["abstraction"] = {{"norm", std::string(abstraction::toString(o.abstraction.norm))},
+                      {"delta_q", o.abstraction.delta_q},
+                      {"resolution", o.abstraction.resolution},
+                      {"margin", o.abstraction.margin},
+                      {"lipschitz_factor", o.abstraction.lipschitz_factor}};
+  j["t_max"] = o.t_max;
+  j["formulation"] = discrimination::toString(o.formulation);
+  j["milp_time_limit_s"] = o.milp_time_limit;
+  j["online_window"] = o.online_window == discrimination::Window::AllData ? "all" : "sliding";
+  j["threads"] = o.threads;
+  if (o.data.empty()) {
+    const HighwayOptions& h = o.highway;
+    j["highway"] = {{"vehicles", h.vehicles}, {"recordings", h.recordings}, {"frame_rate", h.frame_rate},
+                    {"lanes", h.lanes}, {"lane_width", h.lane_width}, {"road_length", h.road_length},
+                    {"v_min", h.v_min}, {"v_max", h.v_max}, {"v_pref", h.v_pref}, {"k_x", h.k_x},
+                    {"ax_amplitude", h.ax_amplitude}, {"ax_left", h.ax_left}, {"ax_right", h.ax_right},
+                    {"offset_max", h.offset_max}, {"drift_max", h.drift_max},
+                    {"duration_min", h.duration_min}, {"duration_max", h.duration_max},
+                    {"crossing_min", h.crossing_min}, {"crossing_max", h.crossing_max},
+                    {"pos_noise", h.pos_noise}, {"vel_noise", h.vel_noise}, {"acc_noise", h.acc_noise}};
+  }
+  for (int i = 0; i < kIntents; ++i) {
+    nlohmann::json m;
+    m["W_hi"] = std::vector<double>(run.W[i].hi.data(), run.W[i].hi.data() + 4);
+    m["V_hi"] = std::vector<double>(run.V[i].hi.data(), run.V[i].hi.data() + 4);
+    m["train_windows"] = run.split.train[i].size();
+    m["test_windows"] = run.split.test[i].size();
+    for (const FunctionModel& f : run.functions[i])
+      m["functions"][f.name] = {{"samples", f.raw.size()}, {"merged", f.merged_points}, {"lipschitz", f.lipschitz},
+                                {"lipschitz_estimate", f.lipschitz_estimate}, {"eps_q_scaled", f.eps_q_scaled},
+                                {"band_mean", f.band_mean}, {"band_max", f.band_max}};
+    j["models"][intentModel(static_cast<Intent>(i))] = m;
+  }
+  return j;
+}
+
+std::string table1Csv(const IntentRun& run) {
+  std::string s = "pair,regions,T,T_seconds,detected,minimal,transit_steps,transit_bounded,cpu_seconds,milps,paper_T,paper_cpu_seconds\n";
+  for (std::size_t p = 0; p < run.pairs.size(); ++p)
+    for (std::size_t n = 0; n < run.options.regions.size(); ++n) {
+      const auto& d = run.pairs[p].detect[n];
+      const auto& t = run.pairs[p].transit[n];
+      const int c = paperColumn(run.options.regions[n]);
+      s += fmt::format("{}&{},{},{},{},{},{},{},{},{:.4f},{},{},{}\n", intentModel(static_cast<Intent>(run.pairs[p].a)),
+                       intentModel(static_cast<Intent>(run.pairs[p].b)), run.options.regions[n], d.detected ? d.T : -1,
+                       d.detected ? d.T * run.dt : -1.0, d.detected, d.minimal, t.T, t.bounded, d.seconds, d.tries.size(),
+                       c >= 0 ? std::to_string(PaperTables::kT[p][c]) : "", c >= 0 ? fmt::format("{}", PaperTables::kTCpu[p][c]) : "");
+    }
+  return s;
+}
+
+std::string table2Csv(const IntentRun& run) {
+  std::string s = "model,regions,t_max,t_max_seconds,own_model_consistent,cpu_seconds,paper_t_max,paper_cpu_seconds\n";
+  for (int i = 0; i < kIntents; ++i)
+    for (std::size_t n = 0; n < run.options.regions.size(); ++n) {
+      const OnlineTrace& tr = run.online[i];
+      const int c = paperColumn(run.options.regions[n]);
+      const int at = tr.identified_at[n];
+      s += fmt::format("{},{},{},{},{},{:.4f},{},{}\n", intentModel(tr.intent), run.options.regions[n], at,
+                       at >= 0 ? at * run.dt : -1.0, tr.result[n].t_max[i] < 0, tr.seconds[n],
+                       c >= 0 ? std::to_string(PaperTables::kTmax[i][c]) : "", c >= 0 ? fmt::format("{}", PaperTables::kTmaxCpu[i][c]) : "");
+    }
+  return s;
+}
+
+std::string identificationCsv(const IntentRun& run) {
+  std::string s = "vehicle,first_frame,true_model,regions,valid_models,verdict,steps_outside_own_domain\n";
+  for (const Identification& id : run.identification)
+    for (std::size_t n = 0; n < run.options.regions.size(); ++n) {
+      const IntentWindow& w = run.windows[id.window];
+      s += fmt::format("{},{},{},{},{},{},{}\n", w.vehicle, w.first_frame, intentModel(id.intent), run.options.regions[n],
+                       modelList(id.valid[n]), id.verdict[n], id.steps_outside[n]);
+    }
+  return s;
+}
+
+}  // namespace
+
+ReportSummary writeIntentReport(IntentRun& run) {
+  const IntentOptions& o = run.options;
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec) throw core::InputError(o.out, 0, {}, "cannot create folder: " + ec.message());
+  auto path = [&](const std::string& name) { return (fs::path(o.out) / name).string(); };
+
+  if (o.figures) {
+    const std::size_t n = o.regions.size() - 1;
+    try {
+      for (const GnuplotFigure& f : {figureOne(run, n), figureTwo(run, n)})
+        for (const std::string& p : renderFigure(f, o.out)) run.figures.push_back(p);
+    } catch (const GnuplotMissing& e) {
+      run.figure_error = e.what();
+    } catch (const std::runtime_error& e) {
+      run.figure_error = e.what();
+    }
+  }
+
+  ReportSummary sum;
+  const std::string t1 = tableOneText(run), t2 = tableTwoText(run), id = identificationText(run, &sum);
+  sum.sound = sum.wrong == 0;
+  std::string md = "# Driver intent identification\n\nData: " + run.data_source +
+                   fmt::format("\n\n{} tracks, {} windows (aligned {:g} s before the lane-marking crossing, {:g} s long, "
+                               "dt = {:g} s).\n\n",
+                               run.tracks, run.windows.size(), o.windows.before, o.windows.length, run.dt);
+  md += "## Table I\n\n" + t1 + "\n## Table II\n\n" + t2 + "\n## Identification\n\n" + id +
+        fmt::format("\nTotal: {} correct, {} ambiguous, {} wrong.\n", sum.correct, sum.ambiguous, sum.wrong);
+  md += "\n## Abstractions\n\nBands are f_up_pwa - f_lo_pwa at the raw training points (output units: m/s^2 for "
+        "a_x, a_y; m for p_y).\n\n" + abstractionText(run);
+  md += "\n## Parameters\n\n```json\n" + parametersJson(run).dump(2) + "\n```\n";
+  md += "\n## Stage times\n\n| stage | seconds |\n|---|---|\n";
+  for (const StageTime& st : run.stages) md += fmt::format("| {} | {:.2f} |\n", st.stage, st.seconds);
+  md += "\n## Figures\n\n";
+  if (run.figure_error.empty() && o.figures)
+    md += "![Fig. 1](fig1.png)\n\n![Fig. 2](fig2.png)\n";
+  else
+    md += "Not drawn: " + (o.figures ? run.figure_error : std::string("--no-figures")) + "\n";
+
+  writeTextFile(path("table1.csv"), table1Csv(run));
+  writeTextFile(path("table2.csv"), table2Csv(run));
+  writeTextFile(path("identification.csv"), identificationCsv(run));
+  writeTextFile(path("parameters.json"), parametersJson(run).dump(2) + "\n");
+  writeTextFile(path("report.md"), md);
+  sum.text = t1 + "\n" + t2 + "\n" + id +
+             fmt::format("\nidentified: {} correct, {} ambiguous, {} wrong\n", sum.correct, sum.ambiguous, sum.wrong);
+  if (!run.figure_error.empty()) sum.text += "figures: " + run.figure_error + "\n";
+  sum.text += "report: " + path("report.md") + "\n";
+  return sum;
+}
+
+}  // namespace discern::apps::intent

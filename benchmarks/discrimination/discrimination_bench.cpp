@@ -1,0 +1,242 @@
+// discern_discrimination_bench: solve time of the detection MILP (Theorem 1) against T, the
+// number of regions and the formulation, on seeded 4-D piecewise-affine model pairs resembling
+// the vehicle model (state [p_x, v_x, p_y, v_y], regions along p_x), and CBC on the same MPS files
+// (`cbc FILE -sec S -solve`). Prints one row per instance and formulation, then shifted
+// geometric means and ratios discern / CBC; then full T searches per pair (discern only).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "benchmarks/miplib/mip_peers.hpp"
+#include "benchmarks/netlib/process_runner.hpp"
+#include "core/mps.hpp"
+#include "discrimination/discrimination.hpp"
+#include "milp/branch_and_bound.hpp"
+
+namespace dd = discern::discrimination;
+using dd::Box;
+using dd::InclusionModel;
+using dd::Matrix;
+using dd::Vector;
+
+namespace {
+
+struct Settings {
+  std::vector<int> regions{1, 2, 4};
+  std::vector<int> horizons{25, 50, 100, 200};
+  std::vector<std::string> formulations{"sos1", "bigm", "hull"};
+  double time_limit = 60.0;
+  unsigned seed = 1;
+  bool cbc = true;
+  bool search = true;
+  std::string dir = "discrimination_bench_mps";
+  std::string search_formulation = "hull";
+  double lateral = 0.05;  ///< +- lateral acceleration of the two intents
+  double band = 0.3;      ///< half width of the acceleration bounds
+  double length = 300.0;  ///< p_x domain [0, length]
+  double dt = 0.04;
+};
+
+// A vehicle-like model: p_x+ = p_x + dt v_x, v_x+ = v_x + dt (e_x v_x + [a_lo, a_up]),
+// p_y+ = p_y + dt v_y, v_y+ = v_y + dt (e_y p_y + [b_lo, b_up]) + w, per region along p_x;
+// `lateral` shifts the lateral acceleration (the intent). Seeded.
+InclusionModel vehicleLike(const std::string& name, int regions, double lateral, unsigned seed,
+                           const Settings& s) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  InclusionModel m;
+  m.name = name;
+  m.state_names = {"p_x", "v_x", "p_y", "v_y"};
+  m.output_names = m.state_names;
+  m.C = Matrix::Identity(4, 4);
+  m.W = Box::uniform(4, -1e-3, 1e-3);
+  m.V = Box{Vector(4), Vector(4)};
+  m.V.hi << 0.5, 0.2, 0.1, 0.05;
+  m.V.lo = -m.V.hi;
+  for (int i = 0; i < regions; ++i) {
+    dd::StateRegion r;
+    r.S = Matrix::Zero(8, 4);
+    r.beta = Vector(8);
+    for (int k = 0; k < 4; ++k) {
+      r.S(2 * k, k) = 1.0;
+      r.S(2 * k + 1, k) = -1.0;
+    }
+    r.beta << s.length * (i + 1) / regions, -s.length * i / regions, 30.0, -20.0, 4.0, 4.0, 2.0, 2.0;
+    Matrix A = Matrix::Identity(4, 4);
+    A(0, 1) = A(2, 3) = s.dt;
+    A(1, 1) += s.dt * 0.01 * u(rng);
+    A(3, 2) += s.dt * (-0.05 + 0.01 * u(rng));
+    r.A_lo = r.A_up = A;
+    const double ax = 0.2 * u(rng), ay = lateral + 0.05 * u(rng), band = s.band;
+    r.h_lo = Vector::Zero(4);
+    r.h_up = Vector::Zero(4);
+    r.h_lo[1] = s.dt * (ax - band);
+    r.h_up[1] = s.dt * (ax + band);
+    r.h_lo[3] = s.dt * (ay - band);
+    r.h_up[3] = s.dt * (ay + band);
+    m.regions.push_back(r);
+  }
+  m.finalize();
+  return m;
+}
+
+double shiftedGeomean(const std::vector<double>& v, double shift) {
+  if (v.empty()) return 0.0;
+  double s = 0.0;
+  for (double x : v) s += std::log(x + shift);
+  return std::exp(s / v.size()) - shift;
+}
+
+struct Row {
+  int regions, T;
+  std::string form;
+  dd::SolveRecord rec;
+  discern::bench::MipRun cbc;
+};
+
+bool proven(const std::string& status) {
+  return status == "infeasible" || status == "optimal" || status == "feasible";
+}
+
+std::string discernStatus(const dd::SolveRecord& r) {
+  if (r.by_propagation) return "infeas(prop)";
+  return dd::toString(r.answer);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Settings s;
+  CLI::App app{"discern_discrimination_bench: detection MILPs vs T, regions, formulation; CBC"};
+  app.add_option("--regions", s.regions, "regions per model (list)")->delimiter(',');
+  app.add_option("--T", s.horizons, "horizons (list)")->delimiter(',');
+  app.add_option("--formulations", s.formulations, "sos1,bigm,hull")->delimiter(',');
+  app.add_option("--time-limit", s.time_limit, "seconds per solve (discern and CBC)");
+  app.add_option("--seed", s.seed, "generator seed");
+  app.add_option("--dir", s.dir, "directory for the MPS files");
+  app.add_option("--length", s.length, "p_x domain length");
+  app.add_option("--search-formulation", s.search_formulation, "formulation of the full searches");
+  app.add_option("--lateral", s.lateral, "lateral acceleration of the intents (+-)");
+  app.add_option("--band", s.band, "half width of the acceleration bounds");
+  bool no_cbc = false, no_search = false;
+  app.add_flag("--no-cbc", no_cbc, "skip CBC");
+  app.add_flag("--no-search", no_search, "skip the full T searches");
+  CLI11_PARSE(app, argc, argv);
+  s.cbc = !no_cbc && discern::bench::programExists("cbc");
+  s.search = !no_search;
+  std::filesystem::create_directories(s.dir);
+
+  fmt::print("detection MILPs of seeded vehicle-like pairs (4 states, regions along p_x in [0, {}], "
+             "dt {}), seed {}, time limit {} s\n", s.length, s.dt, s.seed, s.time_limit);
+  fmt::print("{:>3} {:>5} {:>5} {:>7} {:>7} {:>6} {:>6} | {:>12} {:>8} {:>8} | {:>12} {:>8} {:>8} | {:>7}\n",
+             "R", "T", "form", "rows", "cols", "bin", "fixed", "discern", "nodes", "time s",
+             "cbc", "nodes", "time s", "ratio");
+  std::vector<Row> rows;
+  for (int R : s.regions) {
+    const InclusionModel a = vehicleLike("left", R, s.lateral, s.seed * 100 + R, s);
+    const InclusionModel b = vehicleLike("right", R, -s.lateral, s.seed * 100 + R + 50, s);
+    for (int T : s.horizons)
+      for (const std::string& f : s.formulations) {
+        dd::HorizonOptions h;
+        h.formulation = dd::parseFormulation(f);
+        h.time_limit = s.time_limit;
+        Row row{R, T, f, {}, {}};
+        const discern::core::Model model = dd::buildDetectionMilp(a, b, T, h, &row.rec);
+        if (!row.rec.by_propagation) {
+          const std::string file = fmt::format("{}/R{}_T{}_{}.mps", s.dir, R, T, f);
+          discern::core::writeMps(model, file);
+          // discern on the model read back from the file (what CBC reads), feasibility mode.
+          const discern::core::Model back = discern::core::readMps(file);
+          discern::milp::Options mo;
+          mo.feasibility_mode = true;
+          mo.time_limit = s.time_limit;
+          const discern::milp::Result r = discern::milp::solve(back, mo);
+          row.rec.solve_seconds = r.seconds;
+          row.rec.nodes = r.nodes;
+          row.rec.status = r.status;
+          row.rec.answer = r.status == discern::core::Status::Infeasible ? dd::Feasibility::Infeasible
+                           : r.has_solution ? dd::Feasibility::Feasible : dd::Feasibility::Unknown;
+          if (s.cbc) row.cbc = discern::bench::runCbc(file, s.time_limit, false, 10.0);
+        }
+        const double t_discern = row.rec.build_seconds + row.rec.solve_seconds;
+        const std::string ratio = row.cbc.seconds > 0 ? fmt::format("{:.3f}", t_discern / row.cbc.seconds) : "-";
+        fmt::print("{:>3} {:>5} {:>5} {:>7} {:>7} {:>6} {:>6} | {:>12} {:>8} {:>8.3f} | {:>12} {:>8} {:>8.3f} | {:>7}\n",
+                   R, T, f, row.rec.rows, row.rec.cols, row.rec.binaries, row.rec.binaries_fixed,
+                   discernStatus(row.rec), row.rec.nodes, t_discern, row.cbc.status, row.cbc.nodes,
+                   row.cbc.seconds, ratio);
+        std::fflush(stdout);
+        rows.push_back(row);
+      }
+  }
+  // Summary per formulation: instances with a MILP, shifted geometric means (shift 1 s) of the
+  // time with an unsolved run counted at the time limit.
+  const double shift = 1.0;
+  fmt::print("\nsummary (shifted geometric mean of seconds, shift {} s; unsolved = time limit)\n", shift);
+  fmt::print("{:>6} {:>10} {:>10} {:>10} {:>10} {:>10} {:>12}\n", "form", "instances", "discern", "cbc",
+             "ratio", "solved d/c", "ratio R>=2");
+  for (const std::string& f : s.formulations) {
+    std::vector<double> td, tc, td2, tc2;
+    int solved_d = 0, solved_c = 0;
+    for (const Row& r : rows) {
+      if (r.form != f || r.rec.by_propagation || !s.cbc) continue;
+      const bool ok_d = r.rec.answer != dd::Feasibility::Unknown, ok_c = proven(r.cbc.status);
+      solved_d += ok_d;
+      solved_c += ok_c;
+      const double d = ok_d ? r.rec.build_seconds + r.rec.solve_seconds : s.time_limit;
+      const double c = ok_c ? r.cbc.seconds : s.time_limit;
+      td.push_back(d);
+      tc.push_back(c);
+      if (r.regions >= 2) {
+        td2.push_back(d);
+        tc2.push_back(c);
+      }
+    }
+    if (td.empty()) continue;
+    const double gd = shiftedGeomean(td, shift), gc = shiftedGeomean(tc, shift);
+    const double r2 = td2.empty() ? 0.0 : shiftedGeomean(td2, shift) / shiftedGeomean(tc2, shift);
+    fmt::print("{:>6} {:>10} {:>10.3f} {:>10.3f} {:>10.3f} {:>5}/{:<4} {:>12.3f}\n", f, td.size(), gd, gc,
+               gd / gc, solved_d, solved_c, r2);
+  }
+  // Consistency: every proven discern answer agrees with a proven CBC answer.
+  int disagree = 0;
+  for (const Row& r : rows) {
+    if (r.rec.by_propagation || !proven(r.cbc.status) || r.rec.answer == dd::Feasibility::Unknown) continue;
+    const bool d_inf = r.rec.answer == dd::Feasibility::Infeasible, c_inf = r.cbc.status == "infeasible";
+    if (d_inf != c_inf) {
+      ++disagree;
+      fmt::print("DISAGREEMENT R={} T={} {}: discern {} cbc {}\n", r.regions, r.T, r.form,
+                 dd::toString(r.rec.answer), r.cbc.status);
+    }
+  }
+  fmt::print("answers discern vs CBC: {} disagreements\n", disagree);
+
+  if (s.search) {
+    fmt::print("\nfull detection-time searches (doubling + bisection, {}, discern only)\n", s.search_formulation);
+    fmt::print("{:>3} {:>6} {:>8} {:>7} {:>10}\n", "R", "T", "minimal", "tries", "time s");
+    for (int R : s.regions) {
+      const InclusionModel a = vehicleLike("left", R, s.lateral, s.seed * 100 + R, s);
+      const InclusionModel b = vehicleLike("right", R, -s.lateral, s.seed * 100 + R + 50, s);
+      dd::DetectOptions o;
+      o.t_max = 512;
+      o.horizon.formulation = dd::parseFormulation(s.search_formulation);
+      o.horizon.time_limit = s.time_limit;
+      const dd::PairResult p = dd::detectionTime(a, b, o);
+      fmt::print("{:>3} {:>6} {:>8} {:>7} {:>10.3f}\n", R, p.detected ? std::to_string(p.T) : "none",
+                 p.minimal ? "yes" : "no", p.tries.size(), p.seconds);
+      std::string tries = "      tries (T:answer:binaries:nodes:seconds):";
+      for (const dd::SolveRecord& r : p.tries)
+        tries += fmt::format(" {}:{}:{}:{}:{:.2f}", r.T, r.by_propagation ? "prop" : dd::toString(r.answer),
+                             r.binaries, r.nodes, r.build_seconds + r.solve_seconds);
+      fmt::print("{}\n", tries);
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,33 @@
+#pragma once
+/// \file mip_peers.hpp
+/// Peer MILP solvers run as programs on the same files, and the parsing of their output:
+///   CBC   `cbc FILE [-maximize] -sec T -solve`  (CBC ignores an MPS OBJSENSE section, so a
+///         maximisation is passed as -maximize); parses "Result - ...", "Objective value:",
+///         "Enumerated nodes:".
+///   GLPK  `glpsol --mps FILE [--max] --tmlim T` (again with --freemps if glpsol rejects the
+///         file as fixed MPS; that run counts); parses the final "INTEGER OPTIMAL SOLUTION
+///         FOUND" / "TIME LIMIT EXCEEDED" / "PROBLEM HAS NO ... FEASIBLE SOLUTION", the last
+///         incumbent ("mip = X" or ">>>>> X") and the node counts "(active; done)".
+/// The time is the wall-clock time of the whole process (reading included).
+#include <optional>
+#include <string>
+
+namespace discern::bench {
+
+struct MipRun {
+  std::string status = "not_run";  ///< optimal, infeasible, time_limit, failed, ...
+  std::optional<double> objective;
+  long long nodes = -1;
+  double seconds = 0.0;
+};
+
+/// Parses CBC's terminal output.
+MipRun parseCbcOutput(const std::string& output);
+/// Parses glpsol's terminal output.
+MipRun parseGlpkOutput(const std::string& output);
+
+/// Runs the program on `file` with the time limit (killed after limit + grace seconds).
+MipRun runCbc(const std::string& file, double time_limit, bool maximize, double grace);
+MipRun runGlpk(const std::string& file, double time_limit, bool maximize, double grace);
+
+}  // namespace discern::bench

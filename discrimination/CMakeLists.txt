@@ -1,0 +1,5 @@
+file(GLOB DISCERN_DISCRIMINATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(discern_discrimination ${DISCERN_DISCRIMINATION_SOURCES})
+add_library(discern::discrimination ALIAS discern_discrimination)
+target_link_libraries(discern_discrimination PUBLIC discern_milp discern_abstraction Threads::Threads)
+target_compile_options(discern_discrimination PRIVATE -Wall -Wextra)

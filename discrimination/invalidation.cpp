@@ -1,0 +1,143 @@
+#include "discrimination/invalidation.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "core/error.hpp"
+#include "discrimination/horizon_builder.hpp"
+
+namespace discern::discrimination {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void checkOutputs(const InclusionModel& m, const Matrix& y) {
+  if (y.cols() != m.outputDim())
+    throw core::InputError("model " + m.name, 0, "outputs",
+                           "the data has " + std::to_string(y.cols()) + " outputs, the model " +
+                               std::to_string(m.outputDim()));
+  if (y.rows() < 1) throw core::InputError("model " + m.name, 0, "T", "empty output window");
+}
+
+/// Runs work(k) for k = 0..count-1 on up to `threads` workers.
+template <class Work>
+void parallelFor(int count, int threads, Work work) {
+  int workers = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
+  workers = std::clamp(workers, 1, std::max(1, count));
+  std::atomic<int> next{0};
+  auto loop = [&] {
+    for (int k = next++; k < count; k = next++) work(k);
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(loop);
+  loop();
+  for (std::thread& t : pool) t.join();
+}
+
+core::Model buildWithBoxes(const InclusionModel& m, const Matrix& y, const HorizonOptions& opt,
+                           SolveRecord& rec, const std::vector<Box>* start,
+                           std::vector<Box>* boxes_out) {
+  checkOutputs(m, y);
+  const int T = static_cast<int>(y.rows());
+  rec.T = T;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string name = "invalidate_" + m.name + "_T" + std::to_string(T);
+  const OutputWindow window{y};
+  const HorizonBoxes boxes = tightenSingle(m, T, &window, opt.tightening, start);
+  if (boxes_out) *boxes_out = boxes.x;
+  if (boxes.empty) {
+    markPropagationInfeasible(rec);
+    rec.build_seconds = secondsSince(t0);
+    return infeasiblePlaceholder(name);
+  }
+  HorizonBuilder builder(opt, rec, name);
+  const StateColumns x = builder.addCopy(m, boxes, "A");
+  builder.addMeasuredOutputs(m, x, y);
+  core::Model model = builder.finish();
+  rec.build_seconds = secondsSince(t0);
+  return model;
+}
+
+}  // namespace
+
+core::Model buildInvalidationMilp(const InclusionModel& m, const Matrix& y,
+                                  const HorizonOptions& opt, SolveRecord* record) {
+  SolveRecord local;
+  return buildWithBoxes(m, y, opt, record ? *record : local, nullptr, nullptr);
+}
+
+SolveRecord checkConsistent(const InclusionModel& m, const Matrix& y, const HorizonOptions& opt,
+                            const std::vector<Box>* start, std::vector<Box>* boxes_out) {
+  std::string file = "invalidate_" + m.name + "_T" + std::to_string(y.rows());
+  for (char& c : file)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_')) c = '_';
+  return buildAndSolve(
+      [&](const HorizonOptions& o, SolveRecord& rec) {
+        return buildWithBoxes(m, y, o, rec, start, boxes_out);
+      },
+      opt, file);
+}
+
+std::vector<int> findModels(const std::vector<InclusionModel>& models, const Matrix& y,
+                            const HorizonOptions& opt, std::vector<SolveRecord>* records) {
+  std::vector<int> valid;
+  if (records) records->clear();
+  for (int l = 0; l < static_cast<int>(models.size()); ++l) {
+    SolveRecord r = checkConsistent(models[l], y, opt);
+    if (r.answer != Feasibility::Infeasible) valid.push_back(l);  // Alg. 4 lines 4-6
+    if (records) records->push_back(r);
+  }
+  return valid;
+}
+
+OnlineResult runOnline(const std::vector<InclusionModel>& models, const Matrix& y,
+                       const OnlineOptions& opt) {
+  if (opt.window == Window::Sliding && opt.T < 1)
+    throw core::InputError({}, 0, "window", "window length must be at least 1");
+  for (const InclusionModel& m : models) checkOutputs(m, y);
+  const auto start = std::chrono::steady_clock::now();
+  const int L = static_cast<int>(models.size());
+  const int N = static_cast<int>(y.rows());
+  OnlineResult res;
+  res.flags.assign(L, std::vector<int>(N, 1));
+  res.t_max.assign(L, -1);
+  res.records.assign(L, {});
+  std::vector<std::vector<Box>> previous(L);  // AllData: boxes of the last window (reuse)
+  std::vector<char> invalid(L, 0);
+  for (int t = 0; t < N; ++t) {
+    const int first = opt.window == Window::AllData ? 0 : std::max(0, t - opt.T + 1);
+    const Matrix window = y.middleRows(first, t - first + 1);
+    parallelFor(L, opt.threads, [&](int l) {
+      if (opt.window == Window::AllData && invalid[l]) {
+        res.flags[l][t] = 0;  // a longer window only adds constraints: stays invalidated
+        return;
+      }
+      const bool reuse = opt.window == Window::AllData && !previous[l].empty();
+      std::vector<Box> boxes;
+      SolveRecord r = checkConsistent(models[l], window, opt.horizon,
+                                      reuse ? &previous[l] : nullptr, &boxes);
+      if (opt.window == Window::AllData) previous[l] = std::move(boxes);
+      res.flags[l][t] = r.answer == Feasibility::Infeasible ? 0 : 1;
+      if (res.flags[l][t] == 0) invalid[l] = 1;
+      res.records[l].push_back(r);
+    });
+    for (int l = 0; l < L; ++l)
+      if (res.flags[l][t] == 0 && res.t_max[l] < 0) res.t_max[l] = t;
+    if (opt.progress) {
+      std::string line = "t=" + std::to_string(t) + " flags=";
+      for (int l = 0; l < L; ++l) line += (l ? "," : "") + std::to_string(res.flags[l][t]);
+      opt.progress(line);
+    }
+  }
+  res.seconds = secondsSince(start);
+  return res;
+}
+
+}  // namespace discern::discrimination

@@ -1,0 +1,124 @@
+// The synthetic highway generator: written files read back by the highD reader; the physics
+// (Euler-consistent positions and velocities within the noise bounds, speeds, lane changes of
+// the planned sides and durations) checked on the read-back tracks; seeded reproducibility.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "apps/intent/highd_reader.hpp"
+#include "apps/intent/highway_generator.hpp"
+#include "apps/intent/intent_windows.hpp"
+
+using namespace discern::apps::intent;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string tempDir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("discern_test_highway_" + name);
+  fs::remove_all(p);
+  return p.string();
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+HighwayOptions small() {
+  HighwayOptions o;
+  o.vehicles = 24;
+  o.seed = 7;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("generator: the three files read back, one track per vehicle", "[highway]") {
+  const HighwayOptions o = small();
+  const std::string dir = tempDir("roundtrip");
+  CHECK(writeHighway(dir, o) == 3);
+  const HighdData d = readHighd({dir});
+  REQUIRE(d.tracks.size() == static_cast<std::size_t>(o.vehicles));
+  CHECK(d.recordings[0].frame_rate == o.frame_rate);
+  CHECK(d.recordings[0].upper_lane_markings.size() == static_cast<std::size_t>(o.lanes + 1));
+  // Compare with the in-memory recording: the centre as written (3 decimals on the corner, 2 on
+  // the box) within rounding.
+  const HighdRecording rec = generateHighway(o, 1);
+  const HighdTrackRow& r0 = rec.rows.front();
+  const VehicleTrack& t0 = d.tracks.front();
+  const double s = rec.tracks_meta.front().driving_direction == 2 ? 1.0 : -1.0;
+  CHECK(t0.px[0] == Approx(s * (r0.x + 0.5 * r0.width)).margin(0.01));
+  CHECK(t0.py[0] == Approx(-s * (r0.y + 0.5 * r0.height)).margin(0.01));
+  CHECK(t0.vx[0] == Approx(s * r0.x_velocity).margin(1e-4));
+}
+
+TEST_CASE("generator: positions follow the velocities (Euler at the frame rate) within the noise", "[highway]") {
+  const HighwayOptions o = small();
+  const std::string dir = tempDir("physics");
+  writeHighway(dir, o);
+  const HighdData d = readHighd({dir});
+  const double dt = 1.0 / o.frame_rate;
+  // |p_{k+1} - p_k - v_k dt| <= 2 pos_noise + vel_noise dt, plus the rounding of the files
+  // (corner 0.5e-3, box 0.5e-2 halved, velocity 0.5e-4).
+  const double bound = 2 * o.pos_noise + o.vel_noise * dt + 2 * (0.5e-3 + 0.25e-2) + 0.5e-4 * dt;
+  double worst = 0.0, v_lo = 1e9, v_hi = 0.0;
+  for (const VehicleTrack& t : d.tracks)
+    for (std::size_t k = 0; k + 1 < t.size(); ++k) {
+      worst = std::max(worst, std::fabs(t.px[k + 1] - t.px[k] - t.vx[k] * dt));
+      worst = std::max(worst, std::fabs(t.py[k + 1] - t.py[k] - t.vy[k] * dt));
+      v_lo = std::min(v_lo, t.vx[k]);
+      v_hi = std::max(v_hi, t.vx[k]);
+    }
+  CHECK(worst <= bound);
+  // Speeds stay realistic: the drift toward v_pref is slow and the accelerations small.
+  CHECK(v_lo > 20.0);
+  CHECK(v_hi < 40.0);
+}
+
+TEST_CASE("generator: lane changes to both sides, lane keeping, realistic durations", "[highway]") {
+  HighwayOptions o = small();
+  o.vehicles = 30;
+  const std::string dir = tempDir("lanes");
+  writeHighway(dir, o);
+  const HighdData d = readHighd({dir});
+  WindowOptions w;
+  const std::vector<IntentWindow> win = extractWindows(d.tracks, w);
+  int count[3] = {0, 0, 0};
+  for (const IntentWindow& x : win) ++count[static_cast<int>(x.intent)];
+  // Vehicle i follows plan i % 3 (left, right, keep); every plan's window fits the road.
+  CHECK(count[0] == 10);
+  CHECK(count[1] == 10);
+  CHECK(count[2] == 10);
+  for (const IntentWindow& x : win) {
+    const double py_end = x.x.back()[2];
+    if (x.intent == Intent::Left) CHECK(py_end > 0.5 * o.lane_width);
+    if (x.intent == Intent::Right) CHECK(py_end < -0.5 * o.lane_width);
+    if (x.intent == Intent::Keep) CHECK(std::fabs(py_end) < 2 * o.drift_max + 2 * o.pos_noise + 0.1);
+  }
+  // Duration of each lane change: the time |v_y| exceeds a small threshold is at most D_max.
+  for (const IntentWindow& x : win) {
+    if (x.intent == Intent::Keep) continue;
+    int moving = 0;
+    for (const State& s : x.x) moving += std::fabs(s[3]) > 0.1 ? 1 : 0;
+    CHECK(moving * x.dt <= o.duration_max + x.dt);
+    CHECK(moving * x.dt >= 0.5 * o.duration_min);
+  }
+}
+
+TEST_CASE("generator: seeded and reproducible", "[highway]") {
+  HighwayOptions o = small();
+  const std::string a = tempDir("seed_a"), b = tempDir("seed_b"), c = tempDir("seed_c");
+  writeHighway(a, o);
+  writeHighway(b, o);
+  o.seed = 8;
+  writeHighway(c, o);
+  CHECK(slurp(a + "/01_tracks.csv") == slurp(b + "/01_tracks.csv"));
+  CHECK(slurp(a + "/01_tracksMeta.csv") == slurp(b + "/01_tracksMeta.csv"));
+  CHECK(slurp(a + "/01_tracks.csv") != slurp(c + "/01_tracks.csv"));
+}
