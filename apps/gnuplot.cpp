@@ -75,10 +75,12 @@ std::vector<std::string> renderFigure(const GnuplotFigure& f, const std::string&
   for (const char* term : {"pngcairo", "svg"}) {
     const std::string ext = std::string(term) == "svg" ? ".svg" : ".png";
     const std::string tmp = f.stem + ".tmp" + ext;
-    const std::string err = (fs::path(dir) / (f.stem + ".gnuplot.err")).string();
+    // The command runs inside `dir`, so the error file is named relative to it.
+    const std::string err_name = f.stem + ".gnuplot.err";
+    const std::string err = (fs::path(dir) / err_name).string();
     const std::string cmd = "cd " + shellQuote(dir) + " && gnuplot -e " +
                             shellQuote("term='" + std::string(term) + "'; out='" + tmp + "'") + " " +
-                            shellQuote(gp) + " 2>" + shellQuote(err);
+                            shellQuote(gp) + " 2>" + shellQuote(err_name);
     const int rc = std::system(cmd.c_str());
     const std::string messages = readFile(err);
     std::remove(err.c_str());

@@ -12,7 +12,7 @@ BUILD_DIR="${DISCERN_BUILD_DIR:-$ROOT/build}"
 JOBS="${DISCERN_JOBS:-2}"
 
 DISCERN_PACKAGES=(cmake make g++ libeigen3-dev libsuitesparse-dev catch2 zlib1g-dev
-                  libcli11-dev nlohmann-json3-dev libfmt-dev liblip-dev)
+                  libcli11-dev nlohmann-json3-dev libfmt-dev liblip-dev gnuplot-nox)
 
 discern_install_packages() {
   if ! command -v dpkg-query >/dev/null 2>&1 || ! command -v apt-get >/dev/null 2>&1; then

@@ -14,8 +14,11 @@ foreach(f 01_tracks.csv 01_tracksMeta.csv 01_recordingMeta.csv)
     message(FATAL_ERROR "missing ${f}")
   endif()
 endforeach()
-execute_process(COMMAND "${EXE}" intent --data "${WORK}/data" --regions 2 --out "${WORK}/report" --seed 5
+# A relative --out, as in the README's first command (the figures once failed on it: gnuplot
+# runs inside the report folder).
+execute_process(COMMAND "${EXE}" intent --data "${WORK}/data" --regions 2 --out report --seed 5
                         --t-max 60 --milp-time-limit 2
+  WORKING_DIRECTORY "${WORK}"
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 600)
 message(STATUS "stdout:\n${out}\nstderr:\n${err}")
 if(NOT rc EQUAL 0)
