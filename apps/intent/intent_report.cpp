@@ -189,7 +189,7 @@ std::string table1Csv(const IntentRun& run) {
       const auto& d = run.pairs[p].detect[n];
       const auto& t = run.pairs[p].transit[n];
       const int c = paperColumn(run.options.regions[n]);
-      s += fmt::format("{}&{},{},{},{},{},{},{},{},{:.4f},{},{},{}\n", intentModel(static_cast<Intent>(run.pairs[p].a)),
+      s += fmt::format("{}&{},{},{},{:.6g},{},{},{},{},{:.4f},{},{},{}\n", intentModel(static_cast<Intent>(run.pairs[p].a)),
                        intentModel(static_cast<Intent>(run.pairs[p].b)), run.options.regions[n], d.detected ? d.T : -1,
                        d.detected ? d.T * run.dt : -1.0, d.detected, d.minimal, t.T, t.bounded, d.seconds, d.tries.size(),
                        c >= 0 ? std::to_string(PaperTables::kT[p][c]) : "", c >= 0 ? fmt::format("{}", PaperTables::kTCpu[p][c]) : "");
@@ -204,7 +204,7 @@ std::string table2Csv(const IntentRun& run) {
       const OnlineTrace& tr = run.online[i];
       const int c = paperColumn(run.options.regions[n]);
       const int at = tr.identified_at[n];
-      s += fmt::format("{},{},{},{},{},{:.4f},{},{}\n", intentModel(tr.intent), run.options.regions[n], at,
+      s += fmt::format("{},{},{},{:.6g},{},{:.4f},{},{}\n", intentModel(tr.intent), run.options.regions[n], at,
                        at >= 0 ? at * run.dt : -1.0, tr.result[n].t_max[i] < 0, tr.seconds[n],
                        c >= 0 ? std::to_string(PaperTables::kTmax[i][c]) : "", c >= 0 ? fmt::format("{}", PaperTables::kTmaxCpu[i][c]) : "");
     }
