@@ -35,6 +35,13 @@
 
 namespace {
 
+/// Names longer than 8 characters: COIN-OR's MPS reader (CLP, CBC) takes files whose names all
+/// fit 8 characters for fixed-format MPS and then misreads our free-format lines.
+std::string longName(const char* stem, int index) {
+  return std::string(stem) + "_" + std::string(8, '0').substr(0, 8 - std::min<std::size_t>(8, std::to_string(index).size())) +
+         std::to_string(index);
+}
+
 using discern::core::kInf;
 using discern::core::Model;
 using discern::core::Status;
@@ -86,7 +93,7 @@ void addRows(Model& m, std::mt19937_64& rng, int rows, const std::vector<double>
     } else {
       lo = up = act + shift;
     }
-    m.addRow("r" + std::to_string(i), lo, up, cols, vals);
+    m.addRow(longName("row", i), lo, up, cols, vals);
   }
 }
 
@@ -105,7 +112,7 @@ Model randomLp(std::uint64_t seed) {
     if (chance(rng, 0.5)) up = (std::isfinite(lo) ? lo : 0.0) + pick(rng, 0, 10);
     x0[j] = std::isfinite(lo) ? (std::isfinite(up) ? 0.5 * (lo + up) : lo + 1.0)
                               : (std::isfinite(up) ? up - 1.0 : 0.0);
-    m.addColumn("x" + std::to_string(j), lo, up, pick(rng, -10, 10) + real(rng, -0.5, 0.5));
+    m.addColumn(longName("x", j), lo, up, pick(rng, -10, 10) + real(rng, -0.5, 0.5));
   }
   addRows(m, rng, rows, x0);
   m.setObjectiveConstant(chance(rng, 0.2) ? pick(rng, -50, 50) : 0.0);
@@ -124,15 +131,15 @@ Model randomMilp(std::uint64_t seed) {
   for (int j = 0; j < n; ++j) {
     const double kind = real(rng, 0.0, 1.0);
     if (kind < 0.4) {
-      m.addColumn("b" + std::to_string(j), 0.0, 1.0, pick(rng, -10, 10), VarType::Integer);
+      m.addColumn(longName("bin", j), 0.0, 1.0, pick(rng, -10, 10), VarType::Integer);
       x0[j] = pick(rng, 0, 1);
     } else if (kind < 0.65) {
       const double lo = chance(rng, 0.3) ? -5.0 : 0.0;
-      m.addColumn("i" + std::to_string(j), lo, 10.0, pick(rng, -10, 10), VarType::Integer);
+      m.addColumn(longName("int", j), lo, 10.0, pick(rng, -10, 10), VarType::Integer);
       x0[j] = pick(rng, static_cast<int>(lo), 10);
     } else {
       const double up = pick(rng, 1, 20);
-      m.addColumn("c" + std::to_string(j), 0.0, up, real(rng, -10.0, 10.0));
+      m.addColumn(longName("cont", j), 0.0, up, real(rng, -10.0, 10.0));
       x0[j] = real(rng, 0.0, up);
     }
   }
@@ -201,7 +208,9 @@ Answer peerAnswer(const std::string& mps, bool milp) {
   if (milp) {
     static const std::regex optimal(R"(Result - Optimal solution found)");
     static const std::regex objective(R"(Objective value:\s+([-+0-9.eE]+))");
-    static const std::regex infeasible(R"(Result - (Problem proven infeasible|Linear relaxation infeasible))");
+    static const std::regex infeasible(
+        R"((Result - (Problem proven infeasible|Linear relaxation infeasible))|Problem is infeasible|)"
+        R"(Pre-processing says infeasible)");  // "... or unbounded": the generated MILPs are bounded
     static const std::regex unbounded(R"(Result - (Linear relaxation unbounded|Problem proven unbounded))");
     if (std::regex_search(p.output, optimal) && std::regex_search(p.output, mt, objective))
       return {"optimal", number(mt[1].str())};
@@ -247,6 +256,14 @@ Case runCase(bool milp, std::uint64_t seed, const std::filesystem::path& work, b
   }
   c.peer = peerAnswer(mps, milp);
   // "unbounded" from either side: feasible (unbounded) or not (infeasible), by each solver.
+  // CLP's presolve also answers "infeasible" for problems it only found infeasible *or*
+  // unbounded ("Analysis indicates model infeasible or unbounded"); when we say unbounded, its
+  // "infeasible" is checked the same way: a feasible zero-cost problem makes it "unbounded".
+  if (c.ours.status == "unbounded" && c.peer.status == "infeasible") {
+    discern::core::writeMps(zeroCosts(m), zero_mps);
+    if (peerAnswer(zero_mps, milp).status == "optimal") c.peer = {"unbounded", std::nullopt};
+    if (!keep) std::filesystem::remove(zero_mps);
+  }
   if (c.ours.status == "unbounded" || c.peer.status == "unbounded") {
     const Model z = zeroCosts(m);
     discern::core::writeMps(z, zero_mps);
