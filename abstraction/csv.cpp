@@ -13,29 +13,9 @@
 namespace discern::abstraction {
 namespace {
 
-std::string trim(const std::string& s) {
-  std::size_t b = 0, e = s.size();
-  while (b < e && (s[b] == ' ' || s[b] == '\t' || s[b] == '\r')) ++b;
-  while (e > b && (s[e - 1] == ' ' || s[e - 1] == '\t' || s[e - 1] == '\r')) --e;
-  std::string t = s.substr(b, e - b);
-  if (t.size() >= 2 && t.front() == '"' && t.back() == '"') t = t.substr(1, t.size() - 2);
-  return t;
-}
 
-/// A finite number, or InputError naming file, line and column.
 double parseNumber(const std::string& text, const core::LineReader& in, const std::string& column) {
-  double v = 0.0;
-  const char* b = text.data();
-  const char* e = b + text.size();
-  if (b != e && *b == '+') ++b;
-  const auto [ptr, ec] = std::from_chars(b, e, v);
-  if (text.empty() || ec != std::errc() || ptr != e)
-    throw core::InputError(in.sourceName(), in.lineNumber(), column,
-                           "not a number: '" + text + "'");
-  if (!std::isfinite(v))
-    throw core::InputError(in.sourceName(), in.lineNumber(), column,
-                           "value must be finite, got '" + text + "'");
-  return v;
+  return parseCsvNumber(text, in.sourceName(), in.lineNumber(), column);
 }
 
 int findColumn(const std::vector<std::string>& header, const std::string& name,
@@ -47,12 +27,35 @@ int findColumn(const std::vector<std::string>& header, const std::string& name,
 
 }  // namespace
 
+std::string trimCsvField(const std::string& s) {
+  std::size_t b = 0, e = s.size();
+  while (b < e && (s[b] == ' ' || s[b] == '\t' || s[b] == '\r')) ++b;
+  while (e > b && (s[e - 1] == ' ' || s[e - 1] == '\t' || s[e - 1] == '\r')) --e;
+  std::string t = s.substr(b, e - b);
+  if (t.size() >= 2 && t.front() == '"' && t.back() == '"') t = t.substr(1, t.size() - 2);
+  return t;
+}
+
+double parseCsvNumber(const std::string& text, const std::string& source, long line,
+                      const std::string& column) {
+  double v = 0.0;
+  const char* b = text.data();
+  const char* e = b + text.size();
+  if (b != e && *b == '+') ++b;
+  const auto [ptr, ec] = std::from_chars(b, e, v);
+  if (text.empty() || ec != std::errc() || ptr != e)
+    throw core::InputError(source, line, column, "not a number: '" + text + "'");
+  if (!std::isfinite(v))
+    throw core::InputError(source, line, column, "value must be finite, got '" + text + "'");
+  return v;
+}
+
 std::vector<std::string> splitCsvLine(const std::string& line, char delimiter) {
   std::vector<std::string> fields;
   std::size_t start = 0;
   for (;;) {
     const std::size_t pos = line.find(delimiter, start);
-    fields.push_back(trim(line.substr(start, pos == std::string::npos ? std::string::npos : pos - start)));
+    fields.push_back(trimCsvField(line.substr(start, pos == std::string::npos ? std::string::npos : pos - start)));
     if (pos == std::string::npos) break;
     start = pos + 1;
   }
@@ -72,7 +75,7 @@ SampleSet readSamplesCsv(core::LineReader& in, const CsvColumns& columns) {
   std::string line;
   std::vector<std::string> header;
   while (in.next(line)) {
-    const std::string t = trim(line);
+    const std::string t = trimCsvField(line);
     if (t.empty() || t[0] == '#') continue;
     header = splitCsvLine(line, columns.delimiter);
     break;
@@ -90,7 +93,7 @@ SampleSet readSamplesCsv(core::LineReader& in, const CsvColumns& columns) {
   s.output_name = columns.output;
   std::vector<double> q(in_cols.size());
   while (in.next(line)) {
-    const std::string t = trim(line);
+    const std::string t = trimCsvField(line);
     if (t.empty() || t[0] == '#') continue;
     const auto fields = splitCsvLine(line, columns.delimiter);
     if (fields.size() != header.size())

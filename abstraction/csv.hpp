@@ -41,4 +41,12 @@ void writeSamplesCsv(const std::string& path, const SampleSet& samples);
 /// Splits one CSV line at the delimiter, trims blanks and strips surrounding double quotes.
 std::vector<std::string> splitCsvLine(const std::string& line, char delimiter);
 
+/// A field without surrounding blanks (space, tab, CR) and double quotes.
+std::string trimCsvField(const std::string& field);
+
+/// A finite number (std::from_chars, an optional leading '+'), or core::InputError naming
+/// source, line and column ("not a number" / "value must be finite").
+double parseCsvNumber(const std::string& text, const std::string& source, long line,
+                      const std::string& column);
+
 }  // namespace discern::abstraction

@@ -48,4 +48,14 @@ void parallelFor(std::size_t count, int threads, std::size_t chunk, Body body) {
   if (error) std::rethrow_exception(error);
 }
 
+/// work(k) for every k in [0, count), one index at a time from the shared counter: for few,
+/// long tasks (a T search per model pair, a feasibility check per model).
+template <class Work>
+void parallelForEach(int count, int threads, Work work) {
+  parallelFor(static_cast<std::size_t>(std::max(count, 0)), threads, 1,
+              [&](std::size_t begin, std::size_t end, int) {
+                for (std::size_t k = begin; k < end; ++k) work(static_cast<int>(k));
+              });
+}
+
 }  // namespace discern::abstraction

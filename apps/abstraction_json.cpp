@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apps/text_file.hpp"
 #include "core/error.hpp"
 
 namespace discern::apps {
@@ -326,25 +327,7 @@ AbstractionModel fromJson(const json& j, const std::string& source) {
 }
 
 void saveAbstractionJson(const std::string& path, const AbstractionModel& model) {
-  const std::string text = toJson(model).dump(1);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw core::InputError(path, 0, {}, "cannot open for writing");
-    out << text << '\n';
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(tmp.c_str());
-      throw core::InputError(path, 0, {}, "write failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw core::InputError(path, 0, {}, "cannot rename the temporary file: " + ec.message());
-  }
+  writeTextFile(path, toJson(model).dump(1) + "\n");
 }
 
 AbstractionModel loadAbstractionJson(const std::string& path) {

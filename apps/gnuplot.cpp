@@ -1,4 +1,5 @@
 #include "apps/gnuplot.hpp"
+#include "apps/text_file.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -11,25 +12,6 @@
 
 namespace discern::apps {
 namespace fs = std::filesystem;
-
-void writeTextFile(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw core::InputError(path, 0, {}, "cannot write file");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw core::InputError(path, 0, {}, "cannot write file: " + ec.message());
-  }
-}
 
 std::string gnuplotQuote(const std::string& text) {
   std::string s = "'";

@@ -41,9 +41,6 @@ bool gnuplotAvailable();
 /// Returns the paths of the two pictures.
 std::vector<std::string> renderFigure(const GnuplotFigure& figure, const std::string& dir);
 
-/// Writes text to a file through a temporary file and a rename. Throws core::InputError on failure.
-void writeTextFile(const std::string& path, const std::string& text);
-
 /// Quotes a string for a gnuplot script ('...' with ' doubled).
 std::string gnuplotQuote(const std::string& text);
 

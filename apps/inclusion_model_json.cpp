@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apps/text_file.hpp"
 #include "core/error.hpp"
 
 namespace discern::apps {
@@ -190,25 +191,7 @@ std::vector<InclusionModel> inclusionModelsFromJson(const json& j, const std::st
 }
 
 void saveInclusionModelsJson(const std::string& path, const std::vector<InclusionModel>& models) {
-  const std::string text = toJson(models).dump(1);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw core::InputError(path, 0, {}, "cannot open for writing");
-    out << text << '\n';
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(tmp.c_str());
-      throw core::InputError(path, 0, {}, "write failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw core::InputError(path, 0, {}, "cannot rename the temporary file: " + ec.message());
-  }
+  writeTextFile(path, toJson(models).dump(1) + "\n");
 }
 
 std::vector<InclusionModel> loadInclusionModelsJson(const std::string& path) {

@@ -1,13 +1,12 @@
 #include "discrimination/detectability.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cctype>
 #include <cstdio>
 #include <mutex>
-#include <thread>
 
+#include "abstraction/parallel.hpp"
 #include "core/error.hpp"
 #include "discrimination/horizon_builder.hpp"
 #include "discrimination/t_search.hpp"
@@ -61,21 +60,6 @@ std::string describe(const char* what, const std::string& names, const SolveReco
                 r.rows, r.cols, r.binaries, static_cast<long long>(r.nodes),
                 r.build_seconds + r.solve_seconds);
   return buf;
-}
-
-/// Runs `work(k)` for k = 0..count-1 on up to `threads` workers.
-template <class Work>
-void parallelFor(int count, int threads, Work work) {
-  int workers = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
-  workers = std::clamp(workers, 1, std::max(1, count));
-  std::atomic<int> next{0};
-  auto loop = [&] {
-    for (int k = next++; k < count; k = next++) work(k);
-  };
-  std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(loop);
-  loop();
-  for (std::thread& t : pool) t.join();
 }
 
 }  // namespace
@@ -194,7 +178,7 @@ std::vector<PairResult> detectPairs(const std::vector<InclusionModel>& models,
   }
   std::vector<PairResult> results(pairs.size());
   Progress progress(opt.progress);
-  parallelFor(static_cast<int>(pairs.size()), opt.threads, [&](int k) {
+  abstraction::parallelForEach(static_cast<int>(pairs.size()), opt.threads, [&](int k) {
     results[k] = detectionTimeWith(models[pairs[k].first], models[pairs[k].second], opt, progress);
     results[k].a = pairs[k].first;
     results[k].b = pairs[k].second;

@@ -1,12 +1,11 @@
 #include "discrimination/invalidation.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <chrono>
 #include <cstdio>
-#include <thread>
 
+#include "abstraction/parallel.hpp"
 #include "core/error.hpp"
 #include "discrimination/horizon_builder.hpp"
 
@@ -24,21 +23,6 @@ void checkOutputs(const InclusionModel& m, const Matrix& y) {
                            "the data has " + std::to_string(y.cols()) + " outputs, the model " +
                                std::to_string(m.outputDim()));
   if (y.rows() < 1) throw core::InputError("model " + m.name, 0, "T", "empty output window");
-}
-
-/// Runs work(k) for k = 0..count-1 on up to `threads` workers.
-template <class Work>
-void parallelFor(int count, int threads, Work work) {
-  int workers = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
-  workers = std::clamp(workers, 1, std::max(1, count));
-  std::atomic<int> next{0};
-  auto loop = [&] {
-    for (int k = next++; k < count; k = next++) work(k);
-  };
-  std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(loop);
-  loop();
-  for (std::thread& t : pool) t.join();
 }
 
 core::Model buildWithBoxes(const InclusionModel& m, const Matrix& y, const HorizonOptions& opt,
@@ -114,7 +98,7 @@ OnlineResult runOnline(const std::vector<InclusionModel>& models, const Matrix& 
   for (int t = 0; t < N; ++t) {
     const int first = opt.window == Window::AllData ? 0 : std::max(0, t - opt.T + 1);
     const Matrix window = y.middleRows(first, t - first + 1);
-    parallelFor(L, opt.threads, [&](int l) {
+    abstraction::parallelForEach(L, opt.threads, [&](int l) {
       if (opt.window == Window::AllData && invalid[l]) {
         res.flags[l][t] = 0;  // a longer window only adds constraints: stays invalidated
         return;

@@ -1,23 +1,14 @@
 #include "apps/intent/csv_rows.hpp"
 
-#include <charconv>
 #include <cmath>
 
+#include "abstraction/csv.hpp"
 #include "core/error.hpp"
 
 namespace discern::apps::intent {
 namespace {
 
-std::string trim(const std::string& s) {
-  std::size_t b = 0, e = s.size();
-  while (b < e && (s[b] == ' ' || s[b] == '\t' || s[b] == '\r')) ++b;
-  while (e > b && (s[e - 1] == ' ' || s[e - 1] == '\t' || s[e - 1] == '\r')) --e;
-  std::string t = s.substr(b, e - b);
-  if (t.size() >= 2 && t.front() == '"' && t.back() == '"') t = t.substr(1, t.size() - 2);
-  return t;
-}
-
-bool blank(const std::string& s) { return trim(s).empty(); }
+bool blank(const std::string& s) { return abstraction::trimCsvField(s).empty(); }
 
 }  // namespace
 
@@ -53,13 +44,7 @@ void CsvRows::split(const std::string& line, std::vector<std::string>& out) cons
     }
     return;
   }
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t pos = line.find(delimiter_, start);
-    out.push_back(trim(line.substr(start, pos == std::string::npos ? std::string::npos : pos - start)));
-    if (pos == std::string::npos) break;
-    start = pos + 1;
-  }
+  out = abstraction::splitCsvLine(line, delimiter_);
 }
 
 int CsvRows::findColumn(const std::string& name) const {
@@ -93,17 +78,7 @@ bool CsvRows::next() {
 const std::string& CsvRows::text(int col) const { return fields_.at(static_cast<std::size_t>(col)); }
 
 double CsvRows::number(int col) const {
-  const std::string& t = text(col);
-  double v = 0.0;
-  const char* b = t.data();
-  const char* e = b + t.size();
-  if (b != e && *b == '+') ++b;
-  const auto [ptr, ec] = std::from_chars(b, e, v);
-  if (t.empty() || ec != std::errc() || ptr != e)
-    throw core::InputError(file_, line(), header_[col], "not a number: '" + t + "'");
-  if (!std::isfinite(v))
-    throw core::InputError(file_, line(), header_[col], "value must be finite, got '" + t + "'");
-  return v;
+  return abstraction::parseCsvNumber(text(col), file_, line(), header_[col]);
 }
 
 long CsvRows::integer(int col) const {

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "apps/intent/highd_format.hpp"
+#include "apps/text_file.hpp"
 #include "core/error.hpp"
 
 namespace discern::apps::intent {
@@ -23,26 +24,6 @@ std::string markings(const std::vector<double>& m) {
   std::string s;
   for (std::size_t i = 0; i < m.size(); ++i) s += fmt::format("{}{:.2f}", i ? ";" : "", m[i]);
   return s;
-}
-
-/// Writes `text` to `path` through `path.tmp` and a rename (no half-written file on an error).
-void writeFileAtomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw core::InputError(path, 0, {}, "cannot write file");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw core::InputError(path, 0, {}, "cannot write file: " + ec.message());
-  }
 }
 
 }  // namespace
@@ -74,9 +55,9 @@ void writeHighdRecording(const std::string& dir, const HighdRecording& rec) {
                    a.speed_limit, a.month, a.week_day, a.start_time, a.duration, a.total_driven_distance,
                    markings(a.upper_lane_markings), markings(a.lower_lane_markings), a.num_vehicles, a.num_cars,
                    a.num_trucks);
-  writeFileAtomic(prefix + "tracks.csv", t);
-  writeFileAtomic(prefix + "tracksMeta.csv", m);
-  writeFileAtomic(prefix + "recordingMeta.csv", g);
+  writeTextFile(prefix + "tracks.csv", t);
+  writeTextFile(prefix + "tracksMeta.csv", m);
+  writeTextFile(prefix + "recordingMeta.csv", g);
 }
 
 }  // namespace discern::apps::intent

@@ -1,4 +1,5 @@
 #include "apps/intent/intent_report.hpp"
+#include "apps/text_file.hpp"
 
 #include <filesystem>
 
