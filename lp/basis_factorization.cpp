@@ -6,7 +6,8 @@
 ///   strongly connected components), orders each diagonal block with AMD, row-scales, and factors
 ///   every block by left-looking Gilbert-Peierls LU with threshold partial pivoting:
 ///       P R^{-1} B Q = L U   (+ the off-diagonal blocks, used as they are).
-///   Basis positions are the columns of B, so klu_solve(b) = B^{-1} b indexed by position.
+///   Basis positions are the columns of B, so B^{-1} b is indexed by position. The solves run on
+///   a copy of these factors that skips zero entries (lp/klu_factors.hpp), not on klu_solve.
 ///
 /// Updates in product form (Dantzig & Orchard-Hays 1954; Chvatal 1983 ch. 24):
 ///   when the column at position p is replaced by a_q, with alpha = B^{-1} a_q,
@@ -28,6 +29,7 @@
 
 #include <klu.h>
 
+#include "lp/klu_factors.hpp"
 #include "lp/lu_dependent_columns.hpp"
 
 #include <algorithm>
@@ -122,6 +124,8 @@ struct BasisFactorization::Impl {
   klu_symbolic* symbolic = nullptr;
   klu_numeric* numeric = nullptr;
   long lu_nonzeros = 0;
+  KluFactors factors;         ///< copy of the factors for the zero-skipping FTRAN/BTRAN
+  std::vector<double> work;   ///< size m, scratch of the solves
 
   // B in CSC (column k = variable basic[k]), rebuilt by each factorize().
   std::vector<int> b_start, b_index;
@@ -191,12 +195,15 @@ struct BasisFactorization::Impl {
   /// columns pivoted before it.
   bool hasBadPivot() const {
     const auto* udiag = static_cast<const double*>(numeric->Udiag);
-    const double* rs = numeric->Rs;  // row scale factors (by original row), or null
+    // Row scale factors, or null. klu_factor leaves them by pivot position: row i's factor is
+    // rs[Pinv[i]].
+    const double* rs = numeric->Rs;
+    const int* pinv = numeric->Pinv;
     for (int k = 0; k < m; ++k) {
       const int col = symbolic->Q[k];
       double col_max = 0.0;
       for (int t = b_start[col]; t < b_start[col + 1]; ++t) {
-        const double v = rs != nullptr ? b_value[t] / rs[b_index[t]] : b_value[t];
+        const double v = rs != nullptr ? b_value[t] / rs[pinv[b_index[t]]] : b_value[t];
         col_max = std::max(col_max, std::abs(v));
       }
       if (!(std::abs(udiag[k]) > options.singular_tol * col_max)) return true;  // NaN is bad
@@ -262,6 +269,11 @@ int BasisFactorization::factorize(std::vector<int>& basic) {
     f.pure_partial_pivoting = true;
   }
   f.pure_partial_pivoting = false;
+  if (!f.factors.extract(f.symbolic, f.numeric, &f.common)) {
+    throw std::runtime_error("BasisFactorization: klu_extract failed, status " +
+                             std::to_string(f.common.status));
+  }
+  f.work.assign(f.m, 0.0);
   int replaced = 0;
   for (int k = 0; k < f.m; ++k) {
     if (basic[k] != original[k]) ++replaced;
@@ -278,8 +290,8 @@ void BasisFactorization::ftran(std::vector<double>& rhs) const {
   Impl& f = *impl_;
   assert(static_cast<int>(rhs.size()) == f.m && (f.m == 0 || f.numeric != nullptr));
   if (f.m == 0) return;
-  klu_solve(f.symbolic, f.numeric, f.m, 1, rhs.data(), &f.common);  // x := B_0^{-1} b
-  f.etas.ftran(rhs.data());                                          // x := E_k^{-1}..E_1^{-1} x
+  f.factors.ftran(rhs, f.work);  // x := B_0^{-1} b
+  f.etas.ftran(rhs.data());     // x := E_k^{-1}..E_1^{-1} x
 }
 
 void BasisFactorization::ftranForUpdate(std::vector<double>& rhs) {
@@ -292,8 +304,8 @@ void BasisFactorization::btran(std::vector<double>& rhs) const {
   Impl& f = *impl_;
   assert(static_cast<int>(rhs.size()) == f.m && (f.m == 0 || f.numeric != nullptr));
   if (f.m == 0) return;
-  f.etas.btran(rhs.data());                                           // y := E_1^{-T}..E_k^{-T} c
-  klu_tsolve(f.symbolic, f.numeric, f.m, 1, rhs.data(), &f.common);  // y := B_0^{-T} y
+  f.etas.btran(rhs.data());     // y := E_1^{-T}..E_k^{-T} c
+  f.factors.btran(rhs, f.work);  // y := B_0^{-T} y
 }
 
 bool BasisFactorization::update(int pos) {
