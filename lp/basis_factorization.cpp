@@ -125,7 +125,7 @@ struct BasisFactorization::Impl {
   klu_numeric* numeric = nullptr;
   long lu_nonzeros = 0;
   KluFactors factors;         ///< copy of the factors for the zero-skipping FTRAN/BTRAN
-  std::vector<double> work;   ///< size m, scratch of the solves
+  std::vector<double> work, work2;  ///< size m, scratch of the solves
 
   // B in CSC (column k = variable basic[k]), rebuilt by each factorize().
   std::vector<int> b_start, b_index;
@@ -298,6 +298,19 @@ void BasisFactorization::ftranForUpdate(std::vector<double>& rhs) {
   ftran(rhs);
   impl_->alpha = rhs;  // same size m: copies without allocating
   impl_->alpha_valid = true;
+}
+
+void BasisFactorization::ftranForUpdateWith(std::vector<double>& column,
+                                            std::vector<double>& other) {
+  Impl& f = *impl_;
+  assert(static_cast<int>(column.size()) == f.m && static_cast<int>(other.size()) == f.m);
+  if (f.m == 0) return;
+  if (f.work2.size() != column.size()) f.work2.assign(f.m, 0.0);
+  f.factors.ftran2(column, other, f.work, f.work2);  // both := B_0^{-1} (both)
+  f.etas.ftran(column.data());
+  f.etas.ftran(other.data());
+  f.alpha = column;
+  f.alpha_valid = true;
 }
 
 void BasisFactorization::btran(std::vector<double>& rhs) const {

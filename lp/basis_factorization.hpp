@@ -61,6 +61,9 @@ class BasisFactorization {
   void ftran(std::vector<double>& rhs) const;
   /// FTRAN of the entering column; also keeps what the next update() needs.
   void ftranForUpdate(std::vector<double>& rhs);
+  /// ftranForUpdate(column) and ftran(other) in one pass over the factors (the dual simplex's
+  /// entering column and its steepest-edge vector tau = B^{-1} rho_r; HiGHS does the same).
+  void ftranForUpdateWith(std::vector<double>& column, std::vector<double>& other);
   /// BTRAN: rhs := B^{-T} rhs (dense, size m).
   void btran(std::vector<double>& rhs) const;
 

@@ -64,6 +64,17 @@ inline void KluFactors::scatterColumn(const Compressed& m, int k, double value, 
   for (int t = m.start[k]; t < m.start[k + 1]; ++t) x[m.index[t]] -= m.value[t] * value;
 }
 
+/// The same for two vectors: one pass over column k serves both.
+inline void KluFactors::scatterColumn2(const Compressed& m, int k, double v1, double* x1,
+                                       double v2, double* x2) {
+  if (v1 == 0.0) return scatterColumn(m, k, v2, x2);
+  if (v2 == 0.0) return scatterColumn(m, k, v1, x1);
+  for (int t = m.start[k]; t < m.start[k + 1]; ++t) {
+    x1[m.index[t]] -= m.value[t] * v1;
+    x2[m.index[t]] -= m.value[t] * v2;
+  }
+}
+
 /// z := z / u_kk, returned (zeros stay zero without a division).
 inline double KluFactors::divideByPivot(double& z, int k) const {
   if (z != 0.0) z /= u_diagonal_[k];
@@ -138,6 +149,34 @@ void KluFactors::ftran(std::vector<double>& x_vector, std::vector<double>& out) 
   const int n = n_;
   for (int k = 0; k < n; ++k) out[col_of_pivot_[k]] = x[slot[k]];
   x_vector.swap(out);
+}
+
+void KluFactors::ftran2(std::vector<double>& x1_vector, std::vector<double>& x2_vector,
+                        std::vector<double>& out1, std::vector<double>& out2) const {
+  double* x1 = x1_vector.data();
+  double* x2 = x2_vector.data();
+  const int* slot = row_of_pivot_.data();
+  for (int b = static_cast<int>(block_start_.size()) - 2; b >= 0; --b) {
+    const int k1 = block_start_[b], k2 = block_start_[b + 1];
+    if (k2 - k1 == 1) {
+      const int s = slot[k1];
+      scatterColumn2(f_cols_, k1, divideByPivot(x1[s], k1), x1, divideByPivot(x2[s], k1), x2);
+      continue;
+    }
+    for (int j = k1; j < k2; ++j) scatterColumn2(l_cols_, j, x1[slot[j]], x1, x2[slot[j]], x2);
+    for (int j = k2 - 1; j >= k1; --j) {
+      const int s = slot[j];
+      scatterColumn2(u_cols_, j, divideByPivot(x1[s], j), x1, divideByPivot(x2[s], j), x2);
+    }
+    for (int j = k1; j < k2; ++j) scatterColumn2(f_cols_, j, x1[slot[j]], x1, x2[slot[j]], x2);
+  }
+  const int n = n_;
+  for (int k = 0; k < n; ++k) {
+    out1[col_of_pivot_[k]] = x1[slot[k]];
+    out2[col_of_pivot_[k]] = x2[slot[k]];
+  }
+  x1_vector.swap(out1);
+  x2_vector.swap(out2);
 }
 
 // (D M)^T u = Q^T c by blocks, first to last; u_k lives in slot Q(k) of y. In block k, U_k^T

@@ -48,6 +48,10 @@ class KluFactors {
   /// x := B^{-1} x. `work` must have size(); the result is written into it and the two vectors
   /// then swap their storage (no copy), so `work` holds garbage on return.
   void ftran(std::vector<double>& x, std::vector<double>& work) const;
+  /// x1 := B^{-1} x1 and x2 := B^{-1} x2 in one pass over the factors (each pivot's index and
+  /// value arrays are read once for both), with work1, work2 as for ftran.
+  void ftran2(std::vector<double>& x1, std::vector<double>& x2, std::vector<double>& work1,
+              std::vector<double>& work2) const;
   /// y := B^{-T} y, with `work` as for ftran.
   void btran(std::vector<double>& y, std::vector<double>& work) const;
 
@@ -60,6 +64,8 @@ class KluFactors {
   };
 
   static void scatterColumn(const Compressed& m, int k, double value, double* x);
+  static void scatterColumn2(const Compressed& m, int k, double v1, double* x1, double v2,
+                             double* x2);
   double divideByPivot(double& z, int k) const;
 
   int n_ = 0;

@@ -3,6 +3,11 @@
 // to discern's milp::solve and to CBC (`cbc FILE -solve -quit`); the peers read the same model,
 // written as MPS by core::writeMps. Every case whose status (optimal / infeasible / unbounded)
 // or optimal objective (relative 1e-6) differs is listed with the command that reruns it alone.
+// A case where the peer disagrees or gives no answer (CBC 2.10 crashes on some SOS models, CLP
+// stops on LPs without nonzeros) goes to a third solver: GLPK, on the same LP, or on the same
+// MILP with each SOS-1 set written with binaries (big-M with the columns' finite bounds). It
+// counts as a disagreement unless GLPK gives discern's answer; otherwise it is listed as a peer
+// failure.
 //
 //   discern_differential [--lp N] [--milp N] [--seed S] [--work DIR]
 //   discern_differential --case lp-123     (or milp-123): one case, its MPS kept in DIR, both
@@ -12,7 +17,7 @@
 // "unbounded" (or discern says dual infeasible), the same model with zero costs decides between
 // unbounded (it is feasible) and infeasible (it is not), for each solver on its own: an LP that
 // is both primal and dual infeasible may be reported either way. Exit code: 0 when no case
-// disagrees, 1 otherwise.
+// disagrees (peer failures confirmed by GLPK aside), 1 otherwise.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -20,6 +25,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <optional>
 #include <random>
@@ -121,8 +127,12 @@ Model randomLp(std::uint64_t seed) {
 
 /// A random bounded MILP: 3..16 columns (binary, general integer in [-5, 10], continuous in
 /// [0, u]), 1..10 rows, and with probability 1/2 one to three disjoint SOS-1 sets over 2..5
-/// columns with nonnegative lower bounds (weights 1, 2, ...).
-Model randomMilp(std::uint64_t seed) {
+/// columns (weights 1, 2, ...).
+/// With `sos_as_big_m`, the same MILP (same seed, same columns and rows) has each SOS-1 set
+/// {x_j} written with binaries instead, exact because every column has finite bounds:
+///     l_j z_j <= x_j <= u_j z_j,   sum_j z_j <= 1,   z_j in {0, 1}
+/// (a solver without SOS support, GLPK, then solves it: the arbiter of a disagreement).
+Model randomMilp(std::uint64_t seed, bool sos_as_big_m = false) {
   std::mt19937_64 rng(seed);
   Model m;
   m.setName(fmt::format("milp-{}", seed));
@@ -143,6 +153,7 @@ Model randomMilp(std::uint64_t seed) {
       x0[j] = real(rng, 0.0, up);
     }
   }
+  std::vector<std::vector<int>> sos_members;  // the SOS-1 sets, for the big-M form
   if (chance(rng, 0.5)) {
     std::vector<int> order(n);
     for (int j = 0; j < n; ++j) order[j] = j;
@@ -158,10 +169,25 @@ Model randomMilp(std::uint64_t seed) {
       for (int k = 0; k < size; ++k) weights.push_back(k + 1.0);
       // x0 honours the set (one member nonzero), so it can still be feasible.
       for (int k = 1; k < size; ++k) x0[members[k]] = std::max(0.0, m.colLower()[members[k]]);
-      m.addSos(discern::core::SosType::One, "s" + std::to_string(s), members, weights);
+      if (sos_as_big_m) sos_members.push_back(members);
+      else m.addSos(discern::core::SosType::One, "s" + std::to_string(s), members, weights);
     }
   }
   addRows(m, rng, rows, x0);
+  for (std::size_t s = 0; s < sos_members.size(); ++s) {
+    std::vector<int> selectors;
+    for (const int j : sos_members[s]) {
+      const int z = m.addColumn(longName(("z" + std::to_string(s) + "_").c_str(), j), 0.0, 1.0,
+                                0.0, VarType::Integer);
+      selectors.push_back(z);
+      m.addRow(longName(("up" + std::to_string(s) + "_").c_str(), j), -kInf, 0.0, {j, z},
+               {1.0, -m.colUpper()[j]});
+      m.addRow(longName(("lo" + std::to_string(s) + "_").c_str(), j), 0.0, kInf, {j, z},
+               {1.0, -m.colLower()[j]});
+    }
+    m.addRow(longName("one", static_cast<int>(s)), -kInf, 1.0, selectors,
+             std::vector<double>(selectors.size(), 1.0));
+  }
   return m;
 }
 
@@ -216,7 +242,10 @@ Answer peerAnswer(const std::string& mps, bool milp) {
       return {"optimal", number(mt[1].str())};
     if (std::regex_search(p.output, infeasible)) return {"infeasible", std::nullopt};
     if (std::regex_search(p.output, unbounded)) return {"unbounded", std::nullopt};
-  } else {
+    // A "MILP" without integer columns or SOS sets (it happens at random): CBC solves it as an
+    // LP and answers like CLP.
+  }
+  {
     static const std::regex optimal(R"(Optimal objective\s+([-+0-9.eE]+))");
     static const std::regex infeasible(R"(Primal infeasible|PrimalInfeasible|Problem is infeasible)");
     static const std::regex unbounded(R"(Dual infeasible|DualInfeasible|Problem is unbounded)");
@@ -227,10 +256,81 @@ Answer peerAnswer(const std::string& mps, bool milp) {
   return {"peer_unparsed", std::nullopt};
 }
 
+/// GLPK on a model without SOS sets (an LP, or the big-M form of randomMilp). GLPK's MIP gap
+/// tolerance is 0 by default, so a MIP "optimal" is proven. Its raw solution file (-w) holds
+/// "s mip ROWS COLS STATUS OBJECTIVE" (STATUS o optimal, f feasible, n no feasible point,
+/// u undefined) or, for an LP, "s bas ROWS COLS PRIMAL DUAL OBJECTIVE" (f feasible, n no
+/// feasible point, u undefined), then "j COLUMN VALUE" lines; an unbounded LP is only named on
+/// stdout. An "optimal" whose point violates `model` (GLPK 5.0 does this on a few ranged rows)
+/// is reported as arbiter_infeasible_point.
+/// Largest violation of a bound, a row or integrality by the point x (absolute, over
+/// 1 + |bound|): a claimed optimum is only taken from GLPK if its point is feasible.
+double maxViolation(const Model& m, const std::vector<double>& x) {
+  double worst = 0.0;
+  auto over = [&](double value, double lo, double up) {
+    if (value < lo) worst = std::max(worst, (lo - value) / (1.0 + std::abs(lo)));
+    if (value > up) worst = std::max(worst, (value - up) / (1.0 + std::abs(up)));
+  };
+  std::vector<double> activity(m.numRows(), 0.0);
+  const auto& a = m.matrix();
+  for (int j = 0; j < m.numColumns(); ++j) {
+    over(x[j], m.colLower()[j], m.colUpper()[j]);
+    if (m.types()[j] == VarType::Integer) worst = std::max(worst, std::abs(x[j] - std::round(x[j])));
+    for (int k = a.start[j]; k < a.start[j + 1]; ++k) activity[a.index[k]] += a.value[k] * x[j];
+  }
+  for (int i = 0; i < m.numRows(); ++i) over(activity[i], m.rowLower()[i], m.rowUpper()[i]);
+  return worst;
+}
+
+/// The tolerance for maxViolation of a peer's point.
+constexpr double kPointTolerance = 1e-6;
+
+Answer glpkAnswer(const Model& model, const std::string& mps, const std::string& solution,
+                  bool milp) {
+  std::vector<std::string> argv = {"glpsol", "--freemps", mps, "-w", solution, "--tmlim",
+                                   fmt::format("{}", kPeerTimeLimit)};
+  if (!milp) argv.push_back("--simplex");
+  const auto p = discern::bench::runProgram(argv, kPeerTimeLimit + 5.0);
+  if (!p.started) return {"arbiter_not_started", std::nullopt};
+  if (p.timed_out) return {"arbiter_timeout", std::nullopt};
+  if (p.signal != 0) return {"arbiter_crashed", std::nullopt};
+  if (!milp && p.output.find("HAS UNBOUNDED SOLUTION") != std::string::npos)
+    return {"unbounded", std::nullopt};
+  std::ifstream in(solution);
+  std::string line;
+  std::optional<Answer> answer;
+  std::vector<double> x(model.numColumns(), 0.0);
+  static const std::regex column(R"(^j (\d+) (?:[a-z]+ )?([-+0-9.eE]+))");  // LP: "j k st x d"
+  static const std::regex mip(R"(^s mip \d+ \d+ ([ofnu]) ([-+0-9.eE]+))");
+  static const std::regex bas(R"(^s bas \d+ \d+ ([fnu]) ([fnu]) ([-+0-9.eE]+))");
+  std::smatch mt;
+  while (std::getline(in, line)) {
+    if (std::regex_search(line, mt, column)) {
+      const int j = std::stoi(mt[1].str()) - 1;
+      if (j >= 0 && j < model.numColumns()) x[j] = number(mt[2].str()).value_or(0.0);
+    } else if (std::regex_search(line, mt, mip)) {
+      if (mt[1].str() == "o") answer = Answer{"optimal", number(mt[2].str())};
+      else if (mt[1].str() == "n") return {"infeasible", std::nullopt};
+      else return {"arbiter_undecided", std::nullopt};
+    } else if (std::regex_search(line, mt, bas)) {
+      if (mt[1].str() == "f" && mt[2].str() == "f") answer = Answer{"optimal", number(mt[3].str())};
+      else if (mt[1].str() == "n") return {"infeasible", std::nullopt};
+      else return {"arbiter_undecided", std::nullopt};
+    }
+  }
+  if (answer && maxViolation(model, x) > kPointTolerance) return {"arbiter_infeasible_point", std::nullopt};
+  if (answer) return *answer;
+  return {"arbiter_unparsed", std::nullopt};
+}
+
 struct Case {
   std::string id;
   Answer ours, peer;
   bool agree = false;
+  /// Cases where discern and the peer do not agree (or the peer gave no answer): GLPK's answer
+  /// (on the big-M form for a MILP), and whether it confirms discern's.
+  std::optional<Answer> arbiter;
+  bool confirmed = false;
 };
 
 bool agree(const Answer& a, const Answer& b) {
@@ -242,7 +342,10 @@ bool agree(const Answer& a, const Answer& b) {
 }
 
 /// Runs one case: builds it from its seed, writes it as MPS into `work`, asks both solvers.
-Case runCase(bool milp, std::uint64_t seed, const std::filesystem::path& work, bool keep) {
+/// With `glpk_all`, every MILP case (not only the disagreements) also goes to GLPK on the big-M
+/// form: a second comparison, and a check of the reformulation itself.
+Case runCase(bool milp, std::uint64_t seed, const std::filesystem::path& work, bool keep,
+             bool glpk_all = false) {
   Case c;
   c.id = fmt::format("{}-{}", milp ? "milp" : "lp", seed);
   const Model m = milp ? randomMilp(seed) : randomLp(seed);
@@ -278,12 +381,30 @@ Case runCase(bool milp, std::uint64_t seed, const std::filesystem::path& work, b
     if (!keep) std::filesystem::remove(zero_mps);
   }
   c.agree = agree(c.ours, c.peer);
+  if (!c.agree || (milp && glpk_all)) {
+    const std::string arbiter_mps = milp ? (work / (c.id + "-big-m.mps")).string() : mps;
+    const std::string solution = (work / (c.id + ".glpk")).string();
+    const Model arbiter_model = milp ? randomMilp(seed, /*sos_as_big_m=*/true) : m;
+    if (milp) discern::core::writeMps(arbiter_model, arbiter_mps);
+    c.arbiter = glpkAnswer(arbiter_model, arbiter_mps, solution, milp);
+    c.confirmed = agree(c.ours, *c.arbiter);
+    if (!keep) {
+      if (milp) std::filesystem::remove(arbiter_mps);
+      std::filesystem::remove(solution);
+    }
+  }
   if (!keep) std::filesystem::remove(mps);
   return c;
 }
 
 std::string show(const Answer& a) {
   return a.objective ? fmt::format("{} {:.10g}", a.status, *a.objective) : a.status;
+}
+
+std::string verdict(const Case& c) {
+  if (c.agree) return "agree";
+  if (c.confirmed) return "peer failed, discern confirmed by GLPK";
+  return "DISAGREE";
 }
 
 }  // namespace
@@ -299,6 +420,9 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "seed of the first case (case k has seed + k)");
   app.add_option("--case", one_case, "rerun one case, e.g. lp-17 or milp-42 (its MPS is kept)");
   app.add_option("--work", work, "directory for the MPS files handed to the peers");
+  bool glpk_all = false;
+  app.add_flag("--glpk-all", glpk_all,
+               "also compare every MILP case with GLPK on its big-M form (not only disagreements)");
   CLI11_PARSE(app, argc, argv);
   std::filesystem::create_directories(work);
 
@@ -310,11 +434,15 @@ int main(int argc, char** argv) {
       return 2;
     }
     const bool milp = mt[1].str() == "milp";
-    const Case c = runCase(milp, std::stoull(mt[2].str()), work, /*keep=*/true);
-    fmt::print("case      {}\nmodel     {}/{}.mps\ndiscern   {}\n{:<9} {}\nverdict   {}\n", c.id, work,
-               c.id, show(c.ours), milp ? "cbc" : "clp", show(c.peer),
-               c.agree ? "agree" : "DISAGREE");
-    return c.agree ? 0 : 1;
+    const Case c = runCase(milp, std::stoull(mt[2].str()), work, /*keep=*/true, glpk_all);
+    fmt::print("case      {}\nmodel     {}/{}.mps\ndiscern   {}\n{:<9} {}\n", c.id, work, c.id,
+               show(c.ours), milp ? "cbc" : "clp", show(c.peer));
+    if (c.arbiter) {
+      fmt::print("glpk      {}{}\n", show(*c.arbiter),
+                 milp ? fmt::format(" (on the big-M form {}/{}-big-m.mps)", work, c.id) : "");
+    }
+    fmt::print("verdict   {}\n", verdict(c));
+    return c.agree || c.confirmed ? 0 : 1;
   }
 
   const bool have_clp = discern::bench::programExists("clp");
@@ -326,21 +454,48 @@ int main(int argc, char** argv) {
   int disagreements = 0;
   for (const bool milp : {false, true}) {
     const int count = milp ? milp_cases : lp_cases;
-    std::map<std::string, int> statuses;
-    int bad = 0;
+    std::map<std::string, int> statuses, peer_failures;
+    int bad = 0, confirmed = 0, glpk_compared = 0, glpk_disagree = 0;
     for (int k = 0; k < count; ++k) {
-      const Case c = runCase(milp, seed + static_cast<std::uint64_t>(k), work, false);
+      const Case c = runCase(milp, seed + static_cast<std::uint64_t>(k), work, false, glpk_all);
       ++statuses[c.ours.status];
-      if (!c.agree) {
+      if (c.arbiter) {
+        ++glpk_compared;
+        if (!c.confirmed) ++glpk_disagree;
+        if (c.agree && !c.confirmed) {
+          fmt::print("GLPK DIFFERS {}: discern {}, cbc {}, glpk {}; rerun: discern_differential "
+                     "--case {}\n", c.id, show(c.ours), show(c.peer), show(*c.arbiter), c.id);
+        }
+      }
+      if (c.agree) continue;
+      const std::string peer = milp ? "cbc" : "clp";
+      const std::string glpk = c.arbiter ? fmt::format(", glpk {}", show(*c.arbiter)) : "";
+      if (c.confirmed) {
+        ++confirmed;
+        ++peer_failures[c.peer.status.rfind("peer_", 0) == 0 ? c.peer.status : "wrong " + c.peer.status];
+        fmt::print("PEER FAILED {}: discern {}, {} {}{}; rerun: discern_differential --case {}\n",
+                   c.id, show(c.ours), peer, show(c.peer), glpk, c.id);
+      } else {
         ++bad;
-        fmt::print("DISAGREE {}: discern {}, {} {}; rerun: discern_differential --case {}\n", c.id,
-                   show(c.ours), milp ? "cbc" : "clp", show(c.peer), c.id);
+        fmt::print("DISAGREE {}: discern {}, {} {}{}; rerun: discern_differential --case {}\n", c.id,
+                   show(c.ours), peer, show(c.peer), glpk, c.id);
       }
     }
-    std::string mix;
+    std::string mix, failures;
     for (const auto& [s, n] : statuses) mix += fmt::format("{}{} {}", mix.empty() ? "" : ", ", n, s);
+    for (const auto& [s, n] : peer_failures)
+      failures += fmt::format("{}{} {}", failures.empty() ? "" : ", ", n, s);
     fmt::print("{:<5} cases {:>6}   disagreements {:>4}   (discern: {})\n", milp ? "MILP" : "LP",
                count, bad, mix.empty() ? "-" : mix);
+    if (confirmed > 0) {
+      fmt::print("      {} more where {} failed (a crash, a timeout, or an answer GLPK refutes: {}) "
+                 "and GLPK{} gives discern's answer\n",
+                 confirmed, milp ? "CBC" : "CLP", failures, milp ? " on the big-M form" : "");
+    }
+    if (milp && glpk_all) {
+      fmt::print("      GLPK on the big-M form: {} cases compared, {} differ from discern\n",
+                 glpk_compared, glpk_disagree);
+    }
     disagreements += bad;
   }
   fmt::print("seeds {}..{}; rerun one case: discern_differential --case lp-N | milp-N\n", seed,

@@ -300,6 +300,7 @@ TEST_CASE("FTRAN and BTRAN match a dense LU on random sparse bases", "[lp][facto
 }
 
 TEST_CASE("150 product-form updates agree with fresh factorizations", "[lp][factorization]") {
+  // (Odd steps take the entering column through ftranForUpdateWith, the fused two-vector FTRAN.)
   std::mt19937_64 rng(7);
   const int m = 80;
   const SparseMatrix a = dominantMatrix(m, rng);
@@ -314,7 +315,17 @@ TEST_CASE("150 product-form updates agree with fresh factorizations", "[lp][fact
     int q;
     do q = static_cast<int>(rng() % (a.cols + m)); while (is_basic[q]);
     std::vector<double> alpha = column(a, q);
-    f.ftranForUpdate(alpha);
+    if (step % 2 == 0) {
+      f.ftranForUpdate(alpha);
+    } else {
+      // The fused FTRAN of two vectors gives what two single ones give.
+      std::vector<double> other = randomVector(m, rng), alone = other, single = alpha;
+      f.ftranForUpdateWith(alpha, other);
+      f.ftran(alone);
+      f.ftran(single);
+      CHECK(relativeError(alpha, toEigen(single)) < 1e-14);
+      CHECK(relativeError(other, toEigen(alone)) < 1e-14);
+    }
     // Leaving position: a random one among |alpha_p| >= 0.1 max|alpha| (a stand-in for a ratio
     // test with a pivot tolerance; it keeps the eta columns bounded by 10).
     const double amax = infNorm(alpha);
