@@ -24,6 +24,7 @@
 #include "milp/node_queue.hpp"
 #include "milp/pseudocosts.hpp"
 #include "milp/sos_branching.hpp"
+#include "milp/sos_clique_cuts.hpp"
 
 namespace discern::milp {
 
@@ -83,6 +84,7 @@ class BranchAndBound {
         pc_(n_),
         rounding_(work_),
         covers_(work_),
+        cliques_(work_, options.sos_clique_max_set),
         lp_(work_, nodeLpOptions(options)),
         mark_(n_, 0),
         dmin_(n_, 0.0) {
@@ -157,6 +159,7 @@ class BranchAndBound {
   Pseudocosts pc_;
   SimpleRounding rounding_;
   CoverSeparator covers_;
+  SosCliqueSeparator cliques_;
   std::vector<Cut> cuts_;
   std::optional<CutRows> cut_rows_;  ///< the root LP's rows (model rows, then cuts)
   CutPool pool_;
@@ -361,9 +364,12 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
       else ++res_.undecided_nodes;  // no verified point here: no proof is claimed
       return;
     }
-    // Root cutting planes: rounds of cover, Gomory and c-MIR cuts until none is violated,
-    // the bound stalls or the cut budget is spent.
-    if (node.depth == 0 && cut_round < opt_.cut_rounds && !cands_.empty()) {
+    // Root cutting planes: rounds of cover, SOS-1 clique, Gomory and c-MIR cuts until none is
+    // violated, the bound stalls or the cut budget is spent (also when only an SOS is violated:
+    // the clique cuts need no fractional integer).
+    const bool clique_cuts = opt_.sos_clique_cuts && cliques_.active();
+    if (node.depth == 0 && cut_round < opt_.cut_rounds &&
+        (!cands_.empty() || (sos_branch.set >= 0 && clique_cuts))) {
       root_bounds_.push_back(z);
       const double scale = opt_.cut_min_progress * std::max(1.0, std::abs(z));
       const int k = static_cast<int>(root_bounds_.size()) - 1;
@@ -552,6 +558,8 @@ bool BranchAndBound::separateRootCuts(const lp::Result& r) {
   cuts_.clear();
   if (opt_.cover_cuts)
     covers_.separate(r.x, lo_, up_, opt_.cut_min_violation, opt_.max_cuts_per_round, cuts_);
+  if (opt_.sos_clique_cuts && cliques_.active())
+    cliques_.separate(r.x, lo_, up_, opt_.cut_min_violation, opt_.max_cuts_per_round, cuts_);
   const MirPoint point{r.x, lo_, up_};
   if (opt_.gomory_cuts)
     separateGomory(*cut_rows_, r.basis, point, opt_.integrality_tol, opt_.gomory_max_rows,

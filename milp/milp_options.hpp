@@ -92,6 +92,8 @@ struct Options {
   bool cover_cuts = true;           ///< extended knapsack cover cuts (cover_cuts.hpp)
   bool gomory_cuts = true;          ///< Gomory mixed-integer cuts from the tableau (gomory_cuts.hpp)
   bool mir_cuts = true;             ///< c-MIR on aggregated rows (mir_cuts.hpp)
+  bool sos_clique_cuts = true;      ///< SOS-1 conflict-graph clique cuts (sos_clique_cuts.hpp)
+  int sos_clique_max_set = 64;      ///< SOS-1 sets up to this size give conflict-graph edges
   int cut_rounds = 20;              ///< separation rounds at the root
   int max_cuts_per_round = 200;
   int gomory_max_rows = 200;        ///< tableau rows tried per round

@@ -135,6 +135,9 @@ TEST_CASE("random small pure-integer MILPs with SOS sets need a tree and agree w
     milp::Options o;
     o.branching = t % 2 ? milp::BranchingRule::Reliability : milp::BranchingRule::MostFractional;
     o.diving = t % 4 == 0;
+    // SOS-1 clique cuts close many of these at the root; they stay off here so that the tree
+    // (SOS branching, strong branching on sets) is exercised (they are on in the test above).
+    o.sos_clique_cuts = false;
     const milp::Result r = milp::solve(m, o);
     INFO("instance " << t << ": " << m.numColumns() << " columns, " << m.numRows() << " rows, "
                      << m.sosSets().size() << " SOS; status " << core::toString(r.status));
