@@ -15,10 +15,13 @@ constexpr double kMinWeight = 1e-12;
 /// Relative disagreement between alpha_rq from the row (BTRAN) and from the column (FTRAN)
 /// beyond which the factorization is considered inaccurate (HiGHS uses a similar test).
 constexpr double kPivotAgreement = 1e-7;
+/// A basis visited this often ends phase 2 as Cycling (lp/basis_cycle_detector.hpp).
+constexpr int kCycleRepeats = 4;
 }  // namespace
 
 DualSimplex::DualSimplex(SimplexState& state, const Options& options, SolveBudget& budget)
-    : s_(state), opt_(options), budget_(budget), weights_(state.dual_weights) {}
+    : s_(state), opt_(options), budget_(budget), weights_(state.dual_weights),
+      cycle_(kCycleRepeats) {}
 
 // ---- CHUZR: dual steepest edge pricing --------------------------------------------------------
 // Pick the basic variable maximizing infeasibility^2 / w_r, where w_r = ||e_r^T B^{-1}||^2
@@ -134,7 +137,10 @@ void DualSimplex::shiftCostsToDualFeasible() {
 }
 
 void DualSimplex::refactorAndRecompute() {
-  if (s_.refactorize() > 0) weights_.assign(s_.m, 1.0);
+  if (s_.refactorize() > 0) {  // dependent columns were swapped for logicals
+    weights_.assign(s_.m, 1.0);
+    cycle_.set(BasisCycleDetector::hashOf(s_, false));
+  }
   recompute();
 }
 
@@ -159,6 +165,7 @@ SimplexOutcome DualSimplex::runPhase2() {
   if (s_.factor_valid) recompute();
   else refactorAndRecompute();
   bool fresh = true;  // factorization fresh since the last numerical check
+  cycle_.reset(BasisCycleDetector::hashOf(s_, false));
   while (true) {
     if (budget_.iterations >= budget_.iteration_limit) return SimplexOutcome::IterationLimit;
     if (SimplexOutcome why; budget_.limitReached(why)) return why;
@@ -253,12 +260,15 @@ SimplexOutcome DualSimplex::runPhase2() {
     s_.position[q] = r;
     ++budget_.iterations;
     fresh = false;
+    cycle_.toggle(leaving, 0);
+    cycle_.toggle(q, 0);
     if (!s_.factor.update(r)) {
       refactorAndRecompute();
       fresh = true;
     } else {
       ++s_.updates_since_refactor;
     }
+    if (cycle_.visitAndCheck()) return SimplexOutcome::Cycling;
     if (core::logEnabled(core::LogLevel::Debug) && budget_.iterations % 1000 == 0) {
       double sum = 0.0;
       s_.maxPrimalInfeasibility(&sum);

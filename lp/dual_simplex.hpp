@@ -19,14 +19,18 @@
 #include <cstdint>
 #include <vector>
 
+#include "lp/basis_cycle_detector.hpp"
 #include "lp/bound_flipping_ratio_test.hpp"
 #include "lp/lp_options.hpp"
 #include "lp/simplex_state.hpp"
 
 namespace discern::lp {
 
+/// Cycling: the run came back to a basis it had visited several times (in floating point,
+/// lp/basis_cycle_detector.hpp); the callers treat it as numerical trouble unless they have a
+/// better answer to fall back on.
 enum class SimplexOutcome { Optimal, Infeasible, Unbounded, IterationLimit, TimeLimit, Interrupted,
-                            NumericalTrouble };
+                            NumericalTrouble, Cycling };
 
 /// Clock and iteration budget shared by all phases of one solve.
 struct SolveBudget {
@@ -87,6 +91,7 @@ class DualSimplex {
   std::vector<RatioCandidate> candidates_;
   RatioTestResult ratio_;
   std::vector<double> farkas_;
+  BasisCycleDetector cycle_;  ///< bases visited by the current phase 2
 };
 
 }  // namespace discern::lp

@@ -50,4 +50,38 @@ double farkasMargin(const LpProblem& p, const std::vector<double>& y_in, double 
   return (lower - upper) / (1.0 + terms);
 }
 
+namespace {
+/// y with |y_i| <= level ||y||_inf set to zero, and with the entries that point at an infinite
+/// row bound and are below farkasMargin's zero level (which ignores them) set to zero as well.
+std::vector<double> dropSmall(const LpProblem& p, const std::vector<double>& y, double level,
+                              double zero_tol) {
+  double ymax = 0.0;
+  for (double v : y) ymax = std::max(ymax, std::abs(v));
+  std::vector<double> out(y);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const double b = out[i] > 0.0 ? p.row_lower[i] : p.row_upper[i];
+    const double rel = std::abs(out[i]) / ymax;
+    if (rel <= level || (!std::isfinite(b) && rel <= zero_tol)) out[i] = 0.0;
+  }
+  return out;
+}
+}  // namespace
+
+CleanFarkasRow cleanFarkasRow(const LpProblem& p, const std::vector<double>& y, double min_margin) {
+  constexpr double kZeroTol = 1e-9;  // farkasMargin's default zero level
+  CleanFarkasRow best;
+  if (static_cast<int>(y.size()) != p.numRows()) return best;
+  for (double level : kFarkasDropLevels) {
+    std::vector<double> candidate = dropSmall(p, y, level, kZeroTol);
+    const double margin = farkasMargin(p, candidate, kZeroTol);
+    if (margin > best.margin) best.margin = margin;
+    if (margin > min_margin) {
+      best.y = std::move(candidate);
+      best.margin = margin;
+      return best;
+    }
+  }
+  return best;
+}
+
 }  // namespace discern::lp

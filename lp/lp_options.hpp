@@ -21,6 +21,12 @@ struct Options {
   /// "Infeasible" is reported only if the Farkas certificate's relative margin on the unscaled
   /// LP exceeds this (lp/farkas_test.hpp; the certificate checker's default too).
   double farkas_margin = 1e-9;
+  /// "Unbounded" is reported only if, on the unscaled LP, the point's relative bound violation
+  /// is at most primal_feasibility_tol and the ray's relative defect at most ray_defect_tol and
+  /// its relative descent below -ray_descent_tol (lp/primal_ray_test.hpp; the checker allows a
+  /// defect of 1e-6 and asks the same descent).
+  double ray_defect_tol = 1e-9;
+  double ray_descent_tol = 1e-6;
 
   // Limits.
   double time_limit = std::numeric_limits<double>::infinity();  ///< seconds

@@ -8,10 +8,12 @@ namespace discern::lp {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+/// A (basis, bounds) pair visited this often ends the run as Cycling (lp/basis_cycle_detector.hpp).
+constexpr int kCycleRepeats = 4;
 }
 
 PrimalSimplex::PrimalSimplex(SimplexState& state, const Options& options, SolveBudget& budget)
-    : s_(state), opt_(options), budget_(budget) {}
+    : s_(state), opt_(options), budget_(budget), cycle_(kCycleRepeats) {}
 
 // Devex pricing: the dual infeasible nonbasic q maximizing d_q^2 / w_q.
 int PrimalSimplex::choosePricing() const {
@@ -89,7 +91,7 @@ void PrimalSimplex::updateDevexWeights(int q, int leaving, double alpha_rq) {
 
 // Fresh factors and fresh primal and dual values (after an update limit, or to confirm a verdict).
 void PrimalSimplex::refresh() {
-  s_.refactorize();
+  if (s_.refactorize() > 0) cycle_.set(BasisCycleDetector::hashOf(s_, true));
   s_.computePrimal();
   s_.computeDuals();
 }
@@ -106,6 +108,10 @@ SimplexOutcome PrimalSimplex::run() {
   s_.computePrimal();
   s_.computeDuals();
   bool fresh = true;
+  // The primal objective falls strictly on a nondegenerate step, so in exact arithmetic a basis
+  // with the same nonbasic bounds never comes back; the key includes the bounds because a flip
+  // changes the point without changing the basis.
+  cycle_.reset(BasisCycleDetector::hashOf(s_, true));
   while (true) {
     if (budget_.iterations >= budget_.iteration_limit) return SimplexOutcome::IterationLimit;
     if (SimplexOutcome why; budget_.limitReached(why)) return why;
@@ -152,6 +158,8 @@ SimplexOutcome PrimalSimplex::run() {
     if (flip) {
       s_.at[q] = s_.at[q] == NonbasicAt::Lower ? NonbasicAt::Upper : NonbasicAt::Lower;
       s_.x[q] = s_.boundValue(q);
+      cycle_.toggle(q, 1);
+      if (cycle_.visitAndCheck()) return SimplexOutcome::Cycling;
       continue;
     }
     // Basis change: BTRAN + PRICE for the dual update d_j -= theta_d alpha_rj.
@@ -166,12 +174,16 @@ SimplexOutcome PrimalSimplex::run() {
     updateDevexWeights(q, leaving, alpha_rq);
 
     const double g = direction * alpha_rq;
+    if (s_.at[q] == NonbasicAt::Upper) cycle_.toggle(q, 1);
     s_.position[leaving] = -1;
     s_.at[leaving] = (g > 0 || s_.isFixed(leaving)) ? NonbasicAt::Lower : NonbasicAt::Upper;
     if (!std::isfinite(s_.boundValue(leaving))) s_.at[leaving] = NonbasicAt::Zero;
     s_.x[leaving] = s_.boundValue(leaving);
     s_.basic[r] = q;
     s_.position[q] = r;
+    cycle_.toggle(q, 0);
+    cycle_.toggle(leaving, 0);
+    if (s_.at[leaving] == NonbasicAt::Upper) cycle_.toggle(leaving, 1);
     s_.dual_weights.clear();  // the dual's edge weights no longer match this basis
     if (!s_.factor.update(r)) {
       refresh();
@@ -179,6 +191,7 @@ SimplexOutcome PrimalSimplex::run() {
     } else {
       ++s_.updates_since_refactor;
     }
+    if (cycle_.visitAndCheck()) return SimplexOutcome::Cycling;
   }
 }
 

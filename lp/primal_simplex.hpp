@@ -11,6 +11,7 @@
 ///   update     primal values; if a basic variable leaves, BTRAN + PRICE for the dual update.
 #include <vector>
 
+#include "lp/basis_cycle_detector.hpp"
 #include "lp/dual_simplex.hpp"
 #include "lp/simplex_state.hpp"
 
@@ -40,6 +41,7 @@ class PrimalSimplex {
   std::vector<double> column_, rho_;
   SimplexState::PivotRow alpha_row_;
   std::vector<double> ray_;
+  BasisCycleDetector cycle_;  ///< (basis, bounds) pairs visited by this run
 };
 
 }  // namespace discern::lp

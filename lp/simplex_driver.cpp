@@ -9,38 +9,48 @@
 namespace discern::lp {
 
 namespace {
-/// The primal simplex from a primal feasible basis; an unbounded outcome carries its ray.
-SimplexRun runPrimal(SimplexState& s, const Options& opt, SolveBudget& budget) {
-  PrimalSimplex primal(s, opt, budget);
-  SimplexRun run;
-  run.outcome = primal.run();
-  if (run.outcome == SimplexOutcome::Unbounded) run.primal_ray = primal.primalRay();
-  return run;
-}
-
 /// Relative size of the cost perturbation (HiGHS uses 5e-7 as its base).
 constexpr double kPerturbationBase = 5e-7;
 /// Rounds of (dual phase 2, primal clean-up) before giving up.
 constexpr int kMaxRounds = 4;
 
-// Dual infeasible problem: infeasible or unbounded. With zero costs every basis is dual feasible,
-// so a dual phase 2 decides primal feasibility; a primal feasible basis then goes to the primal
-// simplex on the true costs, which ends in a ray (or an optimum, if phase 1 was misled).
-SimplexRun decideDualInfeasible(SimplexState& s, const Options& opt, SolveBudget& budget) {
+// With zero costs every basis is dual feasible, so a dual phase 2 decides primal feasibility:
+// Infeasible (with a Farkas row) or Optimal, i.e. a primal feasible basis.
+SimplexRun zeroCostPhase2(SimplexState& s, const Options& opt, SolveBudget& budget) {
   SimplexRun run;
   s.cost.assign(s.numVariables(), 0.0);
   DualSimplex dual(s, opt, budget);
-  SimplexOutcome o = dual.runPhase2();
+  run.outcome = dual.runPhase2();
   s.cost = s.original_cost;
-  if (o == SimplexOutcome::Infeasible) {
-    run.outcome = o;
-    run.farkas_row = dual.farkasRow();
-    return run;
-  }
-  if (o != SimplexOutcome::Optimal) {
-    run.outcome = o;
-    return run;
-  }
+  if (run.outcome == SimplexOutcome::Infeasible) run.farkas_row = dual.farkasRow();
+  return run;
+}
+
+// The primal simplex from a primal feasible basis; an unbounded outcome carries its ray.
+// The ray is found on fresh factors, but on an ill-conditioned basis the fresh primal values can
+// show that the incrementally updated ones had drifted and feasibility was lost on the way.
+// The ray (B^{-1} a_q with q's own move) is a recession direction whatever x is, but
+// "unbounded" also needs a feasible point: the zero-cost phase 2 restores primal feasibility from
+// this basis and the ray is reported with the point it finds (both are tested by the solver on
+// the unscaled LP before they leave it).
+SimplexRun runPrimal(SimplexState& s, const Options& opt, SolveBudget& budget) {
+  PrimalSimplex primal(s, opt, budget);
+  SimplexRun run;
+  run.outcome = primal.run();
+  if (run.outcome != SimplexOutcome::Unbounded) return run;
+  run.primal_ray = primal.primalRay();
+  if (s.maxPrimalInfeasibility() <= opt.primal_feasibility_tol) return run;
+  core::logf(core::LogLevel::Debug, "primal ray found on a basis that lost feasibility: restoring it");
+  SimplexRun feasible = zeroCostPhase2(s, opt, budget);
+  return feasible.outcome == SimplexOutcome::Optimal ? run : feasible;
+}
+
+// Dual infeasible problem: infeasible or unbounded. The zero-cost phase 2 decides primal
+// feasibility; a primal feasible basis then goes to the primal simplex on the true costs, which
+// ends in a ray (or an optimum, if phase 1 was misled).
+SimplexRun decideDualInfeasible(SimplexState& s, const Options& opt, SolveBudget& budget) {
+  SimplexRun run = zeroCostPhase2(s, opt, budget);
+  if (run.outcome != SimplexOutcome::Optimal) return run;
   return runPrimal(s, opt, budget);
 }
 }  // namespace

@@ -181,16 +181,33 @@ void SimplexState::flipBoxedToDualFeasible(double tol) {
 // x_B = -B^{-1} N x_N, with one step of iterative refinement (Wilkinson; see Koberstein 2005,
 // Sec. 7.4): the residual r = -N x_N - B x_B is solved for a correction. On badly conditioned
 // bases (grow15, pilot87) this keeps [A I] x = 0 accurate to near machine precision.
+//
+// The residual is accumulated in extended precision (mixed-precision refinement, Moler 1967;
+// Higham 2002, Sec. 12.1): with huge finite bounds (1e12) the terms of N x_N are of order 1e12
+// while a basic value may be O(1), and a residual summed in double carries their rounding error
+// (ulp(1e12) ~ 1e-4) into x_B. The dual simplex then sees bound violations of 1e-4 that are pure
+// rounding, pivots on them without progress and cycles. Summed in long double the rounding of
+// the terms is 2^-64 relative, and x_B comes out accurate to cond(B) times that.
 void SimplexState::computePrimal() {
-  std::vector<double> rhs(m, 0.0);
+  std::vector<double> xb(m, 0.0);
   for (int v = 0; v < n + m; ++v) {
     if (position[v] >= 0 || x[v] == 0.0) continue;
-    addColumn(v, -x[v], rhs);
+    addColumn(v, -x[v], xb);
   }
-  std::vector<double> xb = rhs;
   factor.ftran(xb);
-  std::vector<double>& residual = rhs;
-  for (int k = 0; k < m; ++k) addColumn(basic[k], -xb[k], residual);
+  std::vector<long double> exact(m, 0.0L);
+  auto accumulate = [&](int v, double scale) {
+    if (v >= n) {
+      exact[v - n] += static_cast<long double>(scale);
+      return;
+    }
+    for (int k = a.start[v]; k < a.start[v + 1]; ++k)
+      exact[a.index[k]] += static_cast<long double>(scale) * a.value[k];
+  };
+  for (int v = 0; v < n + m; ++v)
+    if (position[v] < 0 && x[v] != 0.0) accumulate(v, -x[v]);
+  for (int k = 0; k < m; ++k) accumulate(basic[k], -xb[k]);
+  std::vector<double> residual(exact.begin(), exact.end());
   factor.ftran(residual);
   for (int k = 0; k < m; ++k) x[basic[k]] = xb[k] + residual[k];
 }

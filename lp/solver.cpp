@@ -9,6 +9,7 @@
 #include "lp/presolve.hpp"
 #include "core/log.hpp"
 #include "lp/farkas_test.hpp"
+#include "lp/primal_ray_test.hpp"
 #include "lp/scaling.hpp"
 #include "lp/simplex_driver.hpp"
 #include "lp/simplex_state.hpp"
@@ -26,8 +27,44 @@ core::Status toStatus(SimplexOutcome o) {
     case SimplexOutcome::TimeLimit: return core::Status::TimeLimit;
     case SimplexOutcome::Interrupted: return core::Status::Interrupted;
     case SimplexOutcome::NumericalTrouble: return core::Status::NumericalTrouble;
+    case SimplexOutcome::Cycling: return core::Status::NumericalTrouble;
   }
   return core::Status::NumericalTrouble;
+}
+
+bool isLimit(SimplexOutcome o) {
+  return o == SimplexOutcome::IterationLimit || o == SimplexOutcome::TimeLimit ||
+         o == SimplexOutcome::Interrupted;
+}
+
+/// |P - D| / (1 + |P|) with the dual objective D = sum_i y_i b_i(y_i) + sum_j d_j l_j(d_j) + c0,
+/// where b_i(y) is the row bound that y's sign selects (rl for y > 0, ru for y < 0) and l_j(d)
+/// the column bound (see lp_result.hpp). Terms with an infinite bound are dual infeasibilities
+/// measured elsewhere and left out here.
+double relativeGap(const LpProblem& problem, const LpSolution& sol) {
+  double primal = problem.offset, dual = problem.offset;
+  for (int j = 0; j < problem.numCols(); ++j) {
+    primal += problem.cost[j] * sol.x[j];
+    const double b = sol.d[j] > 0 ? problem.col_lower[j] : problem.col_upper[j];
+    if (sol.d[j] != 0 && std::isfinite(b)) dual += sol.d[j] * b;
+  }
+  for (int i = 0; i < problem.numRows(); ++i) {
+    const double b = sol.y[i] > 0 ? problem.row_lower[i] : problem.row_upper[i];
+    if (sol.y[i] != 0 && std::isfinite(b)) dual += sol.y[i] * b;
+  }
+  return std::abs(primal - dual) / (1.0 + std::abs(primal));
+}
+
+/// An "optimal" leaves the solver only if, on the unscaled LP, its point violates no bound by
+/// more than kVerifyPrimalTol (relative, lp/primal_ray_test.hpp) and its relative duality gap
+/// is at most kVerifyGapTol: the certificate checker's default tolerances, so that an answer the
+/// checker would reject is retried (or reported as numerical trouble) instead.
+constexpr double kVerifyPrimalTol = 1e-6;
+constexpr double kVerifyGapTol = 1e-7;
+
+bool optimumHolds(const LpProblem& problem, const LpSolution& sol) {
+  return primalViolation(problem, sol.x) <= kVerifyPrimalTol &&
+         relativeGap(problem, sol) <= kVerifyGapTol;
 }
 
 /// One LP (minimisation form), its scale factors, and a simplex state on the scaled LP.
@@ -85,14 +122,22 @@ struct ScaledLp {
     // Polish: a reduced cost of the wrong sign inside the tolerance still costs |d_j| times the
     // distance to the other bound in the duality gap. Where the gap is visible, iterate on with
     // tolerances a hundred times tighter.
+    // The tight tolerances may lie below the accuracy the basis allows (near-dependent rows,
+    // huge bounds): a polish that does not end optimal falls back to the basis it started from,
+    // which is re-solved with the normal tolerances.
     if (r.outcome == SimplexOutcome::Optimal && relativeGap() > options.gap_target) {
       Options tight = options;
       tight.primal_feasibility_tol *= options.polish_factor;
       tight.dual_feasibility_tol *= options.polish_factor;
       tight.perturb_costs = false;
       if (scaled()) restartUnscaled();
-      const SimplexRun polished = runSimplex(state, tight, budget);
-      r = polished;
+      const Basis before = state.exportBasis();
+      r = runSimplex(state, tight, budget);
+      if (r.outcome == SimplexOutcome::Optimal || isLimit(r.outcome)) return r;
+      core::logf(core::LogLevel::Debug, "polish ended with outcome %d: back to its start",
+                 static_cast<int>(r.outcome));
+      state.setBasis(before);
+      r = runSimplex(state, options, budget);
     }
     return r;
   }
@@ -103,24 +148,7 @@ struct ScaledLp {
     state.setBasis(basis);
   }
 
-  /// |P - D| / (1 + |P|) with the dual objective D = sum_i y_i b_i(y_i) + sum_j d_j l_j(d_j) + c0,
-  /// where b_i(y) is the row bound that y's sign selects (rl for y > 0, ru for y < 0) and l_j(d)
-  /// the column bound (see lp_result.hpp). Terms with an infinite bound are dual infeasibilities
-  /// measured elsewhere and left out here.
-  double relativeGap() const {
-    const LpSolution sol = solution();
-    double primal = problem.offset, dual = problem.offset;
-    for (int j = 0; j < problem.numCols(); ++j) {
-      primal += problem.cost[j] * sol.x[j];
-      const double b = sol.d[j] > 0 ? problem.col_lower[j] : problem.col_upper[j];
-      if (sol.d[j] != 0 && std::isfinite(b)) dual += sol.d[j] * b;
-    }
-    for (int i = 0; i < problem.numRows(); ++i) {
-      const double b = sol.y[i] > 0 ? problem.row_lower[i] : problem.row_upper[i];
-      if (sol.y[i] != 0 && std::isfinite(b)) dual += sol.y[i] * b;
-    }
-    return std::abs(primal - dual) / (1.0 + std::abs(primal));
-  }
+  double relativeGap() const { return lp::relativeGap(problem, solution()); }
 
   /// Primal and dual values of the unscaled LP (minimisation form) and the basis.
   LpSolution solution() const {
@@ -172,8 +200,14 @@ struct Solver::Impl {
   }
 
   Result solve();
-  /// The Farkas row of `run` (scaled) passes farkasMargin on the unscaled LP.
-  bool certificateHolds(const SimplexRun& run) const;
+  /// The certificate of an Infeasible or Unbounded run, tested on the unscaled LP and cleaned of
+  /// rounding noise (lp/farkas_test.hpp, lp/primal_ray_test.hpp), unscaled.
+  struct Certificate {
+    bool holds = false;
+    std::vector<double> farkas_row;
+    std::vector<double> primal_ray;
+  };
+  Certificate certify(const SimplexRun& run) const;
   bool solvePresolved(SolveBudget& budget, Result& result);
   Result finish(const LpSolution& s, SimplexOutcome outcome, SolveBudget& budget) const;
 };
@@ -208,6 +242,7 @@ bool Solver::Impl::solvePresolved(SolveBudget& budget, Result& result) {
   const SimplexRun run = reduced.run(options, budget);
   if (run.outcome != SimplexOutcome::Optimal) return false;
   const LpSolution full = presolve.postsolve(reduced.solution());
+  if (!optimumHolds(problem, full)) return false;
   result = finish(full, run.outcome, budget);
   pending_basis = full.basis;  // warm starts continue on the full LP from here
   loaded = false;
@@ -226,27 +261,48 @@ Result Solver::Impl::solve() {
   }
   ensureLoaded();
   SimplexRun run = lp.run(options, budget);
-  // "Infeasible" leaves the solver only with a certificate that holds on the unscaled LP. A
-  // failed one (a tolerance decision of the ratio test on a badly scaled LP) gets one more try
-  // on the unscaled LP from the final basis; failing again, the answer is numerical trouble.
-  if (run.outcome == SimplexOutcome::Infeasible && !certificateHolds(run)) {
-    core::logf(core::LogLevel::Debug, "Farkas certificate failed its test: retrying unscaled");
+  // "Optimal", "Infeasible" and "Unbounded" leave the solver only with certificates that hold
+  // on the unscaled LP. A failed one (a tolerance decision of a ratio test, or values drifted on an
+  // ill-conditioned basis) gets one more try on the unscaled LP from the final basis; failing
+  // again, the answer is numerical trouble.
+  Certificate cert = certify(run);
+  if (!cert.holds) {
+    core::logf(core::LogLevel::Debug, "certificate of outcome %d failed its test: retrying unscaled",
+               static_cast<int>(run.outcome));
     if (lp.scaled()) lp.restartUnscaled();
     run = lp.run(options, budget);
-    if (run.outcome == SimplexOutcome::Infeasible && !certificateHolds(run)) {
+    cert = certify(run);
+    if (!cert.holds) {
       run.outcome = SimplexOutcome::NumericalTrouble;
-      run.farkas_row.clear();
+      cert = {};
     }
   }
   Result r = finish(lp.solution(), run.outcome, budget);
-  if (!run.farkas_row.empty()) r.farkas_row = lp.unscaleFarkas(run.farkas_row);
-  if (!run.primal_ray.empty()) r.primal_ray = lp.unscaleRay(run.primal_ray);
+  r.farkas_row = std::move(cert.farkas_row);
+  r.primal_ray = std::move(cert.primal_ray);
   return r;
 }
 
-bool Solver::Impl::certificateHolds(const SimplexRun& run) const {
-  if (run.farkas_row.empty()) return false;
-  return farkasMargin(problem, lp.unscaleFarkas(run.farkas_row)) > options.farkas_margin;
+Solver::Impl::Certificate Solver::Impl::certify(const SimplexRun& run) const {
+  Certificate c;
+  if (run.outcome == SimplexOutcome::Infeasible) {
+    if (run.farkas_row.empty()) return c;
+    CleanFarkasRow clean = cleanFarkasRow(problem, lp.unscaleFarkas(run.farkas_row), options.farkas_margin);
+    c.holds = !clean.y.empty();
+    c.farkas_row = std::move(clean.y);
+    return c;
+  }
+  if (run.outcome == SimplexOutcome::Unbounded) {
+    if (run.primal_ray.empty()) return c;
+    if (primalViolation(problem, lp.solution().x) > options.primal_feasibility_tol) return c;
+    c.primal_ray = cleanPrimalRay(problem, lp.unscaleRay(run.primal_ray), options.ray_defect_tol,
+                                  options.ray_descent_tol);
+    c.holds = !c.primal_ray.empty();
+    return c;
+  }
+  // An optimum is its own certificate (point and duals); other outcomes claim nothing.
+  c.holds = run.outcome != SimplexOutcome::Optimal || optimumHolds(problem, lp.solution());
+  return c;
 }
 
 Solver::Solver(Options options) : impl_(std::make_unique<Impl>()) { impl_->options = options; }

@@ -81,9 +81,11 @@ inline BruteForceResult bruteForceSolve(const LpProblem& p, Tolerances tol = {})
       else mat.row(t) = Eigen::RowVectorXd::Unit(n, q.index);
       b(t) = q.rhs;
     }
-    Eigen::FullPivLU<Eigen::MatrixXd> lu(mat);
+    // Eigen's LU asserts on a 0 x 0 matrix; with no columns the empty point is the vertex.
+    Eigen::FullPivLU<Eigen::MatrixXd> lu;
+    if (n > 0) lu.compute(mat);
     lu.setThreshold(tol.rank);
-    if (lu.rank() == n) {
+    if (n == 0 || lu.rank() == n) {
       const Eigen::VectorXd x = n > 0 ? Eigen::VectorXd(lu.solve(b)) : Eigen::VectorXd(0);
       const Eigen::VectorXd act = a * x;
       bool feasible = true;

@@ -241,6 +241,13 @@ void solveAndCheck(const StressLp& lp, const discern::lp::Options& options, cons
   ++tally.solved;
 }
 
+/// Seeds per family: 6 solves each (3 variants, 2 option sets), so 144 LPs per family; all five
+/// families take well under a second in a Release build. They include the instances of past
+/// failures: wrong "unbounded" answers without scaling (badly scaled, seeds 2000018, 3000021,
+/// 10000042), Farkas rows rejected for BTRAN noise (most infeasible variants), and endless
+/// cycling on rounding-level infeasibilities (huge bounds 3000020, near singular 13000052).
+constexpr int kSeedsPerFamily = 24;
+
 /// Runs a family: `count` seeds, each as optimal, infeasible and unbounded variant, with the
 /// default options and with scaling and presolve off (the scaling must not be what saves it).
 void runFamily(const std::string& name, const Recipe& recipe, int count) {
@@ -267,45 +274,45 @@ void runFamily(const std::string& name, const Recipe& recipe, int count) {
 
 }  // namespace
 
-TEST_CASE("stress: badly scaled LPs (entries 1e-8 .. 1e8) are certified or honest trouble", "[.stress]") {
+TEST_CASE("stress: badly scaled LPs (entries 1e-8 .. 1e8) are certified or honest trouble", "[stress]") {
   Recipe r;
   r.log10_row_scale = 4;
   r.log10_col_scale = 4;
-  runFamily("badly scaled", r, 3);
+  runFamily("badly scaled", r, kSeedsPerFamily);
 }
 
-TEST_CASE("stress: highly degenerate LPs (most active bounds with zero multiplier)", "[.stress]") {
+TEST_CASE("stress: highly degenerate LPs (most active bounds with zero multiplier)", "[stress]") {
   Recipe r;
   r.rows = 30;
   r.cols = 30;
   r.degenerate = 0.8;
   r.duplicate_rows = 4;
-  runFamily("degenerate", r, 3);
+  runFamily("degenerate", r, kSeedsPerFamily);
 }
 
-TEST_CASE("stress: huge finite bounds (1e12) are not mistaken for infinite ones", "[.stress]") {
+TEST_CASE("stress: huge finite bounds (1e12) are not mistaken for infinite ones", "[stress]") {
   Recipe r;
   r.huge_bound = 1e12;
-  runFamily("huge bounds", r, 3);
+  runFamily("huge bounds", r, kSeedsPerFamily);
 }
 
-TEST_CASE("stress: dense columns (entries in every row)", "[.stress]") {
+TEST_CASE("stress: dense columns (entries in every row)", "[stress]") {
   Recipe r;
   r.rows = 40;
   r.cols = 40;
   r.density = 0.05;
   r.dense_cols = 6;
-  runFamily("dense columns", r, 3);
+  runFamily("dense columns", r, kSeedsPerFamily);
 }
 
-TEST_CASE("stress: near-singular bases (rows equal up to 1e-9, duplicates)", "[.stress]") {
+TEST_CASE("stress: near-singular bases (rows equal up to 1e-9, duplicates)", "[stress]") {
   Recipe r;
   r.near_dependent_rows = 5;
   r.duplicate_rows = 3;
-  runFamily("near singular", r, 3);
+  runFamily("near singular", r, kSeedsPerFamily);
 }
 
-TEST_CASE("stress: the constructions are optimal by their own certificates", "[.stress]") {
+TEST_CASE("stress: the constructions are optimal by their own certificates", "[stress]") {
   // The known answers come from the construction, not from the solver: the checker accepts
   // (x*, y*, d*) as an optimal pair of every family's LPs (primal and dual feasible, zero gap).
   Recipe scaled;
