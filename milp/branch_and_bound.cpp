@@ -17,12 +17,14 @@
 #include "milp/gomory_cuts.hpp"
 #include "milp/mir_cuts.hpp"
 #include "milp/domain_propagation.hpp"
+#include "milp/final_lp_polish.hpp"
 #include "milp/heuristics.hpp"
 #include "milp/incumbent_check.hpp"
 #include "milp/indicator_reformulation.hpp"
 #include "milp/node_lp.hpp"
 #include "milp/node_queue.hpp"
 #include "milp/pseudocosts.hpp"
+#include "milp/round_and_resolve.hpp"
 #include "milp/sos_branching.hpp"
 #include "milp/sos_clique_cuts.hpp"
 
@@ -127,6 +129,9 @@ class BranchAndBound {
   }
   enum class Candidate { Accepted, NotBetter, Rejected };
   Candidate offer(const std::vector<double>& x, bool heuristic);
+  /// The incumbent's continuous part re-solved exactly (final_lp_polish.hpp); taken if the
+  /// point passes the check.
+  void polishIncumbent();
   bool tryCandidate(const std::vector<double>& x, bool heuristic) {
     return offer(x, heuristic) == Candidate::Accepted;
   }
@@ -221,6 +226,22 @@ BranchAndBound::Candidate BranchAndBound::offer(const std::vector<double>& x, bo
     std::fprintf(stderr, "milp: incumbent %.10g at node %lld (%s) %.2fs\n", sigma_ * inc_,
                  static_cast<long long>(res_.nodes), heuristic ? "heuristic" : "lp", elapsed());
   return Candidate::Accepted;
+}
+
+void BranchAndBound::polishIncumbent() {
+  // Only the continuous columns' costs can move: without any, there is nothing to polish.
+  bool continuous_cost = false;
+  for (int j = 0; j < n_; ++j) continuous_cost |= !is_int_[j] && model_.cost()[j] != 0.0;
+  if (!continuous_cost || timeLeft() <= 0.0) return;
+  const auto p = finalLpPolish(model_, inc_x_, opt_.sos_zero_tol, timeLeft());
+  if (!p) return;
+  const IncumbentCheck c = checkIncumbent(model_, *p, tol_);
+  if (!c.ok) return;
+  inc_x_ = *p;
+  inc_ = sigma_ * model_.objectiveValue(inc_x_);
+  res_.max_bound_violation = c.max_bound_violation;
+  res_.max_row_violation = c.max_row_violation;
+  res_.max_integrality_violation = c.max_integrality_violation;
 }
 
 // An LP-integral point that fails the check (rounding of the LP tolerances): fix the integer
@@ -385,6 +406,12 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
       heuristics_done = true;
       if (opt_.rounding && sos_branch.set < 0) {
         if (auto p = rounding_.round(r.x, opt_.integrality_tol)) tryCandidate(*p, true);
+      }
+      if (opt_.round_and_resolve && node.depth == 0 && !has_inc_) {
+        DiveContext ctx{lp_, prop_, is_int_, sos_, opt_, sigma_, pruneThreshold(), timeLeft()};
+        if (auto p = roundAndResolve(ctx, lo_, up_, r.x)) tryCandidate(*p, true);
+        lp_.syncBounds(lo_, up_);
+        lp_.setBasis(r.basis);
       }
       if (opt_.diving && (node.depth == 0 || res_.nodes % opt_.dive_frequency == 0)) {
         DiveContext ctx{lp_, prop_, is_int_, sos_, opt_, sigma_, pruneThreshold(), timeLeft()};
@@ -667,6 +694,7 @@ Result BranchAndBound::run() {
     res_.status = has_inc_ ? core::Status::Optimal : core::Status::Infeasible;
     bound = std::min(gap_pruned_min_, inc_);
   }
+  if (has_inc_ && opt_.final_lp_polish) polishIncumbent();
   res_.has_solution = has_inc_;
   if (has_inc_) {
     res_.x = inc_x_;

@@ -111,6 +111,10 @@ struct Options {
 
   // ---- heuristics -----------------------------------------------------------------------
   bool rounding = true;       ///< simple (lock-based) rounding at every node
+  /// Round-and-resolve (round_and_resolve.hpp) at the root until there is an incumbent.
+  bool round_and_resolve = true;
+  /// Re-solve the final incumbent's continuous part exactly (final_lp_polish.hpp).
+  bool final_lp_polish = true;
   bool diving = true;         ///< fractional diving at the root and every dive_frequency nodes
   int dive_frequency = 20;
   int dive_max_depth = 100;   ///< bound changes per dive

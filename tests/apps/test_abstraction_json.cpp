@@ -1,5 +1,7 @@
 // JSON save/load of a piecewise-affine abstraction (apps/abstraction_json.cpp): the round trip
 // gives an identical abstraction, bit for bit, and bad files are rejected with their name.
+#include <string>
+#include <unistd.h>  // getpid: per-process temporary names (parallel test runs)
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -126,7 +128,7 @@ void requireIdentical(const AbstractionModel& a, const AbstractionModel& b) {
 }
 
 std::string tempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("discern_test_abstraction_json_" + name)).string();
+  return (std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + "discern_test_abstraction_json_" + name)).string();
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // The synthetic highway generator: written files read back by the highD reader; the physics
 // (Euler-consistent positions and velocities within the noise bounds, speeds, lane changes of
 // the planned sides and durations) checked on the read-back tracks; seeded reproducibility.
+#include <string>
+#include <unistd.h>  // getpid: per-process temporary names (parallel test runs)
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -18,7 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string tempDir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("discern_test_highway_" + name);
+  const fs::path p = fs::temp_directory_path() / (std::to_string(::getpid()) + "_" + "discern_test_highway_" + name);
   fs::remove_all(p);
   return p.string();
 }

@@ -1,5 +1,7 @@
 // Inclusion model JSON: a round trip keeps every number bit for bit (and the detection answers);
 // malformed files are rejected naming the field.
+#include <string>
+#include <unistd.h>  // getpid: per-process temporary names (parallel test runs)
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -71,7 +73,7 @@ std::string errorOf(const nlohmann::json& j) {
 
 TEST_CASE("inclusion model JSON round trip is exact", "[json]") {
   const std::vector<InclusionModel> models = {sample("a", 1.0, true), sample("b", 2.0 / 3.0, false)};
-  const std::string path = (std::filesystem::temp_directory_path() / "discern_h1_models.json").string();
+  const std::string path = (std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_discern_h1_models.json")).string();
   apps::saveInclusionModelsJson(path, models);
   const std::vector<InclusionModel> back = apps::loadInclusionModelsJson(path);
   REQUIRE(back.size() == 2);
@@ -146,7 +148,7 @@ TEST_CASE("malformed model JSON is rejected naming the field", "[json]") {
 }
 
 TEST_CASE("JSON syntax errors and missing files name the file and line", "[json]") {
-  const std::string path = (std::filesystem::temp_directory_path() / "discern_h1_bad.json").string();
+  const std::string path = (std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_discern_h1_bad.json")).string();
   write(path, "{\n \"models\": [\n  {\"name\": \"a\",,}\n ]\n}\n");
   try {
     apps::loadInclusionModelsJson(path);

@@ -2,6 +2,8 @@
 // the piecewise-affine abstraction with 4 pieces along p_x sandwiches the data-driven bounds
 // (checkSoundness, largest violation <= 1e-9), cross-checked at every training point with a
 // brute-force evaluation of Prop. 1; the scaled input noise is the hand-computed norm.
+#include <string>
+#include <unistd.h>  // getpid: per-process temporary names (parallel test runs)
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -23,7 +25,7 @@ std::vector<IntentWindow> vehicleWindows() {
   HighwayOptions h;
   h.vehicles = 45;
   h.seed = 3;
-  const std::string dir = (fs::temp_directory_path() / "discern_test_intent_abstraction").string();
+  const std::string dir = (fs::temp_directory_path() / ("discern_test_intent_abstraction_" + std::to_string(::getpid()))).string();
   fs::remove_all(dir);
   writeHighway(dir, h);
   return extractWindows(readHighd({dir}).tracks, WindowOptions{});

@@ -2,6 +2,8 @@
 // trajectory is identified as its true intent or left ambiguous (soundness); two code paths
 // agree: the online flags of Alg. 4 with all data (runOnline) at the last step and Thm 2 on the
 // whole trajectory (findModels); the detection searches are consistent with their tries.
+#include <string>
+#include <unistd.h>  // getpid: per-process temporary names (parallel test runs)
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -14,7 +16,7 @@ namespace dd = discern::discrimination;
 
 TEST_CASE("intent pipeline: sound identification, online flags agree with Thm 2 on the whole trajectory", "[intent]") {
   IntentOptions o;
-  o.out = (std::filesystem::temp_directory_path() / "discern_test_intent_pipeline").string();
+  o.out = (std::filesystem::temp_directory_path() / ("discern_test_intent_pipeline_" + std::to_string(::getpid()))).string();
   std::filesystem::remove_all(o.out);
   o.highway.vehicles = 36;
   o.seed = 5;

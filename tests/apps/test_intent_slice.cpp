@@ -2,6 +2,8 @@
 // every row of the slice file holds the values PwaAbstraction::evaluate and the brute-force
 // Prop. 1 bounds give at that point (scaled by hand), the sandwich holds on it, and the files
 // parse back to the same numbers; with gnuplot installed, the pictures are real PNG/SVG files.
+#include <string>
+#include <unistd.h>  // getpid: per-process temporary names (parallel test runs)
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -103,7 +105,7 @@ TEST_CASE("slice figure: data files on disk match, pictures drawn when gnuplot i
   const Fixture fx;
   const SliceCurve c = evaluateSlice(fx.pwa, *fx.bounds, 1, medianInputs(fx.raw), 10, 20, 50);
   const GnuplotFigure f = sliceFigure("slice_b", "f along b", "b", "f", c, fx.raw);
-  const std::string dir = (fs::temp_directory_path() / "discern_test_slice").string();
+  const std::string dir = (fs::temp_directory_path() / ("discern_test_slice_" + std::to_string(::getpid()))).string();
   fs::remove_all(dir);
   std::vector<std::string> pictures;
   try {

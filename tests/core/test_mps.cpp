@@ -1,6 +1,8 @@
 // Tests of the MPS reader and writer (core/mps.hpp): every format rule on small inline texts,
 // every error path (message names file, line and field), the Netlib and MIPLIB 3 files (sizes
 // against independent catalogues), round trips read -> write -> read, and the SOS files.
+#include <string>
+#include <unistd.h>  // getpid: per-process temporary names (parallel test runs)
 #include <zlib.h>
 
 #include <catch2/catch.hpp>
@@ -548,7 +550,7 @@ TEST_CASE("a missing file and a truncated gzip file give InputError", "[mps][err
     CHECK(e.field() == "file");
   }
   // A gzip file cut in half: its text ends early, so either the read or the parse must fail.
-  const fs::path dir = fs::temp_directory_path() / "discern_test_mps_trunc";
+  const fs::path dir = fs::temp_directory_path() / ("discern_test_mps_trunc_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string whole = (dir / "whole.mps.gz").string();
   writeMps(readMps(kData + "/netlib/afiro.mps.gz"), whole);
@@ -720,7 +722,7 @@ TEST_CASE("writer: blanks in names become '_', collisions get a suffix", "[mps][
 
 TEST_CASE("writeMps: gzip by suffix, temporary file renamed, nothing left on failure",
           "[mps][writer]") {
-  const fs::path dir = fs::temp_directory_path() / "discern_test_mps_write";
+  const fs::path dir = fs::temp_directory_path() / ("discern_test_mps_write_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const Model m = readMps(kData + "/netlib/afiro.mps.gz");

@@ -1,6 +1,8 @@
 // Theorem 1 (T-detectability), the T search and the domain transit time on models whose answers
 // are derived by hand, cross-checked between formulations, searches, propagation on/off and a
 // brute-force enumeration of mode sequences.
+#include <string>
+#include <unistd.h>  // getpid: per-process temporary names (parallel test runs)
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -183,7 +185,7 @@ TEST_CASE("all pairs in parallel give the pairwise answers", "[detect]") {
 }
 
 TEST_CASE("exported MPS files give the same answers when read back", "[detect][mps]") {
-  const std::string dir = (std::filesystem::temp_directory_path() / "discern_h1_detect_mps").string();
+  const std::string dir = (std::filesystem::temp_directory_path() / ("discern_h1_detect_mps_" + std::to_string(::getpid()))).string();
   std::filesystem::remove_all(dir);
   const InclusionModel a = scalarModel("a", {1.0, 3.0}, 0.05, 0.4, 0.0, 10.0, 2);
   const InclusionModel b = scalarModel("b", {2.0, 1.5, 2.5}, 0.05, 0.4, 0.0, 10.0, 3);

@@ -138,6 +138,7 @@ TEST_CASE("random small pure-integer MILPs with SOS sets need a tree and agree w
     // SOS-1 clique cuts close many of these at the root; they stay off here so that the tree
     // (SOS branching, strong branching on sets) is exercised (they are on in the test above).
     o.sos_clique_cuts = false;
+    o.round_and_resolve = false;  // likewise: it often finds the optimum at the root
     const milp::Result r = milp::solve(m, o);
     INFO("instance " << t << ": " << m.numColumns() << " columns, " << m.numRows() << " rows, "
                      << m.sosSets().size() << " SOS; status " << core::toString(r.status));
