@@ -98,8 +98,7 @@ void DualSimplex::updateWeights(int r, double alpha_rq) {
   if (opt_.pricing == DualPricing::Dantzig) return;
   const double w_r = weights_[r];
   if (opt_.pricing == DualPricing::SteepestEdge) {
-    work_ = rho_;
-    s_.factor.ftran(work_);
+    // tau_ = B^{-1} rho_r came with the FTRAN of the entering column.
     // Lower bound from the leaving column a_l: row i of the new B^{-1} has inner product
     // -alpha_iq / alpha_rq with a_l, so its squared norm is at least ratio^2 / ||a_l||^2.
     const int leaving = s_.basic[r];
@@ -112,7 +111,7 @@ void DualSimplex::updateWeights(int r, double alpha_rq) {
     for (int i = 0; i < s_.m; ++i) {
       if (i == r || column_[i] == 0.0) continue;
       const double ratio = column_[i] / alpha_rq;
-      weights_[i] = std::max(weights_[i] - 2.0 * ratio * work_[i] + ratio * ratio * w_r,
+      weights_[i] = std::max(weights_[i] - 2.0 * ratio * tau_[i] + ratio * ratio * w_r,
                              std::max(kMinWeight, ratio * ratio / leaving_norm2));
     }
   } else {  // Devex-style approximation: only the growth term.
@@ -158,6 +157,7 @@ SimplexOutcome DualSimplex::runPhase2() {
   rho_.assign(m, 0.0);
   column_.assign(m, 0.0);
   work_.assign(m, 0.0);
+  tau_.assign(m, 0.0);
   alpha_row_.resize(nv);
   if (static_cast<int>(weights_.size()) != m) weights_.assign(m, 1.0);
 
@@ -214,7 +214,12 @@ SimplexOutcome DualSimplex::runPhase2() {
     // FTRAN of the entering column and a numerical check against the pivot row.
     std::fill(column_.begin(), column_.end(), 0.0);
     s_.addColumn(q, 1.0, column_);
-    s_.factor.ftranForUpdate(column_);
+    if (opt_.pricing == DualPricing::SteepestEdge) {
+      tau_ = rho_;  // both FTRANs in one pass over the factors
+      s_.factor.ftranForUpdateWith(column_, tau_);
+    } else {
+      s_.factor.ftranForUpdate(column_);
+    }
     const double alpha_rq = column_[r];
     const double alpha_row = alpha_row_.value[q];
     if (std::abs(alpha_rq - alpha_row) > kPivotAgreement * (1.0 + std::abs(alpha_row)) ||

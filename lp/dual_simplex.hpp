@@ -7,7 +7,8 @@
 ///   BTRAN  rho_r = B^{-T} e_r;
 ///   PRICE  alpha_r = rho_r^T [A I] over the nonbasic variables;
 ///   CHUZC  bound flipping ratio test with Harris' tolerance picks the entering q;
-///   FTRAN  alpha_q = B^{-1} a_q (and a second FTRAN for the flipped bounds, a third for DSE);
+///   FTRAN  alpha_q = B^{-1} a_q and, in the same pass, tau = B^{-1} rho_r for DSE (a second FTRAN
+///          for the flipped bounds);
 ///   update the duals, the primal values, the edge weights and the factorization.
 ///
 /// Phase 1 (Koberstein Sec. 4.4, after Fourer 1994): solve the auxiliary problem with the same
@@ -87,6 +88,7 @@ class DualSimplex {
   std::vector<double> rho_;      ///< row r of B^{-1}
   SimplexState::PivotRow alpha_row_;  ///< pivot row over the n + m variables
   std::vector<double> column_;   ///< B^{-1} a_q
+  std::vector<double> tau_;      ///< B^{-1} rho_r (dual steepest edge), FTRAN'd with column_
   std::vector<double> work_;     ///< scratch of size m
   std::vector<RatioCandidate> candidates_;
   RatioTestResult ratio_;
