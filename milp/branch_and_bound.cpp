@@ -132,6 +132,8 @@ class BranchAndBound {
   /// The incumbent's continuous part re-solved exactly (final_lp_polish.hpp); taken if the
   /// point passes the check.
   void polishIncumbent();
+  /// roundAndResolve (round_and_resolve.hpp) from the node LP point r; restores the LP after.
+  void tryRoundAndResolve(const lp::Result& r);
   bool tryCandidate(const std::vector<double>& x, bool heuristic) {
     return offer(x, heuristic) == Candidate::Accepted;
   }
@@ -226,6 +228,14 @@ BranchAndBound::Candidate BranchAndBound::offer(const std::vector<double>& x, bo
     std::fprintf(stderr, "milp: incumbent %.10g at node %lld (%s) %.2fs\n", sigma_ * inc_,
                  static_cast<long long>(res_.nodes), heuristic ? "heuristic" : "lp", elapsed());
   return Candidate::Accepted;
+}
+
+void BranchAndBound::tryRoundAndResolve(const lp::Result& r) {
+  if (!opt_.round_and_resolve) return;
+  DiveContext ctx{lp_, prop_, is_int_, sos_, opt_, sigma_, pruneThreshold(), timeLeft()};
+  if (auto p = roundAndResolve(ctx, lo_, up_, r.x)) tryCandidate(*p, true);
+  lp_.syncBounds(lo_, up_);
+  lp_.setBasis(r.basis);
 }
 
 void BranchAndBound::polishIncumbent() {
@@ -385,6 +395,15 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
       else ++res_.undecided_nodes;  // no verified point here: no proof is claimed
       return;
     }
+    // Round-and-resolve on the root LP before any cut (and again after the cuts, below): the
+    // two LP points round differently, and either may give the first incumbent.
+    if (node.depth == 0 && cut_round == 0 && !has_inc_) {
+      tryRoundAndResolve(r);
+      if (opt_.feasibility_mode && has_inc_) {
+        stop_ = true;
+        return;
+      }
+    }
     // Root cutting planes: rounds of cover, SOS-1 clique, Gomory and c-MIR cuts until none is
     // violated, the bound stalls or the cut budget is spent (also when only an SOS is violated:
     // the clique cuts need no fractional integer).
@@ -407,12 +426,7 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
       if (opt_.rounding && sos_branch.set < 0) {
         if (auto p = rounding_.round(r.x, opt_.integrality_tol)) tryCandidate(*p, true);
       }
-      if (opt_.round_and_resolve && node.depth == 0 && !has_inc_) {
-        DiveContext ctx{lp_, prop_, is_int_, sos_, opt_, sigma_, pruneThreshold(), timeLeft()};
-        if (auto p = roundAndResolve(ctx, lo_, up_, r.x)) tryCandidate(*p, true);
-        lp_.syncBounds(lo_, up_);
-        lp_.setBasis(r.basis);
-      }
+      if (node.depth == 0 && cut_round > 0 && !has_inc_) tryRoundAndResolve(r);
       if (opt_.diving && (node.depth == 0 || res_.nodes % opt_.dive_frequency == 0)) {
         DiveContext ctx{lp_, prop_, is_int_, sos_, opt_, sigma_, pruneThreshold(), timeLeft()};
         if (auto p = fractionalDive(ctx, lo_, up_, r.x)) tryCandidate(*p, true);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace discern::milp {
 
@@ -47,6 +49,7 @@ std::optional<std::vector<double>> roundAndResolve(DiveContext& ctx, std::vector
   std::vector<int> changed, seed(1);
   std::vector<double> lo_save, up_save;
   for (const auto& [distance, j] : order) {
+    (void)distance;
     if (lo[j] == up[j]) continue;  // fixed by the propagation of earlier roundings
     const double nearest = std::clamp(std::round(x[j]), std::ceil(lo[j]), std::floor(up[j]));
     // The other side of x_j, in case the nearest value propagates to an empty domain.
@@ -66,7 +69,11 @@ std::optional<std::vector<double>> roundAndResolve(DiveContext& ctx, std::vector
       lo = lo_save;
       up = up_save;
     }
-    if (!fixed) return std::nullopt;
+    if (!fixed) {
+      if (ctx.options.verbosity > 0)
+        std::fprintf(stderr, "milp: round-and-resolve: no value of column %d propagates\n", j);
+      return std::nullopt;
+    }
   }
   std::vector<int> zeroed;
   for (const SosSetView& s : ctx.sos) {
@@ -82,6 +89,9 @@ std::optional<std::vector<double>> roundAndResolve(DiveContext& ctx, std::vector
     return std::nullopt;
   ctx.lp.syncBounds(lo, up);
   const lp::Result r = ctx.lp.solve(ctx.time_left, ctx.options.dive_iterations);
+  if (ctx.options.verbosity > 0)
+    std::fprintf(stderr, "milp: round-and-resolve: LP over the continuous columns %s\n",
+                 std::string(core::toString(r.status)).c_str());
   if (r.status != core::Status::Optimal) return std::nullopt;
   if (ctx.sigma * r.objective >= ctx.cutoff) return std::nullopt;
   return r.x;

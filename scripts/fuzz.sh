@@ -2,7 +2,8 @@
 # Fuzzes the file readers with libFuzzer (issue 3): configures a clang build with
 # AddressSanitizer + UndefinedBehaviorSanitizer (+ LeakSanitizer) and -DDISCERN_FUZZ=ON, builds
 # the targets of fuzz/, seeds a corpus per target from the test files, replays the saved
-# findings (fuzz/regressions/<target>/), then fuzzes each target for SECONDS.
+# findings (fuzz/regressions/<target>/), then fuzzes each target for SECONDS (with the keyword
+# dictionary fuzz/dicts/<name>.dict when there is one).
 #
 #   scripts/fuzz.sh [SECONDS] [TARGET...]     default: 600 s each, every fuzz/fuzz_*.cpp
 #
@@ -102,6 +103,11 @@ seed() {  # seed TARGET DIR: fills DIR with the seeds of TARGET
           *)      { printf '\001'; cat "$f"; } >"$dir/$(basename "$f")" ;;
         esac
       done ;;
+    fuzz_inclusion_model_json)
+      # The model files of the `discern detect` / `invalidate` tests (good ones and bad ones).
+      for f in "$ROOT"/tests/cli/discrimination/*.json; do
+        [[ -f "$f" ]] && cp "$f" "$dir/"
+      done ;;
     fuzz_highd_reader)
       # The three files of a recording, separated by form feeds (fuzz_highd_reader.hpp).
       for f in "$ROOT"/tests/apps/data/highd_*/*_tracks.csv; do
@@ -121,14 +127,16 @@ run_target() {  # run_target TARGET: one line of the summary in BUILD/fuzz/summa
   corpus="$BUILD/fuzz/corpus/$t"; findings="$BUILD/fuzz/findings/$t"; log="$BUILD/fuzz/logs/$t.log"
   rm -rf "$findings"; mkdir -p "$findings" "$BUILD/fuzz/logs" "$BUILD/fuzz/summary"
   seed "$t" "$corpus"
-  local status=0 start end
+  # A dictionary of the format's keywords, if the target has one (fuzz/dicts/<name>.dict).
+  local dict=() status=0 start end
+  [[ -f "$ROOT/fuzz/dicts/${t#fuzz_}.dict" ]] && dict=(-dict="$ROOT/fuzz/dicts/${t#fuzz_}.dict")
   start=$(date +%s)
   # Replay the saved findings first (each must now pass), then fuzz.
   if [[ -d "$ROOT/fuzz/regressions/$t" ]] && compgen -G "$ROOT/fuzz/regressions/$t/*" >/dev/null; then
     "$exe" "$ROOT/fuzz/regressions/$t"/* >"$log.replay" 2>&1 || status=1
   fi
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    "$exe" "$corpus" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 \
+    "$exe" "$corpus" "${dict[@]}" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 \
     -max_len=16384 -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1 || status=1
   end=$(date +%s)
   local execs found

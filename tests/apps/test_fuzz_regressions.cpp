@@ -15,6 +15,7 @@
 
 #include "fuzz/fuzz_abstraction_json.hpp"
 #include "fuzz/fuzz_highd_reader.hpp"
+#include "fuzz/fuzz_inclusion_model_json.hpp"
 #include "fuzz/fuzz_lp_format_reader.hpp"
 #include "fuzz/fuzz_mps_reader.hpp"
 #include "fuzz/fuzz_samples_csv.hpp"
@@ -67,4 +68,8 @@ TEST_CASE("fuzz findings of the abstraction JSON reader stay fixed") {
 
 TEST_CASE("fuzz findings of the highD trajectory reader stay fixed") {
   CHECK(replay("fuzz_highd_reader", discern::fuzz::fuzzHighdReader) > 0);
+}
+
+TEST_CASE("fuzz findings of the inclusion model JSON reader stay fixed") {
+  CHECK(replay("fuzz_inclusion_model_json", discern::fuzz::fuzzInclusionModelJson) > 0);
 }

@@ -50,10 +50,15 @@ core::Model randomModeProblem(std::mt19937& rng) {
     for (int j = 0; j < m.numColumns(); ++j) {
       if (uni(0, 2) != 0) continue;
       cols.push_back(j);
-      vals.push_back(uni(-4, 4) + 0.5 * uni(0, 1));
+      // One draw per statement: the order of operands is unspecified, and g++ and clang++
+      // differ (the models would depend on the compiler).
+      const int whole = uni(-4, 4);
+      vals.push_back(whole + 0.5 * uni(0, 1));
     }
     if (cols.empty()) continue;
-    m.addRow("r" + std::to_string(i), uni(0, 1) ? -kInf : -uni(1, 6), uni(1, 8), cols, vals);
+    const double upper = uni(1, 8);
+    const double lower = uni(0, 1) ? -kInf : -uni(1, 6);
+    m.addRow("r" + std::to_string(i), lower, upper, cols, vals);
   }
   if (ncont >= 2 && uni(0, 1)) {
     std::vector<double> w;
