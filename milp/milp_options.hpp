@@ -113,6 +113,7 @@ struct Options {
   bool rounding = true;       ///< simple (lock-based) rounding at every node
   /// Round-and-resolve (round_and_resolve.hpp) at the root until there is an incumbent.
   bool round_and_resolve = true;
+  double round_and_resolve_seconds = 5.0;  ///< time budget of its one-at-a-time roundings
   /// Re-solve the final incumbent's continuous part exactly (final_lp_polish.hpp).
   bool final_lp_polish = true;
   bool diving = true;         ///< fractional diving at the root and every dive_frequency nodes

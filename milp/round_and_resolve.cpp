@@ -1,6 +1,7 @@
 #include "milp/round_and_resolve.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -39,17 +40,37 @@ int heaviestWindow(const SosSetView& s, const std::vector<double>& x, int width)
 std::optional<std::vector<double>> roundAndResolve(DiveContext& ctx, std::vector<double> lo,
                                                    std::vector<double> up,
                                                    const std::vector<double>& x) {
-  // The integer columns, most decided (closest to an integer) first.
-  std::vector<std::pair<double, int>> order;
-  for (std::size_t j = 0; j < x.size(); ++j)
-    if (ctx.is_int[j] && lo[j] != up[j])
-      order.push_back({std::abs(x[j] - std::round(x[j])), static_cast<int>(j)});
-  std::sort(order.begin(), order.end());
+  const double tol = ctx.options.integrality_tol;
+  // The integral columns of x are fixed together with one propagation (on set partitioning
+  // problems that is nearly every column); the fractional ones then one at a time, most decided
+  // (closest to an integer) first.
+  std::vector<int> integral, changed;
+  std::vector<std::pair<double, int>> fractional;
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    if (!ctx.is_int[j] || lo[j] == up[j]) continue;
+    const double distance = std::abs(x[j] - std::round(x[j]));
+    if (distance > tol) {
+      fractional.push_back({distance, static_cast<int>(j)});
+      continue;
+    }
+    const double v = std::clamp(std::round(x[j]), std::ceil(lo[j]), std::floor(up[j]));
+    if (!fixAt(static_cast<int>(j), v, lo, up, integral)) return std::nullopt;
+  }
+  if (!integral.empty() && ctx.propagator.propagate(lo, up, integral, false, changed) !=
+                               DomainPropagator::Outcome::Feasible)
+    return std::nullopt;
+  std::sort(fractional.begin(), fractional.end());
 
-  std::vector<int> changed, seed(1);
-  std::vector<double> lo_save, up_save;
-  for (const auto& [distance, j] : order) {
-    (void)distance;
+  // A failed step is undone from a copy of the bounds that is kept equal to them between steps;
+  // only the columns a step changed are copied back (or forward), so a step costs its changes.
+  std::vector<double> lo_kept = lo, up_kept = up;
+  std::vector<int> seed(1);
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration<double>(std::min(ctx.time_left,
+                                                               ctx.options.round_and_resolve_seconds));
+  for (std::size_t step = 0; step < fractional.size(); ++step) {
+    const int j = fractional[step].second;
+    if ((step & 63) == 63 && std::chrono::steady_clock::now() > deadline) return std::nullopt;
     if (lo[j] == up[j]) continue;  // fixed by the propagation of earlier roundings
     const double nearest = std::clamp(std::round(x[j]), std::ceil(lo[j]), std::floor(up[j]));
     // The other side of x_j, in case the nearest value propagates to an empty domain.
@@ -57,17 +78,16 @@ std::optional<std::vector<double>> roundAndResolve(DiveContext& ctx, std::vector
     bool fixed = false;
     for (const double v : {nearest, other}) {
       if (v < lo[j] || v > up[j]) continue;
-      lo_save = lo;
-      up_save = up;
+      changed.assign(1, j);
       lo[j] = up[j] = v;
       seed[0] = j;
-      if (ctx.propagator.propagate(lo, up, seed, false, changed) ==
-          DomainPropagator::Outcome::Feasible) {
-        fixed = true;
-        break;
+      fixed = ctx.propagator.propagate(lo, up, seed, false, changed) ==
+              DomainPropagator::Outcome::Feasible;
+      for (const int c : changed) {  // keep the copy, or undo the step
+        if (fixed) lo_kept[c] = lo[c], up_kept[c] = up[c];
+        else lo[c] = lo_kept[c], up[c] = up_kept[c];
       }
-      lo = lo_save;
-      up = up_save;
+      if (fixed) break;
     }
     if (!fixed) {
       if (ctx.options.verbosity > 0)

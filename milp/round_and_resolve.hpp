@@ -12,12 +12,15 @@
 /// binaries among thousands), the nearest rounding is often a consistent mode sequence, and the
 /// one LP re-solve then finds the continuous states that go with it, or shows there are none.
 ///
-///   for the integer columns j by increasing |x_j - round(x_j)|, unless propagation fixed it:
+///   fix the integral columns of x where they are, propagate once;
+///   for the fractional columns j by increasing |x_j - round(x_j)|, unless propagation fixed it:
 ///       x_j := round(x_j) clamped to the current [lo_j, up_j]; propagate;
 ///       if the domains become empty: undo, take the integer on the other side of x_j instead;
 ///       if that is empty too: give up;
 ///   SOS-1: all members but the largest |x_k| := 0;  SOS-2: all but the largest adjacent pair;
 ///   propagate; re-solve the LP with those bounds (warm, within dive_iterations).
+/// A step costs the bound changes it makes (a failed one is undone column by column), and the
+/// one-at-a-time roundings stop at Options::round_and_resolve_seconds.
 /// Propagation is sound, so when the plain nearest rounding has a continuous completion, no
 /// step is ever undone and that rounding is what gets solved. The result is a candidate only:
 /// the caller verifies it (incumbent_check.hpp).
