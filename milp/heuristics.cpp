@@ -67,17 +67,7 @@ std::optional<std::vector<double>> fractionalDive(DiveContext& ctx, std::vector<
       for (const SosSetView& s : ctx.sos) {
         if (!sosViolated(s, x, opt.sos_zero_tol)) continue;
         const int n = static_cast<int>(s.members.size());
-        int keep = 0;
-        double keep_mass = -1.0;
-        const int width = s.type == core::SosType::One ? 1 : 2;
-        for (int k = 0; k + width <= n; ++k) {
-          double m = 0.0;
-          for (int w = 0; w < width; ++w) m += std::abs(x[s.members[k + w]]);
-          if (m > keep_mass) {
-            keep_mass = m;
-            keep = k;
-          }
-        }
+        const int keep = heaviestSupport(s, x), width = supportWidth(s);
         for (int k = 0; k < n; ++k)
           if (k < keep || k >= keep + width) zeroed.push_back(s.members[k]);
         break;

@@ -19,22 +19,6 @@ bool fixAt(int j, double v, std::vector<double>& lo, std::vector<double>& up,
   return true;
 }
 
-/// The first member of the heaviest window of `width` consecutive members (by sum of |x|).
-int heaviestWindow(const SosSetView& s, const std::vector<double>& x, int width) {
-  const int n = static_cast<int>(s.members.size());
-  int best = 0;
-  double best_mass = -1.0;
-  for (int k = 0; k + width <= n; ++k) {
-    double mass = 0.0;
-    for (int w = 0; w < width; ++w) mass += std::abs(x[s.members[k + w]]);
-    if (mass > best_mass) {
-      best_mass = mass;
-      best = k;
-    }
-  }
-  return best;
-}
-
 }  // namespace
 
 std::optional<std::vector<double>> roundAndResolve(DiveContext& ctx, std::vector<double> lo,
@@ -97,8 +81,7 @@ std::optional<std::vector<double>> roundAndResolve(DiveContext& ctx, std::vector
   }
   std::vector<int> zeroed;
   for (const SosSetView& s : ctx.sos) {
-    const int width = s.type == core::SosType::One ? 1 : 2;
-    const int keep = heaviestWindow(s, x, width);
+    const int keep = heaviestSupport(s, x), width = supportWidth(s);
     for (int k = 0; k < static_cast<int>(s.members.size()); ++k) {
       if (k >= keep && k < keep + width) continue;
       if (!fixAt(s.members[k], 0.0, lo, up, zeroed)) return std::nullopt;

@@ -23,6 +23,21 @@ std::vector<SosSetView> buildSosViews(const core::Model& model) {
   return out;
 }
 
+int heaviestSupport(const SosSetView& s, std::span<const double> x) {
+  const int n = static_cast<int>(s.members.size()), width = supportWidth(s);
+  int best = 0;
+  double best_mass = -1.0;
+  for (int k = 0; k + width <= n; ++k) {
+    double mass = 0.0;
+    for (int w = 0; w < width; ++w) mass += std::abs(x[s.members[k + w]]);
+    if (mass > best_mass) {
+      best_mass = mass;
+      best = k;
+    }
+  }
+  return best;
+}
+
 bool sosViolated(const SosSetView& s, std::span<const double> x, double zero_tol) {
   int first = -1, last = -1, count = 0;
   for (int k = 0; k < static_cast<int>(s.members.size()); ++k)

@@ -43,6 +43,13 @@ struct SosBranch {
 /// True if x violates the set (more than one nonzero for SOS-1, not two adjacent for SOS-2).
 bool sosViolated(const SosSetView& s, std::span<const double> x, double zero_tol);
 
+/// The support x "wants": the first member of the window of 1 (SOS-1) or 2 (SOS-2) consecutive
+/// members with the largest sum of |x| (the first such window on ties). Heuristics settle a set
+/// by zeroing every member outside it.
+int heaviestSupport(const SosSetView& s, std::span<const double> x);
+/// The window width of heaviestSupport: 1 for SOS-1, 2 for SOS-2.
+inline int supportWidth(const SosSetView& s) { return s.type == core::SosType::One ? 1 : 2; }
+
 /// Chooses the violated set with the largest score (the smaller of the LP mass |x*| on the two
 /// sides of the split, so the branch moves the LP solution most; ties by priority then index)
 /// and computes its split. Returns set = -1 if every set holds.

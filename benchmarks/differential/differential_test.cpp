@@ -38,6 +38,7 @@
 #include "core/mps.hpp"
 #include "lp/solver.hpp"
 #include "milp/branch_and_bound.hpp"
+#include "milp/incumbent_check.hpp"
 
 namespace {
 
@@ -263,28 +264,6 @@ Answer peerAnswer(const std::string& mps, bool milp) {
 /// feasible point, u undefined), then "j COLUMN VALUE" lines; an unbounded LP is only named on
 /// stdout. An "optimal" whose point violates `model` (GLPK 5.0 does this on a few ranged rows)
 /// is reported as arbiter_infeasible_point.
-/// Largest violation of a bound, a row or integrality by the point x (absolute, over
-/// 1 + |bound|): a claimed optimum is only taken from GLPK if its point is feasible.
-double maxViolation(const Model& m, const std::vector<double>& x) {
-  double worst = 0.0;
-  auto over = [&](double value, double lo, double up) {
-    if (value < lo) worst = std::max(worst, (lo - value) / (1.0 + std::abs(lo)));
-    if (value > up) worst = std::max(worst, (value - up) / (1.0 + std::abs(up)));
-  };
-  std::vector<double> activity(m.numRows(), 0.0);
-  const auto& a = m.matrix();
-  for (int j = 0; j < m.numColumns(); ++j) {
-    over(x[j], m.colLower()[j], m.colUpper()[j]);
-    if (m.types()[j] == VarType::Integer) worst = std::max(worst, std::abs(x[j] - std::round(x[j])));
-    for (int k = a.start[j]; k < a.start[j + 1]; ++k) activity[a.index[k]] += a.value[k] * x[j];
-  }
-  for (int i = 0; i < m.numRows(); ++i) over(activity[i], m.rowLower()[i], m.rowUpper()[i]);
-  return worst;
-}
-
-/// The tolerance for maxViolation of a peer's point.
-constexpr double kPointTolerance = 1e-6;
-
 Answer glpkAnswer(const Model& model, const std::string& mps, const std::string& solution,
                   bool milp) {
   std::vector<std::string> argv = {"glpsol", "--freemps", mps, "-w", solution, "--tmlim",
@@ -318,7 +297,10 @@ Answer glpkAnswer(const Model& model, const std::string& mps, const std::string&
       else return {"arbiter_undecided", std::nullopt};
     }
   }
-  if (answer && maxViolation(model, x) > kPointTolerance) return {"arbiter_infeasible_point", std::nullopt};
+  // The point is checked by the MILP engine's incumbent check (bounds, rows, integrality,
+  // 1e-6 relative to 1 + |bound|): GLPK's answer, not discern's, is under test here.
+  if (answer && !discern::milp::checkIncumbent(model, x).ok)
+    return {"arbiter_infeasible_point", std::nullopt};
   if (answer) return *answer;
   return {"arbiter_unparsed", std::nullopt};
 }
