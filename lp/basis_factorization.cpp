@@ -39,7 +39,6 @@
 #include <string>
 
 namespace discern::lp {
-
 namespace {
 
 /// Repairs of a singular basis before the fallback to the slack basis (one is the normal case).
@@ -130,6 +129,9 @@ struct BasisFactorization::Impl {
   // B in CSC (column k = variable basic[k]), rebuilt by each factorize().
   std::vector<int> b_start, b_index;
   std::vector<double> b_value;
+  std::vector<int> b_position;  ///< column c of the CSC B is basis position b_position[c]
+  std::vector<int> factored_basic;         ///< basic[] at the last factorization
+  std::vector<int> pivot_row_of_position;  ///< row each position was pivoted on then
 
   EtaFile etas;
   std::vector<double> alpha;  ///< B^{-1} a_q from the last ftranForUpdate()
@@ -148,27 +150,57 @@ struct BasisFactorization::Impl {
     if (symbolic != nullptr) klu_free_symbolic(&symbolic, &common);
   }
 
-  /// B in CSC: column k is variable basic[k] of [A I].
+  /// B in CSC, its columns in an order that spares KLU's maximum transversal (Duff 1981, run
+  /// by klu_analyze for the BTF) its long augmenting paths: column c of this matrix is basis
+  /// position b_position[c]. Positions that kept their variable since the last factorization
+  /// come first, each with the row it was pivoted on then listed first, so the transversal's
+  /// cheap assignment matches all of them at once; the slacks of a first factorization likewise.
+  /// The columns that entered since are left last, and only they search augmenting paths.
+  /// (In position order, on staircase LPs, every structural column took a row a later one
+  /// needed, and the augmenting paths ran the length of the chain: a quarter of all the time.)
   void buildB(const std::vector<int>& basic) {
+    const bool known = static_cast<int>(pivot_row_of_position.size()) == m;
+    auto kept = [&](int k) {
+      return known ? factored_basic[k] == basic[k] : basic[k] >= n;
+    };
+    b_position.clear();
+    for (int k = 0; k < m; ++k)
+      if (kept(k)) b_position.push_back(k);
+    for (int k = 0; k < m; ++k)
+      if (!kept(k)) b_position.push_back(k);
     b_start.assign(m + 1, 0);
     b_index.clear();
     b_value.clear();
-    for (int k = 0; k < m; ++k) {
+    for (int c = 0; c < m; ++c) {
+      const int k = b_position[c];
       const int j = basic[k];
       if (j < n) {
+        const int first = static_cast<int>(b_index.size());
         for (int t = a->start[j]; t < a->start[j + 1]; ++t) {
           b_index.push_back(a->index[t]);
           b_value.push_back(a->value[t]);
+          if (known && kept(k) && a->index[t] == pivot_row_of_position[k]) {
+            std::swap(b_index[first], b_index.back());
+            std::swap(b_value[first], b_value.back());
+          }
         }
       } else {
         b_index.push_back(j - n);
         b_value.push_back(1.0);
       }
-      b_start[k + 1] = static_cast<int>(b_index.size());
+      b_start[c + 1] = static_cast<int>(b_index.size());
     }
     // KLU rejects null index arrays, which an empty std::vector may hand out.
     if (b_index.capacity() == 0) b_index.reserve(1);
     if (b_value.capacity() == 0) b_value.reserve(1);
+  }
+
+  /// Remembers the pivot row of each basis position for the next buildB().
+  void rememberMatching(const std::vector<int>& basic) {
+    factored_basic = basic;
+    pivot_row_of_position.assign(m, -1);
+    for (int k = 0; k < m; ++k) pivot_row_of_position[factors.positionOfPivot(k)] =
+        factors.rowOfPivot(k);
   }
 
   /// Fresh LU of the current B (klu_analyze: BTF + AMD; klu_factor). Throws only on KLU errors
@@ -220,6 +252,8 @@ void BasisFactorization::setMatrix(const core::SparseMatrix& a) {
   impl_->m = a.rows;
   impl_->n = a.cols;
   impl_->freeFactors();
+  impl_->factored_basic.clear();
+  impl_->pivot_row_of_position.clear();
   impl_->etas.clear();
   impl_->alpha.assign(a.rows, 0.0);
   impl_->alpha_valid = false;
@@ -265,14 +299,16 @@ int BasisFactorization::factorize(std::vector<int>& basic) {
     const double tol = f.options.singular_tol * std::pow(kRepairTolGrowth, attempt);
     const DependentColumns dep = findDependentColumns(f.m, f.b_start.data(), f.b_index.data(),
                                                       f.b_value.data(), order, tol);
-    for (size_t t = 0; t < dep.columns.size(); ++t) basic[dep.columns[t]] = f.n + dep.rows[t];
+    for (size_t t = 0; t < dep.columns.size(); ++t)
+      basic[f.b_position[dep.columns[t]]] = f.n + dep.rows[t];
     f.pure_partial_pivoting = true;
   }
   f.pure_partial_pivoting = false;
-  if (!f.factors.extract(f.symbolic, f.numeric, &f.common)) {
+  if (!f.factors.extract(f.symbolic, f.numeric, &f.common, f.b_position.data())) {
     throw std::runtime_error("BasisFactorization: klu_extract failed, status " +
                              std::to_string(f.common.status));
   }
+  f.rememberMatching(basic);
   f.work.assign(f.m, 0.0);
   int replaced = 0;
   for (int k = 0; k < f.m; ++k) {

@@ -81,7 +81,8 @@ inline double KluFactors::divideByPivot(double& z, int k) const {
   return z;
 }
 
-bool KluFactors::extract(void* symbolic_ptr, void* numeric_ptr, void* common_ptr) {
+bool KluFactors::extract(void* symbolic_ptr, void* numeric_ptr, void* common_ptr,
+                         const int* column_map) {
   auto* symbolic = static_cast<klu_symbolic*>(symbolic_ptr);
   auto* numeric = static_cast<klu_numeric*>(numeric_ptr);
   auto* common = static_cast<klu_common*>(common_ptr);
@@ -105,6 +106,8 @@ bool KluFactors::extract(void* symbolic_ptr, void* numeric_ptr, void* common_ptr
   }
   // klu_extract hands out KLU's scale factors by pivot position (klu_factor permutes them so),
   // all ones without scaling.
+  if (column_map != nullptr)
+    for (int k = 0; k < n; ++k) col_of_pivot_[k] = column_map[col_of_pivot_[k]];
   std::vector<int> pivot_of_row(n), pivot_of_col(n);
   for (int k = 0; k < n; ++k) {
     pivot_of_row[row_of_pivot_[k]] = k;

@@ -41,10 +41,16 @@ class KluFactors {
  public:
   /// Copies the factors of klu_factor's result. The arguments are KLU's klu_symbolic*,
   /// klu_numeric* and klu_common* (untyped here so that this header needs no SuiteSparse
-  /// include path). Returns false if klu_extract fails (out of memory).
-  bool extract(void* symbolic, void* numeric, void* common);
+  /// include path). `column_map` (or null for the identity) names the basis position of each
+  /// column of the matrix KLU factored, when that matrix is B with its columns permuted.
+  /// Returns false if klu_extract fails (out of memory).
+  bool extract(void* symbolic, void* numeric, void* common, const int* column_map = nullptr);
 
   int size() const { return n_; }
+  /// Pivot k eliminated row rowOfPivot(k) of B, in the column of basis position
+  /// positionOfPivot(k).
+  int rowOfPivot(int k) const { return row_of_pivot_[k]; }
+  int positionOfPivot(int k) const { return col_of_pivot_[k]; }
   /// x := B^{-1} x. `work` must have size(); the result is written into it and the two vectors
   /// then swap their storage (no copy), so `work` holds garbage on return.
   void ftran(std::vector<double>& x, std::vector<double>& work) const;
