@@ -50,7 +50,7 @@ const char* toString(Feasibility f);
 /// Options of one horizon MILP build + solve.
 struct HorizonOptions {
   Formulation formulation = Formulation::Auto;  ///< see Formulation (benchmarks/discrimination)
-  std::int64_t auto_bigm_node_limit = 2000;     ///< Auto: nodes of the big-M attempt
+  std::int64_t auto_bigm_node_limit = 25;       ///< Auto: nodes of the big-M attempt
   TighteningOptions tightening;
   double time_limit = 1e30;           ///< seconds per MILP
   std::int64_t node_limit = 100000000;

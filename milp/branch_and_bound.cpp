@@ -24,6 +24,7 @@
 #include "milp/node_lp.hpp"
 #include "milp/node_queue.hpp"
 #include "milp/pseudocosts.hpp"
+#include "milp/probing.hpp"
 #include "milp/round_and_resolve.hpp"
 #include "milp/sos_branching.hpp"
 #include "milp/sos_clique_cuts.hpp"
@@ -87,6 +88,7 @@ class BranchAndBound {
         rounding_(work_),
         covers_(work_),
         cliques_(work_, options.sos_clique_max_set),
+        prober_(prop_, is_int_, options.min_continuous_tightening),
         lp_(work_, nodeLpOptions(options)),
         mark_(n_, 0),
         dmin_(n_, 0.0) {
@@ -150,6 +152,7 @@ class BranchAndBound {
   lp::Result solveNodeLp();
   /// One root separation round at the LP solution r; true if cuts were added to the LP.
   bool separateRootCuts(const lp::Result& r);
+  bool probeRoot(const lp::Result& r);
 
   const core::Model& model_;
   const Options& opt_;
@@ -167,6 +170,10 @@ class BranchAndBound {
   SimpleRounding rounding_;
   CoverSeparator covers_;
   SosCliqueSeparator cliques_;
+  Prober prober_;
+  bool root_infeasible_ = false;  ///< probing at the root emptied it
+  bool probing_progress_ = false; ///< the last root probing fixed or tightened a column
+  std::int64_t node_probes_ = 0, node_probe_hits_ = 0;  ///< probing below the root
   std::vector<Cut> cuts_;
   std::optional<CutRows> cut_rows_;  ///< the root LP's rows (model rows, then cuts)
   CutPool pool_;
@@ -381,6 +388,31 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
                                 lo_, up_, changed_) > 0)
         lp_.syncBounds(lo_, up_);
     }
+    // Probing below the root: its fixings hold in this node's subtree only, so they stay in
+    // lo_, up_ (the children find them again by probing); no cuts.
+    // It stays on while it pays: after opt_.probing_node_trial probed nodes, only while at
+    // least opt_.probing_node_min_success of them gained something and it has taken at most
+    // opt_.probing_node_time_share of the time so far.
+    const bool probing_pays =
+        node_probes_ < opt_.probing_node_trial ||
+        (node_probe_hits_ >= opt_.probing_node_min_success * static_cast<double>(node_probes_) &&
+         res_.time_in_node_probing <= opt_.probing_node_time_share * elapsed());
+    if (node.depth > 0 && opt_.probing && opt_.probing_node_columns > 0 &&
+        pass < opt_.probing_node_rounds && probing_pays) {
+      const std::vector<int> cols = prober_.fractionalBinaries(
+          r.x, lo_, up_, opt_.integrality_tol, opt_.probing_node_columns);
+      const auto t0 = Clock::now();
+      const ProbingOutcome o = prober_.probe(lo_, up_, cols, nullptr, 0.0, nullptr);
+      res_.time_in_node_probing += std::chrono::duration<double>(Clock::now() - t0).count();
+      res_.probing_fixed += o.fixed;
+      ++node_probes_;
+      if (o.infeasible || o.fixed + o.tightened > 0) ++node_probe_hits_;
+      if (o.infeasible) { ++res_.pruned_propagation; return; }
+      if (o.fixed + o.tightened > 0) {
+        lp_.syncBounds(lo_, up_);
+        continue;
+      }
+    }
     collectCandidates(r.x, is_int_, lo_, up_, opt_.integrality_tol, cands_);
     sos_cands_ = sos_.empty() ? std::vector<SosBranch>{}
                               : sosCandidates(sos_, r.x, opt_.sos_zero_tol,
@@ -418,7 +450,10 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
                                         z > root_bounds_[k - opt_.cut_stall_rounds] +
                                                 opt_.cut_stall_rounds * scale));
       ++cut_round;
-      if (progress && separateRootCuts(r)) continue;  // re-solve the root with the cuts
+      if ((progress || probing_progress_) && separateRootCuts(r)) {
+        if (root_infeasible_) { ++res_.pruned_propagation; return; }
+        continue;  // re-solve the root with the cuts (and the probing's bounds)
+      }
       cut_round = opt_.cut_rounds;
     }
     if (!heuristics_done) {
@@ -591,12 +626,40 @@ lp::Result BranchAndBound::solveNodeLp() {
   return r;
 }
 
+// Probing at the root: its fixings and tightenings hold globally, so they go into the root
+// bounds every node starts from; its implied bound cuts join the pool. True if the root is
+// empty (root_infeasible_) or its bounds moved, so the LP is re-solved before other cuts.
+bool BranchAndBound::probeRoot(const lp::Result& r) {
+  const std::vector<int> cols = prober_.fractionalBinaries(r.x, lo_, up_, opt_.integrality_tol,
+                                                           opt_.probing_max_columns);
+  if (cols.empty()) return false;
+  const ProbingOutcome o = prober_.probe(lo_, up_, cols, &r.x, opt_.cut_min_violation, &cuts_);
+  ++res_.probing_rounds;
+  res_.probing_fixed += o.fixed;
+  if (opt_.verbosity > 0)
+    std::fprintf(stderr, "milp: probing: %d binaries, %d fixed, %d bounds, %d cuts%s\n", o.probed,
+                 o.fixed, o.tightened, o.cuts, o.infeasible ? ", root infeasible" : "");
+  if (o.infeasible) {
+    root_infeasible_ = true;
+    return true;
+  }
+  if (o.fixed + o.tightened == 0) return false;
+  probing_progress_ = true;
+  root_lo_ = lo_;
+  root_up_ = up_;
+  lp_.syncBounds(lo_, up_);
+  return true;
+}
+
 bool BranchAndBound::separateRootCuts(const lp::Result& r) {
   if (!cut_rows_) cut_rows_.emplace(work_);
   const std::int64_t budget = opt_.max_root_cuts +
       static_cast<std::int64_t>(opt_.cut_rows_factor * work_.numRows()) - res_.cuts_added;
   if (budget <= 0) return false;
   cuts_.clear();
+  probing_progress_ = false;
+  const bool bounds_moved = opt_.probing && probeRoot(r);
+  if (root_infeasible_) return true;
   if (opt_.cover_cuts)
     covers_.separate(r.x, lo_, up_, opt_.cut_min_violation, opt_.max_cuts_per_round, cuts_);
   if (opt_.sos_clique_cuts && cliques_.active())
@@ -610,7 +673,7 @@ bool BranchAndBound::separateRootCuts(const lp::Result& r) {
   const int take = static_cast<int>(std::min<std::int64_t>(opt_.max_cuts_per_round, budget));
   const std::vector<Cut> chosen =
       pool_.select(r.x, take, opt_.mir.min_efficacy, opt_.cut_max_parallelism);
-  if (chosen.empty()) return false;
+  if (chosen.empty()) return bounds_moved;
   std::vector<lp::Solver::NewRow> rows;
   rows.reserve(chosen.size());
   for (const Cut& c : chosen) {

@@ -90,6 +90,15 @@ struct Options {
 
   // ---- cutting planes (root only) -------------------------------------------------------
   bool cover_cuts = true;           ///< extended knapsack cover cuts (cover_cuts.hpp)
+  /// Probing on the fractional binaries at the root (probing.hpp): fixings, bounds from the
+  /// union of both sides, implied bound cuts.
+  bool probing = true;
+  int probing_max_columns = 1000;   ///< binaries probed per root round
+  int probing_node_columns = 50;    ///< binaries probed per round below the root (0: none)
+  int probing_node_rounds = 3;      ///< LP re-solves after probing fixings, per node
+  int probing_node_trial = 100;     ///< node probings before its success rate is judged
+  double probing_node_min_success = 0.05;  ///< fraction of node probings that must gain
+  double probing_node_time_share = 0.2;    ///< most share of the solve time it may take
   bool gomory_cuts = true;          ///< Gomory mixed-integer cuts from the tableau (gomory_cuts.hpp)
   bool mir_cuts = true;             ///< c-MIR on aggregated rows (mir_cuts.hpp)
   bool sos_clique_cuts = true;      ///< SOS-1 conflict-graph clique cuts (sos_clique_cuts.hpp)

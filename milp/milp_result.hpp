@@ -35,6 +35,8 @@ struct Result {
   std::int64_t strong_branch_lps = 0;
   std::vector<Cut> root_cuts;      ///< with Options::keep_root_cuts: the cuts added at the root
   std::int64_t cuts_added = 0;     ///< root cuts (cover, Gomory, c-MIR) added to the LP
+  std::int64_t probing_rounds = 0; ///< root probing rounds (probing.hpp)
+  std::int64_t probing_fixed = 0;  ///< binaries fixed by probing, root and nodes
   int indicators_native = 0;       ///< indicator constraints as SOS-1 pairs with a slack
   int indicators_big_m = 0;        ///< indicator constraints as big-M rows
   int coefficients_tightened = 0;  ///< by the coefficient tightening presolve
@@ -42,6 +44,7 @@ struct Result {
   double seconds = 0.0;
   double time_in_lp = 0.0;
   double time_in_propagation = 0.0;
+  double time_in_node_probing = 0.0;  ///< seconds of probing below the root
   std::int64_t pruned_infeasible = 0;   ///< node LP infeasible
   std::int64_t pruned_bound = 0;        ///< node bound not better than the incumbent / cutoff
   std::int64_t pruned_propagation = 0;  ///< domain propagation proved the node empty
