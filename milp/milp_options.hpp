@@ -94,7 +94,7 @@ struct Options {
   /// union of both sides, implied bound cuts.
   bool probing = true;
   int probing_max_columns = 1000;   ///< binaries probed per root round
-  int probing_node_columns = 50;    ///< binaries probed per round below the root (0: none)
+  int probing_node_columns = 200;   ///< binaries probed per round below the root (0: none)
   int probing_node_rounds = 3;      ///< LP re-solves after probing fixings, per node
   int probing_node_trial = 100;     ///< node probings before its success rate is judged
   double probing_node_min_success = 0.05;  ///< fraction of node probings that must gain
