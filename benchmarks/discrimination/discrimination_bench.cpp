@@ -39,7 +39,10 @@ struct Settings {
   bool search = true;
   std::string dir = "discrimination_bench_mps";
   std::string search_formulation = "hull";
-  double lateral = 0.05;  ///< +- lateral acceleration of the two intents
+  /// +- lateral acceleration of the two intents, one model pair per value: 0.05 keeps the pair
+  /// indistinguishable over these horizons (every MILP feasible), 0.6 makes it distinguishable
+  /// within a few dozen steps (infeasible MILPs: proofs)
+  std::vector<double> laterals{0.05, 0.6};
   double band = 0.3;      ///< half width of the acceleration bounds
   double length = 300.0;  ///< p_x domain [0, length]
   double dt = 0.04;
@@ -96,6 +99,7 @@ double shiftedGeomean(const std::vector<double>& v, double shift) {
 }
 
 struct Row {
+  double lateral;
   int regions, T;
   std::string form;
   dd::SolveRecord rec;
@@ -124,7 +128,8 @@ int main(int argc, char** argv) {
   app.add_option("--dir", s.dir, "directory for the MPS files");
   app.add_option("--length", s.length, "p_x domain length");
   app.add_option("--search-formulation", s.search_formulation, "formulation of the full searches");
-  app.add_option("--lateral", s.lateral, "lateral acceleration of the intents (+-)");
+  app.add_option("--lateral", s.laterals, "lateral accelerations of the intents (+-), one pair each (list)")
+      ->delimiter(',');
   app.add_option("--band", s.band, "half width of the acceleration bounds");
   bool no_cbc = false, no_search = false;
   app.add_flag("--no-cbc", no_cbc, "skip CBC");
@@ -136,22 +141,23 @@ int main(int argc, char** argv) {
 
   fmt::print("detection MILPs of seeded vehicle-like pairs (4 states, regions along p_x in [0, {}], "
              "dt {}), seed {}, time limit {} s\n", s.length, s.dt, s.seed, s.time_limit);
-  fmt::print("{:>3} {:>5} {:>5} {:>7} {:>7} {:>6} {:>6} | {:>12} {:>8} {:>8} | {:>12} {:>8} {:>8} | {:>7}\n",
-             "R", "T", "form", "rows", "cols", "bin", "fixed", "discern", "nodes", "time s",
+  fmt::print("{:>5} {:>3} {:>5} {:>5} {:>7} {:>7} {:>6} {:>6} | {:>12} {:>8} {:>8} | {:>12} {:>8} {:>8} | {:>7}\n",
+             "lat", "R", "T", "form", "rows", "cols", "bin", "fixed", "discern", "nodes", "time s",
              "cbc", "nodes", "time s", "ratio");
   std::vector<Row> rows;
+  for (const double lat : s.laterals)
   for (int R : s.regions) {
-    const InclusionModel a = vehicleLike("left", R, s.lateral, s.seed * 100 + R, s);
-    const InclusionModel b = vehicleLike("right", R, -s.lateral, s.seed * 100 + R + 50, s);
+    const InclusionModel a = vehicleLike("left", R, lat, s.seed * 100 + R, s);
+    const InclusionModel b = vehicleLike("right", R, -lat, s.seed * 100 + R + 50, s);
     for (int T : s.horizons)
       for (const std::string& f : s.formulations) {
         dd::HorizonOptions h;
         h.formulation = dd::parseFormulation(f);
         h.time_limit = s.time_limit;
-        Row row{R, T, f, {}, {}};
+        Row row{lat, R, T, f, {}, {}};
         const discern::core::Model model = dd::buildDetectionMilp(a, b, T, h, &row.rec);
         if (!row.rec.by_propagation) {
-          const std::string file = fmt::format("{}/R{}_T{}_{}.mps", s.dir, R, T, f);
+          const std::string file = fmt::format("{}/L{}_R{}_T{}_{}.mps", s.dir, lat, R, T, f);
           discern::core::writeMps(model, file);
           // discern on the model read back from the file (what CBC reads), feasibility mode.
           const discern::core::Model back = discern::core::readMps(file);
@@ -168,25 +174,28 @@ int main(int argc, char** argv) {
         }
         const double t_discern = row.rec.build_seconds + row.rec.solve_seconds;
         const std::string ratio = row.cbc.seconds > 0 ? fmt::format("{:.3f}", t_discern / row.cbc.seconds) : "-";
-        fmt::print("{:>3} {:>5} {:>5} {:>7} {:>7} {:>6} {:>6} | {:>12} {:>8} {:>8.3f} | {:>12} {:>8} {:>8.3f} | {:>7}\n",
-                   R, T, f, row.rec.rows, row.rec.cols, row.rec.binaries, row.rec.binaries_fixed,
+        fmt::print("{:>5} {:>3} {:>5} {:>5} {:>7} {:>7} {:>6} {:>6} | {:>12} {:>8} {:>8.3f} | {:>12} {:>8} {:>8.3f} | {:>7}\n",
+                   lat, R, T, f, row.rec.rows, row.rec.cols, row.rec.binaries, row.rec.binaries_fixed,
                    discernStatus(row.rec), row.rec.nodes, t_discern, row.cbc.status, row.cbc.nodes,
                    row.cbc.seconds, ratio);
         std::fflush(stdout);
         rows.push_back(row);
       }
   }
-  // Summary per formulation: instances with a MILP, shifted geometric means (shift 1 s) of the
-  // time with an unsolved run counted at the time limit.
+  // Summary per formulation, over all pairs and per pair: instances with a MILP, shifted
+  // geometric means (shift 1 s) of the time with an unsolved run counted at the time limit, and
+  // the largest per-instance ratio among the instances with R >= 2 that both solved.
   const double shift = 1.0;
-  fmt::print("\nsummary (shifted geometric mean of seconds, shift {} s; unsolved = time limit)\n", shift);
-  fmt::print("{:>6} {:>10} {:>10} {:>10} {:>10} {:>10} {:>12}\n", "form", "instances", "discern", "cbc",
-             "ratio", "solved d/c", "ratio R>=2");
-  for (const std::string& f : s.formulations) {
+  fmt::print("\nsummary (shifted geometric mean of seconds, shift {} s; unsolved = time limit; "
+             "max R>=2 = largest per-instance ratio with 2+ regions, both solved)\n", shift);
+  fmt::print("{:>6} {:>5} {:>10} {:>10} {:>10} {:>10} {:>10} {:>12} {:>10}\n", "form", "lat",
+             "instances", "discern", "cbc", "ratio", "solved d/c", "ratio R>=2", "max R>=2");
+  auto summarize = [&](const std::string& f, const std::string& label, auto&& selected) {
     std::vector<double> td, tc, td2, tc2;
     int solved_d = 0, solved_c = 0;
+    double worst = 0.0;
     for (const Row& r : rows) {
-      if (r.form != f || r.rec.by_propagation || !s.cbc) continue;
+      if (r.form != f || r.rec.by_propagation || !s.cbc || !selected(r)) continue;
       const bool ok_d = r.rec.answer != dd::Feasibility::Unknown, ok_c = proven(r.cbc.status);
       solved_d += ok_d;
       solved_c += ok_c;
@@ -197,13 +206,20 @@ int main(int argc, char** argv) {
       if (r.regions >= 2) {
         td2.push_back(d);
         tc2.push_back(c);
+        if (ok_d && ok_c && c > 0.0) worst = std::max(worst, d / c);
       }
     }
-    if (td.empty()) continue;
+    if (td.empty()) return;
     const double gd = shiftedGeomean(td, shift), gc = shiftedGeomean(tc, shift);
     const double r2 = td2.empty() ? 0.0 : shiftedGeomean(td2, shift) / shiftedGeomean(tc2, shift);
-    fmt::print("{:>6} {:>10} {:>10.3f} {:>10.3f} {:>10.3f} {:>5}/{:<4} {:>12.3f}\n", f, td.size(), gd, gc,
-               gd / gc, solved_d, solved_c, r2);
+    fmt::print("{:>6} {:>5} {:>10} {:>10.3f} {:>10.3f} {:>10.3f} {:>5}/{:<4} {:>12.3f} {:>10.3f}\n", f,
+               label, td.size(), gd, gc, gd / gc, solved_d, solved_c, r2, worst);
+  };
+  for (const std::string& f : s.formulations) {
+    summarize(f, "all", [](const Row&) { return true; });
+    if (s.laterals.size() < 2) continue;
+    for (const double lat : s.laterals)
+      summarize(f, fmt::format("{}", lat), [lat](const Row& r) { return r.lateral == lat; });
   }
   // Consistency: every proven discern answer agrees with a proven CBC answer.
   int disagree = 0;
@@ -212,7 +228,7 @@ int main(int argc, char** argv) {
     const bool d_inf = r.rec.answer == dd::Feasibility::Infeasible, c_inf = r.cbc.status == "infeasible";
     if (d_inf != c_inf) {
       ++disagree;
-      fmt::print("DISAGREEMENT R={} T={} {}: discern {} cbc {}\n", r.regions, r.T, r.form,
+      fmt::print("DISAGREEMENT lat={} R={} T={} {}: discern {} cbc {}\n", r.lateral, r.regions, r.T, r.form,
                  dd::toString(r.rec.answer), r.cbc.status);
     }
   }
@@ -220,16 +236,17 @@ int main(int argc, char** argv) {
 
   if (s.search) {
     fmt::print("\nfull detection-time searches (doubling + bisection, {}, discern only)\n", s.search_formulation);
-    fmt::print("{:>3} {:>6} {:>8} {:>7} {:>10}\n", "R", "T", "minimal", "tries", "time s");
+    fmt::print("{:>5} {:>3} {:>6} {:>8} {:>7} {:>10}\n", "lat", "R", "T", "minimal", "tries", "time s");
+    for (const double lat : s.laterals)
     for (int R : s.regions) {
-      const InclusionModel a = vehicleLike("left", R, s.lateral, s.seed * 100 + R, s);
-      const InclusionModel b = vehicleLike("right", R, -s.lateral, s.seed * 100 + R + 50, s);
+      const InclusionModel a = vehicleLike("left", R, lat, s.seed * 100 + R, s);
+      const InclusionModel b = vehicleLike("right", R, -lat, s.seed * 100 + R + 50, s);
       dd::DetectOptions o;
       o.t_max = 512;
       o.horizon.formulation = dd::parseFormulation(s.search_formulation);
       o.horizon.time_limit = s.time_limit;
       const dd::PairResult p = dd::detectionTime(a, b, o);
-      fmt::print("{:>3} {:>6} {:>8} {:>7} {:>10.3f}\n", R, p.detected ? std::to_string(p.T) : "none",
+      fmt::print("{:>5} {:>3} {:>6} {:>8} {:>7} {:>10.3f}\n", lat, R, p.detected ? std::to_string(p.T) : "none",
                  p.minimal ? "yes" : "no", p.tries.size(), p.seconds);
       std::string tries = "      tries (T:answer:binaries:nodes:seconds):";
       for (const dd::SolveRecord& r : p.tries)
