@@ -19,7 +19,10 @@
 ///                               x_p := x_p / alpha_p;  x_j -= alpha_j x_p  (j != p)
 ///     BTRAN  y := B_k^{-T} c:  for i = k..1:  y_p := (y_p - sum_{j != p} alpha_j y_j) / alpha_p,
 ///                               then y := B_0^{-T} y.
-///   Cost: O(nnz(L+U) + nnz(eta file)) per solve.
+///   Cost: O(nnz(L+U) + nnz(eta file)) per solve. On scattered vectors (hyper-sparse FTRAN,
+///   Hall & McKinnon 2005) an eta with x_p = 0 costs O(1) and the entries that become
+///   nonzero are listed as they appear; BTRAN runs on a row-wise copy of the eta file, so it
+///   touches only the eta entries in the positions of y's nonzeros (EtaFile::btran).
 ///
 /// Singular bases: KLU runs with halt_if_singular = false; a pivot |u_kk| that is tiny relative
 /// to the (scaled) column it came from means B is singular. A rank-revealing LU
@@ -45,6 +48,23 @@ namespace {
 constexpr int kMaxRepairs = 5;
 /// Factor on the repair tolerance from one repair attempt to the next.
 constexpr double kRepairTolGrowth = 100.0;
+/// A scattered vector with more nonzeros than this fraction of m goes through the eta file's
+/// plain FTRAN, and is listed anew by one pass afterwards.
+constexpr double kDenseFraction = 0.1;
+/// Solves whose results are expected to have more nonzeros than this fraction of m skip the
+/// hyper-sparse search (Hall & McKinnon 2005 switch near 10%; HiGHS uses 10-15%).
+constexpr double kHyperSparseDensity = 0.15;
+
+/// The expected density of one kind of solve's result: a running average of the densities
+/// seen, as HiGHS keeps for each of its vectors (weight 0.05 on the newest).
+struct DensityEstimate {
+  double value = 0.0;
+  void record(int nonzeros, int m) {
+    constexpr double kWeight = 0.05;
+    value = (1.0 - kWeight) * value + kWeight * nonzeros / std::max(1, m);
+  }
+  bool hyperSparse() const { return value < kHyperSparseDensity; }
+};
 
 /// The product-form eta file: E_1^{-1}, ..., E_k^{-1} (see the file comment).
 class EtaFile {
@@ -55,6 +75,14 @@ class EtaFile {
     start_.assign(1, 0);
     index_.clear();
     value_.clear();
+    next_.clear();
+    eta_of_.clear();
+    std::fill(head_.begin(), head_.end(), -1);
+  }
+  /// The size m of the vectors (positions 0..m-1).
+  void setSize(int m) {
+    head_.assign(m, -1);
+    clear();
   }
   /// Sizes the storage once per factorization so appends do not allocate in the usual case.
   void reserve(int max_etas, long nonzeros) {
@@ -63,22 +91,95 @@ class EtaFile {
     start_.reserve(max_etas + 1);
     index_.reserve(nonzeros);
     value_.reserve(nonzeros);
+    next_.reserve(nonzeros);
+    eta_of_.reserve(nonzeros);
   }
   int count() const { return static_cast<int>(pos_.size()); }
   long nonzeros() const { return static_cast<long>(index_.size()); }
 
-  /// Appends E^{-1} for the pivot alpha[p]; entries |alpha_j| <= drop are left out.
-  void append(int p, const std::vector<double>& alpha, double drop) {
+  /// Appends E^{-1} for the pivot alpha_p; entries |alpha_j| <= drop are left out.
+  void append(int p, const ScatteredVector& alpha, double drop) {
     pos_.push_back(p);
-    pivot_.push_back(alpha[p]);
-    const int m = static_cast<int>(alpha.size());
-    for (int j = 0; j < m; ++j) {
-      if (j != p && std::abs(alpha[j]) > drop) {
+    pivot_.push_back(alpha.value[p]);
+    const int eta = count() - 1;
+    for (int j : alpha.index) {
+      if (j != p && std::abs(alpha.value[j]) > drop) {
+        next_.push_back(head_[j]);  // entry t joins the front of position j's list
+        head_[j] = static_cast<int>(index_.size());
+        eta_of_.push_back(eta);
         index_.push_back(j);
-        value_.push_back(alpha[j]);
+        value_.push_back(alpha.value[j]);
       }
     }
     start_.push_back(static_cast<int>(index_.size()));
+  }
+
+  /// The eta part of FTRAN on a scattered x whose listed entries are nonzero (as the LU solve
+  /// leaves them): entries that become nonzero are listed, exact cancellations leave
+  /// kListedZero so that the listing stays unique.
+  /// The new entries are collected without a branch (the test v_j == 0 is unpredictable):
+  /// j is always written to the scratch list and the list grows only if v_j was zero.
+  void ftran(ScatteredVector& x) const {
+    if (x.count() > kDenseFraction * x.size()) {  // dense x: the plain loop, then list anew
+      ftran(x.value.data());
+      x.rebuildIndex();
+      return;
+    }
+    double* v = x.value.data();
+    fresh_.resize(x.value.size() + 1);
+    int* fresh = fresh_.data();
+    int fresh_count = 0;
+    const int k = count();
+    for (int i = 0; i < k; ++i) {
+      const int p = pos_[i];
+      if (v[p] == 0.0) continue;
+      const double xp = v[p] / pivot_[i];
+      v[p] = xp != 0.0 ? xp : kListedZero;
+      for (int t = start_[i]; t < start_[i + 1]; ++t) {
+        const int j = index_[t];
+        fresh[fresh_count] = j;
+        fresh_count += v[j] == 0.0;
+        const double updated = v[j] - value_[t] * xp;
+        v[j] = updated != 0.0 ? updated : kListedZero;
+      }
+    }
+    x.index.insert(x.index.end(), fresh, fresh + fresh_count);
+  }
+
+  /// The eta part of BTRAN on a scattered y, by the row-wise copy (hyper-sparse BTRAN of the
+  /// eta file, cf. Hall & McKinnon 2005). Eta i needs s_i = sum_{j != p_i} eta_ij y_j
+  /// with the values y_j have when it is applied (newest eta first). Those are the values on
+  /// entry plus the changes of y_{p_l} by the newer etas l > i, so
+  ///     s_i = sum over listed j of eta_ij y_j  +  sum over l > i of eta_{i p_l} (change of y_{p_l}),
+  /// both collected through the lists of the entries in position j (head_, next_): the cost is
+  /// that of the entries in the rows of y's nonzeros, not of the whole file.
+  /// y_p, when it turns nonzero, is listed; a dense y, or one the caller expects to turn
+  /// dense (hyper_sparse false), takes the plain loop.
+  void btran(ScatteredVector& y, bool hyper_sparse) const {
+    if (!hyper_sparse || y.count() > kDenseFraction * y.size()) {
+      btran(y.value.data());
+      y.rebuildIndex();
+      return;
+    }
+    double* v = y.value.data();
+    const int k = count();
+    sum_.assign(k, 0.0);
+    for (int j : y.index) {
+      const double yj = v[j];
+      if (yj == 0.0) continue;
+      for (int t = head_[j]; t >= 0; t = next_[t]) sum_[eta_of_[t]] += value_[t] * yj;
+    }
+    for (int i = k - 1; i >= 0; --i) {
+      const int p = pos_[i];
+      const double old = v[p];
+      const double yp = (old - sum_[i]) / pivot_[i];
+      if (yp == old) continue;
+      if (old == 0.0) y.index.push_back(p);
+      v[p] = yp != 0.0 ? yp : kListedZero;
+      const double change = v[p] - old;
+      for (int t = head_[p]; t >= 0; t = next_[t])  // the older etas with an entry in p
+        if (eta_of_[t] < i) sum_[eta_of_[t]] += value_[t] * change;
+    }
   }
 
   /// x := E_k^{-1} ... E_1^{-1} x (the eta part of FTRAN). An eta with x_p = 0 costs O(1).
@@ -109,6 +210,11 @@ class EtaFile {
   std::vector<int> start_{0};
   std::vector<int> index_;
   std::vector<double> value_;
+  mutable std::vector<int> fresh_;  ///< scratch of ftran: entries that became nonzero
+  /// The row-wise copy, as linked lists through the entries: the entries t in position j are
+  /// head_[j], next_[head_[j]], ... (newest first, -1 ends), entry t belongs to eta eta_of_[t].
+  std::vector<int> head_, next_, eta_of_;
+  mutable std::vector<double> sum_;  ///< scratch of btran: s_i per eta
 };
 
 }  // namespace
@@ -125,6 +231,10 @@ struct BasisFactorization::Impl {
   long lu_nonzeros = 0;
   KluFactors factors;         ///< copy of the factors for the zero-skipping FTRAN/BTRAN
   std::vector<double> work, work2;  ///< size m, scratch of the solves
+  ScatteredVector sparse_work;      ///< size m, all zero between solves
+  /// Expected result densities of the scattered solves (of the LU part): entering columns, the
+  /// second vector of ftranForUpdateWith, other FTRANs, BTRANs; and of the eta part of BTRAN.
+  DensityEstimate column_density, other_density, ftran_density, btran_density, eta_btran_density;
 
   // B in CSC (column k = variable basic[k]), rebuilt by each factorize().
   std::vector<int> b_start, b_index;
@@ -134,7 +244,7 @@ struct BasisFactorization::Impl {
   std::vector<int> pivot_row_of_position;  ///< row each position was pivoted on then
 
   EtaFile etas;
-  std::vector<double> alpha;  ///< B^{-1} a_q from the last ftranForUpdate()
+  ScatteredVector alpha;  ///< B^{-1} a_q from the last ftranForUpdate()
   bool alpha_valid = false;
 
   bool pure_partial_pivoting = false;  ///< KLU tol = 1 (set during a repair only)
@@ -144,6 +254,15 @@ struct BasisFactorization::Impl {
     common.halt_if_singular = 0;  // finish the factorization; we inspect Udiag ourselves
   }
   ~Impl() { freeFactors(); }
+
+  /// FTRAN of a scattered vector, hyper-sparse when `density` expects a sparse result.
+  void ftranScattered(ScatteredVector& rhs, DensityEstimate& density) {
+    assert(rhs.size() == m && (m == 0 || numeric != nullptr));
+    if (m == 0) return;
+    factors.ftran(rhs, sparse_work, density.hyperSparse());  // x := B_0^{-1} b
+    density.record(rhs.count(), m);
+    etas.ftran(rhs);  // x := E_k^{-1}..E_1^{-1} x
+  }
 
   void freeFactors() {
     if (numeric != nullptr) klu_free_numeric(&numeric, &common);
@@ -254,8 +373,9 @@ void BasisFactorization::setMatrix(const core::SparseMatrix& a) {
   impl_->freeFactors();
   impl_->factored_basic.clear();
   impl_->pivot_row_of_position.clear();
-  impl_->etas.clear();
-  impl_->alpha.assign(a.rows, 0.0);
+  impl_->etas.setSize(a.rows);
+  impl_->alpha.resize(a.rows);
+  impl_->sparse_work.resize(a.rows);
   impl_->alpha_valid = false;
 }
 
@@ -332,7 +452,8 @@ void BasisFactorization::ftran(std::vector<double>& rhs) const {
 
 void BasisFactorization::ftranForUpdate(std::vector<double>& rhs) {
   ftran(rhs);
-  impl_->alpha = rhs;  // same size m: copies without allocating
+  impl_->alpha.value = rhs;  // same size m: copies without allocating
+  impl_->alpha.rebuildIndex();
   impl_->alpha_valid = true;
 }
 
@@ -345,8 +466,49 @@ void BasisFactorization::ftranForUpdateWith(std::vector<double>& column,
   f.factors.ftran2(column, other, f.work, f.work2);  // both := B_0^{-1} (both)
   f.etas.ftran(column.data());
   f.etas.ftran(other.data());
-  f.alpha = column;
+  f.alpha.value = column;
+  f.alpha.rebuildIndex();
   f.alpha_valid = true;
+}
+
+void BasisFactorization::ftran(ScatteredVector& rhs) const {
+  impl_->ftranScattered(rhs, impl_->ftran_density);
+}
+
+void BasisFactorization::ftranForUpdate(ScatteredVector& column) {
+  impl_->ftranScattered(column, impl_->column_density);
+  impl_->alpha.copyFrom(column);
+  impl_->alpha_valid = true;
+}
+
+void BasisFactorization::ftranForUpdateWith(ScatteredVector& column, ScatteredVector& other) {
+  Impl& f = *impl_;
+  if (f.m > 0 && !f.column_density.hyperSparse() && !f.other_density.hyperSparse()) {
+    // Both results dense: one plain pass over the factors serves both (as the dense API).
+    if (f.work2.size() != column.value.size()) f.work2.assign(f.m, 0.0);
+    f.factors.ftran2(column.value, other.value, f.work, f.work2);
+    column.rebuildIndex();
+    other.rebuildIndex();
+    f.column_density.record(column.count(), f.m);  // of B_0^{-1} alone, as ftranScattered
+    f.other_density.record(other.count(), f.m);
+    f.etas.ftran(column);
+    f.etas.ftran(other);
+    f.alpha.copyFrom(column);
+    f.alpha_valid = true;
+    return;
+  }
+  f.ftranScattered(other, f.other_density);
+  ftranForUpdate(column);
+}
+
+void BasisFactorization::btran(ScatteredVector& rhs) const {
+  Impl& f = *impl_;
+  assert(rhs.size() == f.m && (f.m == 0 || f.numeric != nullptr));
+  if (f.m == 0) return;
+  f.etas.btran(rhs, f.eta_btran_density.hyperSparse());  // y := E_1^{-T}..E_k^{-T} c
+  f.eta_btran_density.record(rhs.count(), f.m);
+  f.factors.btran(rhs, f.sparse_work, f.btran_density.hyperSparse());  // y := B_0^{-T} y
+  f.btran_density.record(rhs.count(), f.m);
 }
 
 void BasisFactorization::btran(std::vector<double>& rhs) const {
@@ -364,8 +526,8 @@ bool BasisFactorization::update(int pos) {
   // Stability test: alpha_p is the pivot of E; a tiny one relative to the column makes E^{-1}
   // blow up every later solve.
   double alpha_max = 0.0;
-  for (double v : f.alpha) alpha_max = std::max(alpha_max, std::abs(v));
-  const double pivot = f.alpha[pos];
+  for (int i : f.alpha.index) alpha_max = std::max(alpha_max, std::abs(f.alpha.value[i]));
+  const double pivot = f.alpha.value[pos];
   if (!(std::abs(pivot) >= f.options.update_pivot_tol * alpha_max) || pivot == 0.0) return false;
   f.etas.append(pos, f.alpha, f.options.eta_drop_tol * alpha_max);
   f.alpha_valid = false;

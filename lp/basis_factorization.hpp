@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "core/sparse_matrix.hpp"
+#include "lp/scattered_vector.hpp"
 
 namespace discern::lp {
 
@@ -66,6 +67,14 @@ class BasisFactorization {
   void ftranForUpdateWith(std::vector<double>& column, std::vector<double>& other);
   /// BTRAN: rhs := B^{-T} rhs (dense, size m).
   void btran(std::vector<double>& rhs) const;
+
+  /// The same four on scattered vectors of size m (lp/scattered_vector.hpp): only the listed
+  /// entries of the right-hand side are read, a sparse one takes the hyper-sparse paths of the
+  /// LU factors and the eta file, and the result lists its entries (Hall & McKinnon 2005).
+  void ftran(ScatteredVector& rhs) const;
+  void ftranForUpdate(ScatteredVector& column);
+  void ftranForUpdateWith(ScatteredVector& column, ScatteredVector& other);
+  void btran(ScatteredVector& rhs) const;
 
   /// Replaces the column at basis position `pos` by the column last passed to ftranForUpdate().
   /// Returns false if the update is numerically unsafe (|alpha_pos| < update_pivot_tol *

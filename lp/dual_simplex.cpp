@@ -79,7 +79,7 @@ int DualSimplex::chooseColumn(int /*r*/, double delta) {
 // The flipped variables jump to their other bound: x_B -= B^{-1} sum_j a_j dx_j.
 void DualSimplex::applyFlips() {
   if (ratio_.flips.empty()) return;
-  std::fill(work_.begin(), work_.end(), 0.0);
+  work_.clear();
   for (int k : ratio_.flips) {
     const int v = candidates_[k].var;
     const double old_value = s_.x[v];
@@ -88,7 +88,7 @@ void DualSimplex::applyFlips() {
     s_.addColumn(v, s_.x[v] - old_value, work_);
   }
   s_.factor.ftran(work_);
-  for (int k = 0; k < s_.m; ++k) s_.x[s_.basic[k]] -= work_[k];
+  for (int k : work_.index) s_.x[s_.basic[k]] -= work_.value[k];
 }
 
 // Dual steepest edge update ("dual algorithm II" of Forrest & Goldfarb 1992):
@@ -108,16 +108,16 @@ void DualSimplex::updateWeights(int r, double alpha_rq) {
       for (int k = s_.a.start[leaving]; k < s_.a.start[leaving + 1]; ++k)
         leaving_norm2 += s_.a.value[k] * s_.a.value[k];
     }
-    for (int i = 0; i < s_.m; ++i) {
-      if (i == r || column_[i] == 0.0) continue;
-      const double ratio = column_[i] / alpha_rq;
-      weights_[i] = std::max(weights_[i] - 2.0 * ratio * tau_[i] + ratio * ratio * w_r,
+    for (int i : column_.index) {
+      if (i == r || column_.value[i] == 0.0) continue;
+      const double ratio = column_.value[i] / alpha_rq;
+      weights_[i] = std::max(weights_[i] - 2.0 * ratio * tau_.value[i] + ratio * ratio * w_r,
                              std::max(kMinWeight, ratio * ratio / leaving_norm2));
     }
   } else {  // Devex-style approximation: only the growth term.
-    for (int i = 0; i < s_.m; ++i) {
-      if (i == r || column_[i] == 0.0) continue;
-      const double ratio = column_[i] / alpha_rq;
+    for (int i : column_.index) {
+      if (i == r || column_.value[i] == 0.0) continue;
+      const double ratio = column_.value[i] / alpha_rq;
       weights_[i] = std::max(weights_[i], ratio * ratio * w_r);
     }
   }
@@ -154,10 +154,10 @@ void DualSimplex::recompute() {
 SimplexOutcome DualSimplex::runPhase2() {
   const int m = s_.m;
   const int nv = s_.n + s_.m;
-  rho_.assign(m, 0.0);
-  column_.assign(m, 0.0);
-  work_.assign(m, 0.0);
-  tau_.assign(m, 0.0);
+  rho_.resize(m);
+  column_.resize(m);
+  work_.resize(m);
+  tau_.resize(m);
   alpha_row_.resize(nv);
   if (static_cast<int>(weights_.size()) != m) weights_.assign(m, 1.0);
 
@@ -190,7 +190,7 @@ SimplexOutcome DualSimplex::runPhase2() {
     s_.pivotRow(r, rho_, alpha_row_, opt_.zero_tol);
     if (opt_.pricing == DualPricing::SteepestEdge) {
       double norm2 = 0.0;
-      for (double v : rho_) norm2 += v * v;
+      for (int i : rho_.index) norm2 += rho_.value[i] * rho_.value[i];
       weights_[r] = norm2;  // the exact weight comes for free with rho_r
     }
 
@@ -205,22 +205,22 @@ SimplexOutcome DualSimplex::runPhase2() {
       // the bounds then has x_r + sum_j alpha_rj x_j < 0 (delta > 0) or > 0 (delta < 0), while
       // rho^T [A I] v = 0 must hold; y = sign(delta) rho is the Farkas certificate of
       // lp_result.hpp (lower(y) > upper(A^T y)).
-      farkas_ = rho_;
+      farkas_ = rho_.value;
       if (delta < 0)
         for (double& v : farkas_) v = -v;
       return SimplexOutcome::Infeasible;
     }
 
     // FTRAN of the entering column and a numerical check against the pivot row.
-    std::fill(column_.begin(), column_.end(), 0.0);
+    column_.clear();
     s_.addColumn(q, 1.0, column_);
     if (opt_.pricing == DualPricing::SteepestEdge) {
-      tau_ = rho_;  // both FTRANs in one pass over the factors
+      tau_.copyFrom(rho_);
       s_.factor.ftranForUpdateWith(column_, tau_);
     } else {
       s_.factor.ftranForUpdate(column_);
     }
-    const double alpha_rq = column_[r];
+    const double alpha_rq = column_.value[r];
     const double alpha_row = alpha_row_.value[q];
     if (std::abs(alpha_rq - alpha_row) > kPivotAgreement * (1.0 + std::abs(alpha_row)) ||
         std::abs(alpha_rq) < opt_.pivot_tol) {
@@ -250,9 +250,7 @@ SimplexOutcome DualSimplex::runPhase2() {
     applyFlips();
     const double bound = delta > 0 ? s_.upper[leaving] : s_.lower[leaving];
     const double theta_p = (s_.x[leaving] - bound) / alpha_rq;
-    for (int k = 0; k < m; ++k) {
-      if (column_[k] != 0.0) s_.x[s_.basic[k]] -= theta_p * column_[k];
-    }
+    for (int k : column_.index) s_.x[s_.basic[k]] -= theta_p * column_.value[k];
     s_.x[q] += theta_p;
 
     updateWeights(r, alpha_rq);

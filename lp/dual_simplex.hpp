@@ -85,11 +85,13 @@ class DualSimplex {
   SolveBudget& budget_;
 
   std::vector<double>& weights_;  ///< DSE weights ||e_r^T B^{-1}||^2 per basis position (in the state)
-  std::vector<double> rho_;      ///< row r of B^{-1}
+  // The vectors of an iteration are scattered (lp/scattered_vector.hpp): every update loops
+  // over their listed entries only (Hall & McKinnon 2005).
+  ScatteredVector rho_;          ///< row r of B^{-1}
   SimplexState::PivotRow alpha_row_;  ///< pivot row over the n + m variables
-  std::vector<double> column_;   ///< B^{-1} a_q
-  std::vector<double> tau_;      ///< B^{-1} rho_r (dual steepest edge), FTRAN'd with column_
-  std::vector<double> work_;     ///< scratch of size m
+  ScatteredVector column_;       ///< B^{-1} a_q
+  ScatteredVector tau_;          ///< B^{-1} rho_r (dual steepest edge), FTRAN'd with column_
+  ScatteredVector work_;         ///< scratch of size m
   std::vector<RatioCandidate> candidates_;
   RatioTestResult ratio_;
   std::vector<double> farkas_;

@@ -2,6 +2,8 @@
 
 #include <klu.h>
 
+#include <algorithm>
+
 namespace discern::lp {
 
 namespace {
@@ -77,7 +79,7 @@ inline void KluFactors::scatterColumn2(const Compressed& m, int k, double v1, do
 
 /// z := z / u_kk, returned (zeros stay zero without a division).
 inline double KluFactors::divideByPivot(double& z, int k) const {
-  if (z != 0.0) z /= u_diagonal_[k];
+  if (z != 0.0) z *= u_inverse_[k];
   return z;
 }
 
@@ -119,6 +121,8 @@ bool KluFactors::extract(void* symbolic_ptr, void* numeric_ptr, void* common_ptr
                  l_cols_.value, nullptr);
   scaleAndRename(n, up, ui, ux, r, false, row_of_pivot_, u_cols_.start, u_cols_.index,
                  u_cols_.value, &u_diagonal_);
+  u_inverse_.resize(n);
+  for (int k = 0; k < n; ++k) u_inverse_[k] = 1.0 / u_diagonal_[k];
   scaleAndRename(n, fp, fi, fx, r, false, row_of_pivot_, f_cols_.start, f_cols_.index,
                  f_cols_.value, nullptr);
   // BTRAN copies: by row, entries in the slots of basis positions.
@@ -128,6 +132,23 @@ bool KluFactors::extract(void* symbolic_ptr, void* numeric_ptr, void* common_ptr
                    u_rows_.start, u_rows_.index, u_rows_.value);
   transposeRenamed(n, f_cols_.start, f_cols_.index, f_cols_.value, pivot_of_row, col_of_pivot_,
                    f_rows_.start, f_rows_.index, f_rows_.value);
+  // The block graphs of the hyper-sparse solves.
+  const int blocks = symbolic->nblocks;
+  block_of_pivot_.resize(n);
+  for (int b = 0; b < blocks; ++b)
+    for (int k = block_start_[b]; k < block_start_[b + 1]; ++k) block_of_pivot_[k] = b;
+  block_of_row_.resize(n);
+  block_of_position_.resize(n);
+  for (int k = 0; k < n; ++k) {
+    block_of_row_[row_of_pivot_[k]] = block_of_pivot_[k];
+    block_of_position_[col_of_pivot_[k]] = block_of_pivot_[k];
+  }
+  buildBlockGraph(f_cols_, pivot_of_row, ftran_graph_);
+  buildBlockGraph(f_rows_, pivot_of_col, btran_graph_);
+  mark_.assign(blocks, 0);
+  reach_.resize(blocks);
+  stack_.resize(blocks);
+  next_edge_.resize(blocks);
   return true;
 }
 
@@ -136,20 +157,39 @@ bool KluFactors::extract(void* symbolic_ptr, void* numeric_ptr, void* common_ptr
 //                      U: for j descending, z_j /= u_jj, z_i -= u_ij z_j (i < j);
 // then the entries of F in block k's columns. A block of one pivot (the usual case in simplex
 // bases: slacks and triangular parts) has no L or U entries.
+inline void KluFactors::ftranBlock(int b, double* x) const {
+  const int* slot = row_of_pivot_.data();
+  const int k1 = block_start_[b], k2 = block_start_[b + 1];
+  if (k2 - k1 == 1) {
+    scatterColumn(f_cols_, k1, divideByPivot(x[slot[k1]], k1), x);
+    return;
+  }
+  for (int j = k1; j < k2; ++j) scatterColumn(l_cols_, j, x[slot[j]], x);
+  for (int j = k2 - 1; j >= k1; --j) scatterColumn(u_cols_, j, divideByPivot(x[slot[j]], j), x);
+  for (int j = k1; j < k2; ++j) scatterColumn(f_cols_, j, x[slot[j]], x);
+}
+
+// (D M)^T u = Q^T c by blocks, first to last; u_k lives in slot Q(k) of y. In block k, U_k^T
+// then L_k^T by row scatters:  U^T: for i ascending, u_i /= u_ii, u_j -= u_ij u_i (j > i);
+//                              L^T: for i descending, u_j -= l_ij u_i (j < i);
+// then the rows of F in block k. The result is y = P^T u.
+inline void KluFactors::btranBlock(int b, double* y) const {
+  const int* slot = col_of_pivot_.data();
+  const int k1 = block_start_[b], k2 = block_start_[b + 1];
+  if (k2 - k1 == 1) {
+    scatterColumn(f_rows_, k1, divideByPivot(y[slot[k1]], k1), y);
+    return;
+  }
+  for (int i = k1; i < k2; ++i) scatterColumn(u_rows_, i, divideByPivot(y[slot[i]], i), y);
+  for (int i = k2 - 1; i >= k1; --i) scatterColumn(l_rows_, i, y[slot[i]], y);
+  for (int i = k1; i < k2; ++i) scatterColumn(f_rows_, i, y[slot[i]], y);
+}
+
 void KluFactors::ftran(std::vector<double>& x_vector, std::vector<double>& out) const {
   double* x = x_vector.data();
-  const int* slot = row_of_pivot_.data();
-  for (int b = static_cast<int>(block_start_.size()) - 2; b >= 0; --b) {
-    const int k1 = block_start_[b], k2 = block_start_[b + 1];
-    if (k2 - k1 == 1) {
-      scatterColumn(f_cols_, k1, divideByPivot(x[slot[k1]], k1), x);
-      continue;
-    }
-    for (int j = k1; j < k2; ++j) scatterColumn(l_cols_, j, x[slot[j]], x);
-    for (int j = k2 - 1; j >= k1; --j) scatterColumn(u_cols_, j, divideByPivot(x[slot[j]], j), x);
-    for (int j = k1; j < k2; ++j) scatterColumn(f_cols_, j, x[slot[j]], x);
-  }
+  for (int b = static_cast<int>(block_start_.size()) - 2; b >= 0; --b) ftranBlock(b, x);
   const int n = n_;
+  const int* slot = row_of_pivot_.data();
   for (int k = 0; k < n; ++k) out[col_of_pivot_[k]] = x[slot[k]];
   x_vector.swap(out);
 }
@@ -182,27 +222,140 @@ void KluFactors::ftran2(std::vector<double>& x1_vector, std::vector<double>& x2_
   x2_vector.swap(out2);
 }
 
-// (D M)^T u = Q^T c by blocks, first to last; u_k lives in slot Q(k) of y. In block k, U_k^T
-// then L_k^T by row scatters:  U^T: for i ascending, u_i /= u_ii, u_j -= u_ij u_i (j > i);
-//                              L^T: for i descending, u_j -= l_ij u_i (j < i);
-// then the rows of F in block k. The result is y = P^T u.
 void KluFactors::btran(std::vector<double>& y_vector, std::vector<double>& out) const {
   double* y = y_vector.data();
-  const int* slot = col_of_pivot_.data();
   const int blocks = static_cast<int>(block_start_.size()) - 1;
-  for (int b = 0; b < blocks; ++b) {
-    const int k1 = block_start_[b], k2 = block_start_[b + 1];
-    if (k2 - k1 == 1) {
-      scatterColumn(f_rows_, k1, divideByPivot(y[slot[k1]], k1), y);
-      continue;
-    }
-    for (int i = k1; i < k2; ++i) scatterColumn(u_rows_, i, divideByPivot(y[slot[i]], i), y);
-    for (int i = k2 - 1; i >= k1; --i) scatterColumn(l_rows_, i, y[slot[i]], y);
-    for (int i = k1; i < k2; ++i) scatterColumn(f_rows_, i, y[slot[i]], y);
-  }
+  for (int b = 0; b < blocks; ++b) btranBlock(b, y);
   const int n = n_;
+  const int* slot = col_of_pivot_.data();
   for (int k = 0; k < n; ++k) out[row_of_pivot_[k]] = y[slot[k]];
   y_vector.swap(out);
+}
+
+// ---- hyper-sparse solves --------------------------------------------------------------------
+
+// Block b points to the blocks of the slots of F's entries in b's columns (FTRAN: rows of F(:,k)
+// in the slots of rows of B) or rows (BTRAN: columns of F(k,:) in the slots of positions); each
+// target once.
+void KluFactors::buildBlockGraph(const Compressed& f, const std::vector<int>& pivot_of_slot,
+                                 BlockGraph& graph) const {
+  const int blocks = static_cast<int>(block_start_.size()) - 1;
+  graph.start.assign(blocks + 1, 0);
+  graph.index.clear();
+  std::vector<int> last_source(blocks, -1);
+  for (int b = 0; b < blocks; ++b) {
+    for (int k = block_start_[b]; k < block_start_[b + 1]; ++k) {
+      for (int t = f.start[k]; t < f.start[k + 1]; ++t) {
+        const int target = block_of_pivot_[pivot_of_slot[f.index[t]]];
+        if (last_source[target] == b) continue;
+        last_source[target] = b;
+        graph.index.push_back(target);
+      }
+    }
+    graph.start[b + 1] = static_cast<int>(graph.index.size());
+  }
+}
+
+// Depth-first search without recursion (as cs_reach in Davis 2006, "Direct Methods for Sparse
+// Linear Systems", ch. 3): a block is finished when all blocks it points to are; finished
+// blocks are put from the back of reach_ to the front, so reach_[top..blocks) lists every
+// block before the blocks it points to (reverse postorder = topological order).
+int KluFactors::reach(const BlockGraph& graph, const std::vector<int>& block_of_slot,
+                      const std::vector<int>& slots, int max_pivots) const {
+  const int blocks = static_cast<int>(block_start_.size()) - 1;
+  int top = blocks;
+  int pivots = 0;  // in the finished blocks
+  for (int s : slots) {
+    const int root = block_of_slot[s];
+    if (mark_[root]) continue;
+    mark_[root] = 1;
+    next_edge_[root] = graph.start[root];
+    int depth = 0;
+    stack_[0] = root;
+    while (depth >= 0) {
+      const int b = stack_[depth];
+      if (next_edge_[b] < graph.start[b + 1]) {
+        const int c = graph.index[next_edge_[b]++];
+        if (!mark_[c]) {
+          mark_[c] = 1;
+          next_edge_[c] = graph.start[c];
+          stack_[++depth] = c;
+        }
+      } else {
+        --depth;
+        reach_[--top] = b;
+        pivots += block_start_[b + 1] - block_start_[b];
+      }
+    }
+    if (pivots > max_pivots) {  // too dense to pay: unmark and let the plain loop run
+      for (int t = top; t < blocks; ++t) mark_[reach_[t]] = 0;
+      return -1;
+    }
+  }
+  return top;
+}
+
+void KluFactors::solve(ScatteredVector& x, ScatteredVector& work, bool forward,
+                       bool hyper_sparse) const {
+  const int n = n_;
+  const int blocks = static_cast<int>(block_start_.size()) - 1;
+  const int* in_slot = forward ? row_of_pivot_.data() : col_of_pivot_.data();
+  const int* out_slot = forward ? col_of_pivot_.data() : row_of_pivot_.data();
+  double* v = x.value.data();
+  double* out = work.value.data();
+  work.index.clear();
+  const int max_pivots = static_cast<int>(kDenseReachFraction * n);
+  int top = -1;
+  if (hyper_sparse && x.count() <= kDenseInputFraction * n) {
+    top = forward ? reach(ftran_graph_, block_of_row_, x.index, max_pivots)
+                  : reach(btran_graph_, block_of_position_, x.index, max_pivots);
+  }
+  if (top < 0) {
+    // Plain loop over all blocks, then the permutation pass over all pivots.
+    if (forward)
+      for (int b = blocks - 1; b >= 0; --b) ftranBlock(b, v);
+    else
+      for (int b = 0; b < blocks; ++b) btranBlock(b, v);
+    // (Every slot is written and listed; the list grows only past nonzeros: no branch.)
+    work.index.resize(n);
+    int* listed = work.index.data();
+    int count = 0;
+    for (int k = 0; k < n; ++k) {
+      const double z = v[in_slot[k]];
+      out[out_slot[k]] = z;
+      listed[count] = out_slot[k];
+      count += z != 0.0;
+    }
+    work.index.resize(count);
+    std::fill(x.value.begin(), x.value.end(), 0.0);
+  } else {
+    // Numeric on the reached blocks in topological order: each block's step, then the
+    // permutation of its pivots into work (clearing x on the way).
+    for (int t = top; t < blocks; ++t) {
+      const int b = reach_[t];
+      mark_[b] = 0;
+      if (forward) ftranBlock(b, v);
+      else btranBlock(b, v);
+      // Every block that feeds b came before it: b's values are final.
+      for (int k = block_start_[b]; k < block_start_[b + 1]; ++k) {
+        const double z = v[in_slot[k]];
+        if (z == 0.0) continue;
+        v[in_slot[k]] = 0.0;
+        out[out_slot[k]] = z;
+        work.index.push_back(out_slot[k]);
+      }
+    }
+  }
+  x.index.clear();
+  x.value.swap(work.value);
+  x.index.swap(work.index);
+}
+
+void KluFactors::ftran(ScatteredVector& x, ScatteredVector& work, bool hyper_sparse) const {
+  solve(x, work, true, hyper_sparse);
+}
+void KluFactors::btran(ScatteredVector& y, ScatteredVector& work, bool hyper_sparse) const {
+  solve(y, work, false, hyper_sparse);
 }
 
 }  // namespace discern::lp

@@ -26,6 +26,17 @@
 ///            w_later -= F(block k, :)^T w_k;            then y(P(k)) = w(Q(k)).
 /// The copies (by column and by row) are built once per factorization, in O(nnz) time.
 ///
+/// Hyper-sparse solves (Gilbert & Peierls 1988; Hall & McKinnon 2005): a right-hand
+/// side with few nonzeros changes only the pivots it reaches in the graph of the factors. Here
+/// the nodes are KLU's diagonal blocks (almost all of one pivot in simplex bases); FTRAN has an
+/// edge from block k to every block holding a row of F(:, block k), BTRAN one from block k to
+/// every block holding a column of F(block k, :). A depth-first search from the blocks of the
+/// nonzeros of b gives the reached blocks in topological order, and the solve runs the same
+/// block steps as above on them alone, in O(reach + its edges) instead of O(m). A right-hand
+/// side with more than kDenseInputFraction * m nonzeros takes the plain loop (its reach would
+/// be a large part of the blocks anyway), and so does one whose reach turns out larger than
+/// kDenseReachFraction * m (the switch of Hall & McKinnon 2005 at a predicted density).
+///
 /// Usage:
 /// \code
 ///   KluFactors f;
@@ -34,6 +45,8 @@
 ///   f.btran(y, work);                        // y := B^{-T} y
 /// \endcode
 #include <vector>
+
+#include "lp/scattered_vector.hpp"
 
 namespace discern::lp {
 
@@ -61,6 +74,19 @@ class KluFactors {
   /// y := B^{-T} y, with `work` as for ftran.
   void btran(std::vector<double>& y, std::vector<double>& work) const;
 
+  /// The same solves on scattered vectors (x indexed by rows of B on entry, by basis positions
+  /// on return; y the other way round). `work` must be all zero of size(); it is all zero
+  /// again on return (x and work swap storage). The result lists only its nonzeros, and a
+  /// sparse right-hand side takes the hyper-sparse path (see the file comment) unless
+  /// `hyper_sparse` is false (the caller expects a dense result: the search would not pay).
+  void ftran(ScatteredVector& x, ScatteredVector& work, bool hyper_sparse = true) const;
+  void btran(ScatteredVector& y, ScatteredVector& work, bool hyper_sparse = true) const;
+  /// Right-hand sides with more nonzeros than this fraction of m take the plain loop.
+  static constexpr double kDenseInputFraction = 0.1;
+  /// The search gives up, and the plain loop runs, once its reach exceeds this fraction of m
+  /// (each reached pivot then costs more than its share of the plain loop).
+  static constexpr double kDenseReachFraction = 0.25;
+
  private:
   /// A sparse matrix in compressed form (by column or by row, as named where used). Its outer
   /// index is the pivot position, its inner indices are vector slots (see the file comment).
@@ -73,14 +99,38 @@ class KluFactors {
   static void scatterColumn2(const Compressed& m, int k, double v1, double* x1, double v2,
                              double* x2);
   double divideByPivot(double& z, int k) const;
+  void ftranBlock(int b, double* x) const;  ///< block b's step of FTRAN (file comment)
+  void btranBlock(int b, double* y) const;  ///< block b's step of BTRAN
+  /// Edges between blocks: block b points to index[start[b] .. start[b+1]).
+  struct BlockGraph {
+    std::vector<int> start, index;
+  };
+  void buildBlockGraph(const Compressed& f, const std::vector<int>& pivot_of_slot,
+                       BlockGraph& graph) const;
+  /// The blocks reached from those of the listed slots (depth-first search, Gilbert & Peierls
+  /// 1988), in topological order, into reach_[top..blocks); returns top, or -1 (marks cleared)
+  /// once the reached blocks hold more than max_pivots pivots.
+  int reach(const BlockGraph& graph, const std::vector<int>& block_of_slot,
+            const std::vector<int>& slots, int max_pivots) const;
+  /// FTRAN (forward) or BTRAN on x by the plain loop or the hyper-sparse one, then the
+  /// permutation into work (which lists the nonzeros), clearing x; then x and work swap.
+  void solve(ScatteredVector& x, ScatteredVector& work, bool forward, bool hyper_sparse) const;
 
   int n_ = 0;
   std::vector<int> block_start_;  ///< block k holds pivot positions [start[k], start[k+1])
   std::vector<int> row_of_pivot_;  ///< P: pivot k eliminates row row_of_pivot_[k] of B
   std::vector<int> col_of_pivot_;  ///< Q: pivot k is column col_of_pivot_[k] of B
   std::vector<double> u_diagonal_;  ///< of D U, by pivot position
+  std::vector<double> u_inverse_;   ///< 1 / u_diagonal_: solves multiply (a division is slow)
   Compressed l_cols_, u_cols_, f_cols_;  ///< strict parts of L and U, and F, by column
   Compressed l_rows_, u_rows_, f_rows_;  ///< the same, by row
+  std::vector<int> block_of_pivot_;
+  std::vector<int> block_of_row_;       ///< block of the pivot that eliminated row i of B
+  std::vector<int> block_of_position_;  ///< block of the pivot of basis position k
+  BlockGraph ftran_graph_, btran_graph_;
+  // Scratch of the depth-first search (all marks 0 between calls).
+  mutable std::vector<char> mark_;
+  mutable std::vector<int> reach_, stack_, next_edge_;
 };
 
 }  // namespace discern::lp

@@ -288,14 +288,37 @@ void SimplexState::PivotRow::clear() {
   index.clear();
 }
 
+void SimplexState::addColumn(int v, double scale, ScatteredVector& out) const {
+  if (v >= n) {
+    out.add(v - n, scale);
+    return;
+  }
+  for (int k = a.start[v]; k < a.start[v + 1]; ++k) out.add(a.index[k], scale * a.value[k]);
+}
+
 void SimplexState::pivotRow(int r, std::vector<double>& rho, PivotRow& alpha,
                             double zero_tol) const {
   std::fill(rho.begin(), rho.end(), 0.0);
   rho[r] = 1.0;
   factor.btran(rho);
+  std::vector<int> rows;
+  for (int i = 0; i < m; ++i)
+    if (rho[i] != 0.0) rows.push_back(i);
+  priceRow(rho, rows, alpha, zero_tol);
+}
+
+void SimplexState::pivotRow(int r, ScatteredVector& rho, PivotRow& alpha,
+                            double zero_tol) const {
+  rho.setUnit(r);
+  factor.btran(rho);
+  priceRow(rho.value, rho.index, alpha, zero_tol);
+}
+
+void SimplexState::priceRow(const std::vector<double>& rho, const std::vector<int>& rows,
+                            PivotRow& alpha, double zero_tol) const {
   alpha.clear();
   int rho_count = 0;
-  for (int i = 0; i < m; ++i) rho_count += std::abs(rho[i]) > zero_tol;
+  for (int i : rows) rho_count += std::abs(rho[i]) > zero_tol;
   if (rho_count > kDenseRowFraction * m) {
     // Dense rho: column-wise dot products over the nonbasic structurals, in memory order.
     for (int j = 0; j < n; ++j) {
@@ -307,8 +330,8 @@ void SimplexState::pivotRow(int r, std::vector<double>& rho, PivotRow& alpha,
       alpha.index.push_back(j);
     }
   } else {
-    // Sparse rho: row-wise, alpha = sum_i rho_i (row i of A).
-    for (int i = 0; i < m; ++i) {
+    // Sparse rho: row-wise, alpha = sum_i rho_i (row i of A) (HiGHS' "price by row").
+    for (int i : rows) {
       const double ri = rho[i];
       if (std::abs(ri) <= zero_tol) continue;
       for (int k = a_rows.start[i]; k < a_rows.start[i + 1]; ++k) {
@@ -321,7 +344,7 @@ void SimplexState::pivotRow(int r, std::vector<double>& rho, PivotRow& alpha,
       }
     }
   }
-  for (int i = 0; i < m; ++i) {
+  for (int i : rows) {
     if (std::abs(rho[i]) <= zero_tol) continue;
     alpha.mark[n + i] = 1;
     alpha.index.push_back(n + i);

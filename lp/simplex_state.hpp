@@ -104,6 +104,8 @@ class SimplexState {
 
   /// Column v of [A I] added to a dense vector: out += scale * a_v.
   void addColumn(int v, double scale, std::vector<double>& out) const;
+  /// The same for a scattered vector built by clear() and add() (lp/scattered_vector.hpp).
+  void addColumn(int v, double scale, ScatteredVector& out) const;
   /// Entry of row i in the row computation: alpha_v = rho^T a_v for one variable.
   double columnDot(int v, const std::vector<double>& rho) const;
 
@@ -119,6 +121,15 @@ class SimplexState {
   /// alpha(v) = rho^T a_v (basic entries are not meaningful), computed row-wise as
   /// sum_i rho_i (row i of A), touching only rows with |rho_i| > zero_tol.
   void pivotRow(int r, std::vector<double>& rho, PivotRow& alpha, double zero_tol) const;
+  /// The same with rho as a scattered vector: the hyper-sparse BTRAN of e_r, and PRICE and the
+  /// logicals' entries over the listed rows of rho only.
+  void pivotRow(int r, ScatteredVector& rho, PivotRow& alpha, double zero_tol) const;
+
+ private:
+  /// PRICE: alpha = rho^T [A I] over the nonbasic variables, given the rows `rows` that hold
+  /// every entry of rho (row-wise over them when few, column-wise otherwise).
+  void priceRow(const std::vector<double>& rho, const std::vector<int>& rows, PivotRow& alpha,
+                double zero_tol) const;
 };
 
 }  // namespace discern::lp

@@ -20,6 +20,7 @@
 using discern::core::SparseMatrix;
 using discern::core::Triplet;
 using discern::lp::BasisFactorization;
+using discern::lp::ScatteredVector;
 
 namespace {
 
@@ -135,6 +136,99 @@ void checkSolvesAgainstDense(const BasisFactorization& f, const SparseMatrix& a,
     std::vector<double> y = rhs;
     f.btran(y);
     CHECK(relativeError(y, lut.solve(toEigen(rhs))) < tol);
+  }
+}
+
+
+// The listing invariant of a scattered vector: every nonzero is listed, no entry twice.
+void checkListing(const ScatteredVector& x) {
+  std::vector<int> listed(x.size(), 0);
+  for (int i : x.index) {
+    REQUIRE(i >= 0);
+    REQUIRE(i < x.size());
+    ++listed[i];
+  }
+  int unlisted_nonzeros = 0, twice = 0;
+  for (int i = 0; i < x.size(); ++i) {
+    if (x.value[i] != 0.0 && listed[i] == 0) ++unlisted_nonzeros;
+    if (listed[i] > 1) ++twice;
+  }
+  CHECK(unlisted_nonzeros == 0);
+  CHECK(twice == 0);
+}
+
+// The scattered FTRAN and BTRAN (hyper-sparse below 10% nonzeros, the plain loop above) against
+// a dense LU of the same B, for right-hand sides from 1 nonzero to all m. One scattered vector
+// serves every solve, so a listing or clearing error of one solve spoils the next.
+void checkScatteredSolves(const BasisFactorization& f, const SparseMatrix& a,
+                          const std::vector<int>& basic, std::mt19937_64& rng,
+                          double tol = kSolveTol) {
+  const int m = a.rows;
+  const Eigen::MatrixXd b = denseBasis(a, basic);
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(b);
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lut(b.transpose());
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  ScatteredVector x;
+  x.resize(m);
+  std::vector<int> rows(m);
+  for (int i = 0; i < m; ++i) rows[i] = i;
+  for (int nonzeros : {1, 2, 5, m / 20, m / 8, m / 2, m}) {
+    if (nonzeros < 1 || nonzeros > m) continue;
+    std::shuffle(rows.begin(), rows.end(), rng);
+    std::vector<double> rhs(m, 0.0);
+    for (int t = 0; t < nonzeros; ++t) rhs[rows[t]] = u(rng);
+    for (const bool forward : {true, false}) {
+      INFO("m = " << m << ", " << nonzeros << " nonzeros, " << (forward ? "FTRAN" : "BTRAN"));
+      x.clear();
+      for (int t = 0; t < nonzeros; ++t) x.add(rows[t], rhs[rows[t]]);
+      checkListing(x);
+      if (forward) f.ftran(x);
+      else f.btran(x);
+      const Eigen::VectorXd ref = forward ? lu.solve(toEigen(rhs)) : lut.solve(toEigen(rhs));
+      CHECK(relativeError(x.value, ref) < tol);
+      checkListing(x);
+    }
+  }
+}
+
+
+// On bases too large for a dense LU: the scattered solves against the plain (dense-vector)
+// solves of the same factorization, and their backward error with B itself.
+void checkScatteredAgainstPlain(const BasisFactorization& f, const SparseMatrix& a,
+                                const std::vector<int>& basic, std::mt19937_64& rng,
+                                double b_max) {
+  const int m = a.rows;
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  ScatteredVector x;
+  x.resize(m);
+  for (int nonzeros : {1, 3, m / 50, m / 5, m}) {
+    if (nonzeros < 1) continue;
+    std::vector<double> rhs(m, 0.0);
+    x.clear();
+    for (int t = 0; t < nonzeros; ++t) {
+      const int i = static_cast<int>(rng() % m);
+      const double v = u(rng);
+      rhs[i] += v;
+      x.add(i, v);
+    }
+    const std::vector<double> b = x.value;  // rhs up to the kListedZero of a cancellation
+    for (const bool forward : {true, false}) {
+      INFO(nonzeros << " nonzeros, " << (forward ? "FTRAN" : "BTRAN"));
+      ScatteredVector y = x;
+      std::vector<double> plain = b;
+      if (forward) {
+        f.ftran(y);
+        f.ftran(plain);
+      } else {
+        f.btran(y);
+        f.btran(plain);
+      }
+      checkListing(y);
+      CHECK(relativeError(y.value, toEigen(plain)) < 1e-10);
+      const std::vector<double> back = forward ? basisTimes(a, basic, y.value)
+                                               : basisTransposeTimes(a, basic, y.value);
+      CHECK(residual(back, b, y.value, b_max) < 1e-12);
+    }
   }
 }
 
@@ -290,6 +384,7 @@ TEST_CASE("FTRAN and BTRAN match a dense LU on random sparse bases", "[lp][facto
       CHECK(f.updatesSinceFactorization() == 0);
       CHECK(f.factorNonzeros() >= m);
       checkSolvesAgainstDense(f, a, basic, rng);
+      checkScatteredSolves(f, a, basic, rng);
       // ftranForUpdate gives the same as ftran
       std::vector<double> c1 = column(a, static_cast<int>(rng() % (3 * m))), c2 = c1;
       f.ftran(c1);
@@ -315,8 +410,32 @@ TEST_CASE("150 product-form updates agree with fresh factorizations", "[lp][fact
     int q;
     do q = static_cast<int>(rng() % (a.cols + m)); while (is_basic[q]);
     std::vector<double> alpha = column(a, q);
-    if (step % 2 == 0) {
+    if (step % 4 == 0) {
       f.ftranForUpdate(alpha);
+    } else if (step % 4 == 2) {
+      // The scattered entering column and a scattered second vector (as the dual simplex's
+      // B^{-1} a_q and tau = B^{-1} rho_r) give what the dense FTRAN gives.
+      ScatteredVector col, other;
+      col.resize(m);
+      other.resize(m);
+      for (int i = 0; i < m; ++i)
+        if (alpha[i] != 0.0) col.add(i, alpha[i]);
+      const int spread = 1 + static_cast<int>(rng() % 3);
+      std::vector<double> other_dense(m, 0.0);
+      for (int t = 0; t < spread; ++t) {
+        const int i = static_cast<int>(rng() % m);
+        other_dense[i] += 0.5 + t;
+        other.add(i, 0.5 + t);
+      }
+      std::vector<double> single = alpha;
+      f.ftran(single);
+      f.ftran(other_dense);
+      f.ftranForUpdateWith(col, other);
+      checkListing(col);
+      checkListing(other);
+      CHECK(relativeError(col.value, toEigen(single)) < 1e-12);
+      CHECK(relativeError(other.value, toEigen(other_dense)) < 1e-12);
+      alpha = col.value;
     } else {
       // The fused FTRAN of two vectors gives what two single ones give.
       std::vector<double> other = randomVector(m, rng), alone = other, single = alpha;
@@ -344,6 +463,20 @@ TEST_CASE("150 product-form updates agree with fresh factorizations", "[lp][fact
     fresh.setMatrix(a);
     std::vector<int> copy = basic;
     REQUIRE(fresh.factorize(copy) == 0);
+    // The scattered BTRAN of a unit vector (rho_r = B^{-T} e_r: the eta file's row-wise path)
+    // and of a dense vector (its plain loop) against the fresh factorization.
+    for (const bool unit : {true, false}) {
+      ScatteredVector y;
+      y.resize(m);
+      if (unit) y.add(static_cast<int>(rng() % m), 1.0);
+      else
+        for (int i = 0; i < m; ++i) y.add(i, 1.0 + 0.01 * i);
+      std::vector<double> reference = y.value;
+      fresh.btran(reference);
+      f.btran(y);
+      checkListing(y);
+      CHECK(relativeError(y.value, toEigen(reference)) < 1e-9);
+    }
     for (int trial = 0; trial < 2; ++trial) {
       const std::vector<double> rhs = randomVector(m, rng);
       std::vector<double> x1 = rhs, x2 = rhs, y1 = rhs, y2 = rhs;
@@ -354,7 +487,10 @@ TEST_CASE("150 product-form updates agree with fresh factorizations", "[lp][fact
       CHECK(relativeError(x1, toEigen(x2)) < 1e-9);
       CHECK(relativeError(y1, toEigen(y2)) < 1e-9);
     }
-    if (step % 10 == 9) checkSolvesAgainstDense(f, a, basic, rng, 1e-9);
+    if (step % 10 == 9) {
+      checkSolvesAgainstDense(f, a, basic, rng, 1e-9);
+      checkScatteredSolves(f, a, basic, rng, 1e-9);
+    }
   }
   CHECK(f.etaNonzeros() > 0);
   // Refactorization clears the eta file.
@@ -581,6 +717,8 @@ TEST_CASE("bases from Netlib matrices", "[lp][factorization][netlib]") {
       CHECK(residual(basisTransposeTimes(a, basic, y), b, y, b_max) < 1e-12);
     }
     const long eta_nz = f.etaNonzeros();
+    checkScatteredAgainstPlain(f, a, basic, rng, b_max);  // through the eta file
+    if (c.dense_check) checkScatteredSolves(f, a, basic, rng, 1e-9);
 
     // 3. Refactorize the updated (no longer triangular) basis.
     t0 = clock::now();
@@ -597,6 +735,8 @@ TEST_CASE("bases from Netlib matrices", "[lp][factorization][netlib]") {
     CHECK(residual(basisTimes(a, basic, x), b, x, b_max) < 1e-12);
     CHECK(residual(basisTransposeTimes(a, basic, y), b, y, b_max) < 1e-12);
     if (c.dense_check) checkSolvesAgainstDense(f, a, basic, rng, 1e-9);
+    if (c.dense_check) checkScatteredSolves(f, a, basic, rng, 1e-9);
+    checkScatteredAgainstPlain(f, a, basic, rng, b_max);
 
     // 4. A random basis (60% structurals): typically singular; repaired with logicals.
     std::vector<int> rnd;
@@ -648,6 +788,7 @@ TEST_CASE("bases from Netlib matrices", "[lp][factorization][netlib]") {
     f.btran(yr);
     const double t_random_btran = ms(clock::now() - t0);
     CHECK(residual(basisTimes(a, rnd, xr), b, xr, b_max) < 1e-11);
+    checkScatteredAgainstPlain(f, a, rnd, rng, b_max);  // a basis with large BTF blocks
     std::printf(
         "%-8s m=%5d n=%6d nnz(A)=%7d | crash fact %.2f ms | 100 upd: ftran %.3f btran %.3f "
         "update %.3f ms avg, eta nnz %ld | refactor %.2f ms, nnz(LU) %ld, ftran %.3f ms | "
