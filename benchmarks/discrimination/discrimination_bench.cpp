@@ -1,7 +1,9 @@
 // discern_discrimination_bench: solve time of the detection MILP (Theorem 1) against T, the
 // number of regions and the formulation, on seeded 4-D piecewise-affine model pairs resembling
 // the vehicle model (state [p_x, v_x, p_y, v_y], regions along p_x), and CBC on the same MPS files
-// (`cbc FILE -sec S -solve`). Prints one row per instance and formulation, then shifted
+// (`cbc FILE -sec S -solve`). Both solvers are timed the same way, as a process that reads the
+// MPS file and solves it (discern: forked, feasibility mode); the build time of the model
+// (propagation and rows) is a column of its own. Prints one row per instance and formulation, then shifted
 // geometric means and ratios discern / CBC; then full T searches per pair (discern only).
 #include <algorithm>
 #include <cmath>
@@ -106,6 +108,40 @@ struct Row {
   discern::bench::MipRun cbc;
 };
 
+/// `discern`'s MILP engine on an MPS file in a forked child (reading included, as for CBC):
+/// status (feasible / infeasible / a limit), nodes, wall-clock seconds of the child.
+discern::bench::MipRun solveFileForked(const std::string& file, double time_limit) {
+  const discern::bench::ProcessResult p = discern::bench::runForked(
+      [&]() {
+        const discern::core::Model m = discern::core::readMps(file);
+        discern::milp::Options mo;
+        mo.feasibility_mode = true;
+        mo.time_limit = time_limit;
+        const discern::milp::Result r = discern::milp::solve(m, mo);
+        const bool has_point = r.has_solution && (r.status == discern::core::Status::Feasible ||
+                                                  r.status == discern::core::Status::Optimal);
+        std::printf("%s %lld\n", has_point ? "feasible" : std::string(discern::core::toString(r.status)).c_str(),
+                    static_cast<long long>(r.nodes));
+        std::fflush(stdout);
+      },
+      time_limit + 10.0);
+  discern::bench::MipRun run;
+  run.seconds = p.seconds;
+  if (p.timed_out) {
+    run.status = "killed";
+    return run;
+  }
+  char status[64] = {0};
+  long long nodes = -1;
+  if (p.exit_code != 0 || std::sscanf(p.output.c_str(), "%63s %lld", status, &nodes) != 2) {
+    run.status = "failed";
+    return run;
+  }
+  run.status = status;
+  run.nodes = nodes;
+  return run;
+}
+
 bool proven(const std::string& status) {
   return status == "infeasible" || status == "optimal" || status == "feasible";
 }
@@ -141,8 +177,8 @@ int main(int argc, char** argv) {
 
   fmt::print("detection MILPs of seeded vehicle-like pairs (4 states, regions along p_x in [0, {}], "
              "dt {}), seed {}, time limit {} s\n", s.length, s.dt, s.seed, s.time_limit);
-  fmt::print("{:>5} {:>3} {:>5} {:>5} {:>7} {:>7} {:>6} {:>6} | {:>12} {:>8} {:>8} | {:>12} {:>8} {:>8} | {:>7}\n",
-             "lat", "R", "T", "form", "rows", "cols", "bin", "fixed", "discern", "nodes", "time s",
+  fmt::print("{:>5} {:>3} {:>5} {:>5} {:>7} {:>7} {:>6} {:>6} {:>7} | {:>12} {:>8} {:>8} | {:>12} {:>8} {:>8} | {:>7}\n",
+             "lat", "R", "T", "form", "rows", "cols", "bin", "fixed", "build s", "discern", "nodes", "time s",
              "cbc", "nodes", "time s", "ratio");
   std::vector<Row> rows;
   for (const double lat : s.laterals)
@@ -159,23 +195,21 @@ int main(int argc, char** argv) {
         if (!row.rec.by_propagation) {
           const std::string file = fmt::format("{}/L{}_R{}_T{}_{}.mps", s.dir, lat, R, T, f);
           discern::core::writeMps(model, file);
-          // discern on the model read back from the file (what CBC reads), feasibility mode.
-          const discern::core::Model back = discern::core::readMps(file);
-          discern::milp::Options mo;
-          mo.feasibility_mode = true;
-          mo.time_limit = s.time_limit;
-          const discern::milp::Result r = discern::milp::solve(back, mo);
-          row.rec.solve_seconds = r.seconds;
-          row.rec.nodes = r.nodes;
-          row.rec.status = r.status;
-          row.rec.answer = r.status == discern::core::Status::Infeasible ? dd::Feasibility::Infeasible
-                           : r.has_solution ? dd::Feasibility::Feasible : dd::Feasibility::Unknown;
+          // discern on the file CBC reads, timed the same way: a process of its own (forked)
+          // that reads the MPS file and solves it in feasibility mode.
+          const discern::bench::MipRun d = solveFileForked(file, s.time_limit);
+          row.rec.solve_seconds = d.seconds;
+          row.rec.nodes = d.nodes;
+          row.rec.answer = d.status == "infeasible" ? dd::Feasibility::Infeasible
+                           : d.status == "feasible" || d.status == "optimal" ? dd::Feasibility::Feasible
+                                                                             : dd::Feasibility::Unknown;
           if (s.cbc) row.cbc = discern::bench::runCbc(file, s.time_limit, false, 10.0);
         }
-        const double t_discern = row.rec.build_seconds + row.rec.solve_seconds;
+        const double t_discern = row.rec.solve_seconds;
         const std::string ratio = row.cbc.seconds > 0 ? fmt::format("{:.3f}", t_discern / row.cbc.seconds) : "-";
-        fmt::print("{:>5} {:>3} {:>5} {:>5} {:>7} {:>7} {:>6} {:>6} | {:>12} {:>8} {:>8.3f} | {:>12} {:>8} {:>8.3f} | {:>7}\n",
+        fmt::print("{:>5} {:>3} {:>5} {:>5} {:>7} {:>7} {:>6} {:>6} {:>7.3f} | {:>12} {:>8} {:>8.3f} | {:>12} {:>8} {:>8.3f} | {:>7}\n",
                    lat, R, T, f, row.rec.rows, row.rec.cols, row.rec.binaries, row.rec.binaries_fixed,
+                   row.rec.build_seconds,
                    discernStatus(row.rec), row.rec.nodes, t_discern, row.cbc.status, row.cbc.nodes,
                    row.cbc.seconds, ratio);
         std::fflush(stdout);
@@ -199,7 +233,7 @@ int main(int argc, char** argv) {
       const bool ok_d = r.rec.answer != dd::Feasibility::Unknown, ok_c = proven(r.cbc.status);
       solved_d += ok_d;
       solved_c += ok_c;
-      const double d = ok_d ? r.rec.build_seconds + r.rec.solve_seconds : s.time_limit;
+      const double d = ok_d ? r.rec.solve_seconds : s.time_limit;
       const double c = ok_c ? r.cbc.seconds : s.time_limit;
       td.push_back(d);
       tc.push_back(c);
