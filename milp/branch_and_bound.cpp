@@ -174,6 +174,7 @@ class BranchAndBound {
   bool root_infeasible_ = false;  ///< probing at the root emptied it
   bool probing_progress_ = false; ///< the last root probing fixed or tightened a column
   std::int64_t node_probes_ = 0, node_probe_hits_ = 0;  ///< probing below the root
+  int probing_only_rounds_ = 0;  ///< root rounds run on for probing's sake alone
   std::vector<Cut> cuts_;
   std::optional<CutRows> cut_rows_;  ///< the root LP's rows (model rows, then cuts)
   CutPool pool_;
@@ -450,7 +451,11 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
                                         z > root_bounds_[k - opt_.cut_stall_rounds] +
                                                 opt_.cut_stall_rounds * scale));
       ++cut_round;
-      if ((progress || probing_progress_) && separateRootCuts(r)) {
+      // Rounds the objective does not move are run on for what probing tightened, but only
+      // opt_.probing_root_rounds of them: later ones tighten little and bloat the LP.
+      const bool probing_round = !progress && probing_progress_ &&
+                                 probing_only_rounds_++ < opt_.probing_root_rounds;
+      if ((progress || probing_round) && separateRootCuts(r)) {
         if (root_infeasible_) { ++res_.pruned_propagation; return; }
         continue;  // re-solve the root with the cuts (and the probing's bounds)
       }

@@ -94,6 +94,7 @@ struct Options {
   /// union of both sides, implied bound cuts.
   bool probing = true;
   int probing_max_columns = 1000;   ///< binaries probed per root round
+  int probing_root_rounds = 2;      ///< root rounds continued only because probing tightened
   int probing_node_columns = 200;   ///< binaries probed per round below the root (0: none)
   int probing_node_rounds = 3;      ///< LP re-solves after probing fixings, per node
   int probing_node_trial = 100;     ///< node probings before its success rate is judged
