@@ -90,13 +90,15 @@ struct Options {
 
   // ---- cutting planes (root only) -------------------------------------------------------
   bool cover_cuts = true;           ///< extended knapsack cover cuts (cover_cuts.hpp)
-  /// Probing on the fractional binaries at the root (probing.hpp): fixings, bounds from the
+  /// Probing on the binaries (fractional ones first) at the root (probing.hpp): fixings, bounds from the
   /// union of both sides, implied bound cuts.
   bool probing = true;
   int probing_max_columns = 1000;   ///< binaries probed per root round
   int probing_root_rounds = 2;      ///< root rounds continued only because probing tightened
   int probing_node_columns = 200;   ///< binaries probed per round below the root (0: none)
   int probing_node_rounds = 3;      ///< LP re-solves after probing fixings, per node
+  bool probing_node_integral = true;  ///< below the root also the binaries integral in x ...
+  double probing_node_min_prunes = 0.1;  ///< ... while this fraction of node probings prune
   int probing_node_trial = 100;     ///< node probings before its success rate is judged
   double probing_node_min_success = 0.05;  ///< fraction of node probings that must gain
   double probing_node_time_share = 0.2;    ///< most share of the solve time it may take

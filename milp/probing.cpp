@@ -12,16 +12,19 @@ Prober::Prober(DomainPropagator& propagator, const std::vector<char>& is_int,
   side_index_[1].assign(is_int.size(), -1);
 }
 
-std::vector<int> Prober::fractionalBinaries(const std::vector<double>& x,
+std::vector<int> Prober::binariesToProbe(const std::vector<double>& x,
                                             const std::vector<double>& lo,
                                             const std::vector<double>& up,
-                                            double integrality_tol, int limit) const {
+                                            double integrality_tol, int limit,
+                                            bool with_integral) const {
   std::vector<std::pair<double, int>> order;
   for (std::size_t j = 0; j < x.size(); ++j) {
     if (!is_int_[j] || lo[j] != 0.0 || up[j] != 1.0) continue;
     const double f = x[j] - std::floor(x[j]);
     if (f > integrality_tol && f < 1.0 - integrality_tol)
       order.push_back({-std::min(f, 1.0 - f), static_cast<int>(j)});
+    else if (with_integral)
+      order.push_back({1.0, static_cast<int>(j)});  // integral in x: after every fractional one
   }
   std::sort(order.begin(), order.end());
   std::vector<int> cols;

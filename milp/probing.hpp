@@ -18,7 +18,7 @@
 /// Usage:
 /// \code
 ///   Prober prober(propagator, is_int);
-///   ProbingOutcome o = prober.probe(lo, up, prober.fractionalBinaries(x, lo, up, tol, 500),
+///   ProbingOutcome o = prober.probe(lo, up, prober.binariesToProbe(x, lo, up, tol, 500, true),
 ///                                   &x, 1e-4, &cuts);
 ///   if (o.infeasible) ...;  // lo, up now hold the fixings and tightenings
 /// \endcode
@@ -43,11 +43,13 @@ class Prober {
   /// would make rounds of probing creep along a chain of rows.
   Prober(DomainPropagator& propagator, const std::vector<char>& is_int, double min_tightening);
 
-  /// The binaries (integer, bounds [0, 1]) fractional in x, most fractional first, at most
-  /// `limit` of them.
-  std::vector<int> fractionalBinaries(const std::vector<double>& x, const std::vector<double>& lo,
+  /// The unfixed binaries (integer, bounds [0, 1]), at most `limit` of them: those fractional
+  /// in x, most fractional first, then (with_integral) those integral in x. Probing the latter
+  /// finds fixings too: on mode-selection MILPs most of the region binaries with one side
+  /// empty sit at 0 or 1 in the LP point.
+  std::vector<int> binariesToProbe(const std::vector<double>& x, const std::vector<double>& lo,
                                       const std::vector<double>& up, double integrality_tol,
-                                      int limit) const;
+                                      int limit, bool with_integral) const;
 
   /// Probes `cols` one after the other on [lo, up] (which should be propagated already), and
   /// writes the fixings and tightenings into lo, up. With x and cuts given, appends the implied
