@@ -173,16 +173,24 @@ class BranchAndBound {
   Prober prober_;
   bool root_infeasible_ = false;  ///< probing at the root emptied it
   bool probing_progress_ = false; ///< the last root probing fixed or tightened a column
-  std::int64_t node_probes_ = 0, node_probe_hits_ = 0;  ///< probing below the root
   int probing_only_rounds_ = 0;  ///< root rounds run on for probing's sake alone
-  std::int64_t node_probe_prunes_ = 0;  ///< nodes probing proved empty
+  /// Probing below the root stays on while it pays: while it has taken at most
+  /// opt_.probing_node_time_share of the time so far and, after opt_.probing_node_trial
+  /// rounds, at least opt_.probing_node_min_success of them gained something.
+  bool nodeProbingPays() const {
+    return res_.time_in_node_probing <= opt_.probing_node_time_share * elapsed() &&
+           (res_.node_probings < opt_.probing_node_trial ||
+            res_.node_probing_gains >=
+                opt_.probing_node_min_success * static_cast<double>(res_.node_probings));
+  }
   /// Below the root the binaries integral in the LP point are probed too while probing prunes
   /// nodes: after the trial, in at least opt_.probing_node_min_prunes of its rounds (where it
   /// only fixes, the LP point rarely moves and the extra probes cost time for nothing).
   bool probeIntegralAtNodes() const {
     return opt_.probing_node_integral &&
-           (node_probes_ < opt_.probing_node_trial ||
-            node_probe_prunes_ >= opt_.probing_node_min_prunes * static_cast<double>(node_probes_));
+           (res_.node_probings < opt_.probing_node_trial ||
+            res_.node_probing_prunes >=
+                opt_.probing_node_min_prunes * static_cast<double>(res_.node_probings));
   }
   std::vector<Cut> cuts_;
   std::optional<CutRows> cut_rows_;  ///< the root LP's rows (model rows, then cuts)
@@ -400,27 +408,18 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
     }
     // Probing below the root: its fixings hold in this node's subtree only, so they stay in
     // lo_, up_ (the children find them again by probing); no cuts.
-    // It stays on while it pays: while it has taken at most opt_.probing_node_time_share of
-    // the time so far and, after opt_.probing_node_trial probed nodes, at least
-    // opt_.probing_node_min_success of them gained something.
-    const bool probing_pays =
-        res_.time_in_node_probing <= opt_.probing_node_time_share * elapsed() &&
-        (node_probes_ < opt_.probing_node_trial ||
-         node_probe_hits_ >= opt_.probing_node_min_success * static_cast<double>(node_probes_));
     if (node.depth > 0 && opt_.probing && opt_.probing_node_columns > 0 &&
-        pass < opt_.probing_node_rounds && probing_pays) {
+        pass < opt_.probing_node_rounds && nodeProbingPays()) {
       const std::vector<int> cols = prober_.binariesToProbe(
           r.x, lo_, up_, opt_.integrality_tol, opt_.probing_node_columns, probeIntegralAtNodes());
       const auto t0 = Clock::now();
       const ProbingOutcome o = prober_.probe(lo_, up_, cols, nullptr, 0.0, nullptr);
       res_.time_in_node_probing += std::chrono::duration<double>(Clock::now() - t0).count();
       res_.probing_fixed += o.fixed;
-      ++node_probes_;
-      if (o.infeasible || o.fixed + o.tightened > 0) ++node_probe_hits_;
-      res_.node_probings = node_probes_;
-      res_.node_probing_gains = node_probe_hits_;
+      ++res_.node_probings;
+      if (o.infeasible || o.fixed + o.tightened > 0) ++res_.node_probing_gains;
       if (o.infeasible) {
-        ++node_probe_prunes_;
+        ++res_.node_probing_prunes;
         ++res_.pruned_propagation;
         return;
       }

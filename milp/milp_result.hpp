@@ -39,6 +39,7 @@ struct Result {
   std::int64_t probing_fixed = 0;  ///< binaries fixed by probing, root and nodes
   std::int64_t node_probings = 0;  ///< probing rounds below the root
   std::int64_t node_probing_gains = 0;  ///< of those, the ones that fixed, tightened or pruned
+  std::int64_t node_probing_prunes = 0; ///< of those, the ones that proved the node empty
   int indicators_native = 0;       ///< indicator constraints as SOS-1 pairs with a slack
   int indicators_big_m = 0;        ///< indicator constraints as big-M rows
   int coefficients_tightened = 0;  ///< by the coefficient tightening presolve
