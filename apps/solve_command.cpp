@@ -112,6 +112,12 @@ void checkInputPath(const std::string& path) {
     throw core::InputError(path, 0, {}, "cannot open file: is a directory");
 }
 
+/// "primal" (any case; CLI11 has checked it is dual or primal) or the dual simplex.
+lp::Algorithm lpAlgorithm(std::string name) {
+  for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return name == "primal" ? lp::Algorithm::Primal : lp::Algorithm::Dual;
+}
+
 bool isLpFormat(const std::string& path) { return endsWith(path, ".lp") || endsWith(path, ".lp.gz"); }
 
 /// MPS (free or fixed, plain or gzip'd); CPLEX LP format for names ending in .lp / .lp.gz.
@@ -346,6 +352,7 @@ int runMilp(const SolveSettings& s, const core::Model& model, Clock::time_point 
   options.feasibility_mode = s.feasibility;
   options.lp.presolve = !s.no_presolve;
   options.lp.scale = !s.no_scale;
+  options.lp.algorithm = lpAlgorithm(s.algorithm);
   // milp prints a progress line every few seconds (nodes, open nodes, incumbent, bound, time)
   // and each new incumbent on stderr; off with --log-level quiet or error.
   options.verbosity = core::logEnabled(core::LogLevel::Warning) ? 1 : 0;
@@ -477,6 +484,11 @@ CLI::App* SolveCommand::attach(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--no-presolve", settings_.no_presolve, "Switch the presolve off");
   sub->add_flag("--no-scale", settings_.no_scale, "Switch the scaling off");
+  sub->add_option("--algorithm", settings_.algorithm,
+                  "Simplex method of the cold-start LP (for a MILP: its root LP): dual, or primal "
+                  "(primal phase 1 on the sum of infeasibilities, then primal phase 2)")
+      ->check(CLI::IsMember({"dual", "primal"}, CLI::ignore_case))
+      ->capture_default_str();
   sub->footer(std::string(kExitCodeHelp));
   return sub;
 }
@@ -500,6 +512,7 @@ int SolveCommand::run() const {
     if (s.time_limit >= 0) options.time_limit = s.time_limit;
     options.presolve = !s.no_presolve;
     options.scale = !s.no_scale;
+    options.algorithm = lpAlgorithm(s.algorithm);
     options.interrupt = &g_interrupted;
 
     const auto t1 = Clock::now();

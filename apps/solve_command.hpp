@@ -28,6 +28,7 @@ struct SolveSettings {
   std::string log_level = "warning";
   bool no_presolve = false;
   bool no_scale = false;
+  std::string algorithm = "dual";  ///< of cold-start LPs: dual or primal (lp::Algorithm)
   // ---- MILP only ----
   bool feasibility = false;     ///< stop at the first verified feasible point
   std::int64_t node_limit = -1; ///< negative: none

@@ -9,6 +9,15 @@ namespace discern::lp {
 
 enum class DualPricing { SteepestEdge, Devex, Dantzig };
 
+/// The simplex method of a cold start (from the slack basis). Warm starts (a basis from an
+/// earlier solve, changed bounds) always continue with the dual simplex.
+///   Dual:   dual phase 1 if needed, dual phase 2 with steepest edge, primal clean-up.
+///   Primal: primal phase 1 (sum of infeasibilities, lp/primal_phase1.hpp), then primal phase 2
+///           (lp/primal_simplex.hpp). Its iterations need no dual steepest edge FTRAN, which on
+///           large staircase LPs (the detection LPs of discrimination/ at hundreds of steps)
+///           costs a third of a dual iteration; on most other LPs the dual is faster.
+enum class Algorithm { Dual, Primal };
+
 struct Options {
   // Tolerances (on the scaled problem).
   double primal_feasibility_tol = 1e-7;  ///< |bound violation| allowed for a basic variable
@@ -40,6 +49,7 @@ struct Options {
   bool scale = true;          ///< geometric-mean scaling then equilibration
   bool presolve = true;       ///< removes singletons, empty and fixed parts (not used for warm starts)
   bool perturb_costs = true;  ///< cost perturbation against dual degeneracy, removed at the end
+  Algorithm algorithm = Algorithm::Dual;  ///< of cold starts; see Algorithm
   int refactor_interval = 100;  ///< most basis updates between fresh factorizations
   double refactor_eta_ratio = 1.0;  ///< refactorize once the eta file outgrows the LU this much
   std::uint64_t seed = 1;       ///< for the perturbation

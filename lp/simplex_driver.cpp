@@ -4,6 +4,7 @@
 #include <random>
 
 #include "core/log.hpp"
+#include "lp/primal_phase1.hpp"
 #include "lp/primal_simplex.hpp"
 
 namespace discern::lp {
@@ -73,10 +74,55 @@ void perturbCosts(SimplexState& s, const Options& opt) {
   }
 }
 
+namespace {
+// Algorithm::Primal applies to cold starts: the slack basis.
+bool wantsPrimal(const SimplexState& s, const Options& opt) {
+  if (opt.algorithm != Algorithm::Primal) return false;
+  for (int v : s.basic)
+    if (v < s.n) return false;
+  return true;
+}
+
+bool isLimit(SimplexOutcome o) {
+  return o == SimplexOutcome::TimeLimit || o == SimplexOutcome::IterationLimit ||
+         o == SimplexOutcome::Interrupted;
+}
+
+// Primal phase 1, then primal phase 2 on the true costs. Returns false (with the basis it
+// reached) when the dual simplex should take over: phase 1 stalled or ran into numerical trouble,
+// or phase 2 did not end on a verified answer.
+bool runPrimalPhases(SimplexState& s, const Options& opt, SolveBudget& budget, SimplexRun& run) {
+  PrimalPhase1 phase1(s, opt, budget);
+  const SimplexOutcome o = phase1.run();
+  core::logf(core::LogLevel::Debug, "primal phase 1: outcome %d after %lld iterations",
+             static_cast<int>(o), static_cast<long long>(budget.iterations));
+  if (o == SimplexOutcome::Infeasible) {
+    run.outcome = o;
+    run.farkas_row = phase1.farkasRow();
+    return true;
+  }
+  if (isLimit(o)) {
+    run.outcome = o;
+    return true;
+  }
+  if (o != SimplexOutcome::Optimal) return false;  // stalled or numerical trouble
+  s.cost = s.original_cost;
+  run = runPrimal(s, opt, budget);  // from the feasible basis; zero costs end at once
+  if (isLimit(run.outcome) || run.outcome == SimplexOutcome::Unbounded) return true;
+  return run.outcome == SimplexOutcome::Optimal &&
+         s.maxPrimalInfeasibility() <= opt.primal_feasibility_tol;
+}
+}  // namespace
+
 SimplexRun runSimplex(SimplexState& s, const Options& opt, SolveBudget& budget) {
   SimplexRun run;
   DualSimplex dual(s, opt, budget);
   s.cost = s.original_cost;
+  if (wantsPrimal(s, opt)) {
+    if (runPrimalPhases(s, opt, budget, run)) return run;
+    run = {};
+    s.cost = s.original_cost;
+  }
   if (!s.factor_valid) s.refactorize();
   s.placeNonbasicAtBounds();
   s.computeDuals();

@@ -310,8 +310,12 @@ void SimplexState::pivotRow(int r, std::vector<double>& rho, PivotRow& alpha,
 void SimplexState::pivotRow(int r, ScatteredVector& rho, PivotRow& alpha,
                             double zero_tol) const {
   rho.setUnit(r);
-  factor.btran(rho);
-  priceRow(rho.value, rho.index, alpha, zero_tol);
+  priceVector(rho, alpha, zero_tol);
+}
+
+void SimplexState::priceVector(ScatteredVector& rhs, PivotRow& alpha, double zero_tol) const {
+  factor.btran(rhs);
+  priceRow(rhs.value, rhs.index, alpha, zero_tol);
 }
 
 void SimplexState::priceRow(const std::vector<double>& rho, const std::vector<int>& rows,

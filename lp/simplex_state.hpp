@@ -124,6 +124,9 @@ class SimplexState {
   /// The same with rho as a scattered vector: the hyper-sparse BTRAN of e_r, and PRICE and the
   /// logicals' entries over the listed rows of rho only.
   void pivotRow(int r, ScatteredVector& rho, PivotRow& alpha, double zero_tol) const;
+  /// BTRAN and PRICE of any scattered right-hand side: rhs := B^{-T} rhs and
+  /// alpha(v) = rhs^T a_v, as pivotRow does for e_r.
+  void priceVector(ScatteredVector& rhs, PivotRow& alpha, double zero_tol) const;
 
  private:
   /// PRICE: alpha = rho^T [A I] over the nonbasic variables, given the rows `rows` that hold

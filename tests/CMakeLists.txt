@@ -102,6 +102,11 @@ if(TARGET discern)
     FILE ${_cli_out}/demo.sol FILE_REGEX "X1 (4|3\\.9999[0-9]*|4\\.0000[0-9]*)\n.*X2 (6|5\\.9999[0-9]*|6\\.0000[0-9]*)\n.*X4 -(3|2\\.9999[0-9]*|3\\.0000[0-9]*)\n")
   discern_cli_test(demo_no_presolve_no_scale "solve|${_demo}|--no-presolve|--no-scale|--verify|--json"
     EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON" JSON_NEAR "objective=27")
+  # The primal simplex (phase 1 on the sum of infeasibilities, then phase 2): the same optimum.
+  discern_cli_test(demo_primal "solve|${_demo}|--algorithm|primal|--no-presolve|--verify|--json"
+    EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON" JSON_NEAR "objective=27")
+  discern_cli_test(bad_algorithm "solve|${_demo}|--algorithm|simplex" EXPECT_RC 2
+    STDERR_REGEX "algorithm")
   if(EXISTS ${PROJECT_SOURCE_DIR}/core/lp_format_reader.hpp)
     discern_cli_test(demo_lp_format "solve|${CMAKE_CURRENT_SOURCE_DIR}/cli/demo.lp|--verify|--json"
       EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON|rows=5" JSON_NEAR "objective=27")
