@@ -27,23 +27,25 @@ DualSimplex::DualSimplex(SimplexState& state, const Options& options, SolveBudge
 // Pick the basic variable maximizing infeasibility^2 / w_r, where w_r = ||e_r^T B^{-1}||^2
 // (Forrest & Goldfarb 1992, "steepest edge simplex algorithms for linear programming").
 int DualSimplex::chooseRow() const {
-  const double tol = opt_.primal_feasibility_tol;
+  const bool dantzig = opt_.pricing == DualPricing::Dantzig;
+  const double* e = infeasibility_.data();
+  const double* w = weights_.data();
   int best = -1;
   double best_score = 0.0;
   for (int r = 0; r < s_.m; ++r) {
-    const int v = s_.basic[r];
-    double infeas = 0.0;
-    if (s_.x[v] < s_.lower[v] - tol) infeas = s_.lower[v] - s_.x[v];
-    else if (s_.x[v] > s_.upper[v] + tol) infeas = s_.x[v] - s_.upper[v];
-    else continue;
-    const double w = opt_.pricing == DualPricing::Dantzig ? 1.0 : weights_[r];
-    const double score = infeas * infeas / w;
+    if (e[r] == 0.0) continue;
+    const double score = dantzig ? e[r] : e[r] / w[r];
     if (score > best_score) {
       best_score = score;
       best = r;
     }
   }
   return best;
+}
+
+void DualSimplex::computeInfeasibilities() {
+  infeasibility_.resize(s_.m);
+  for (int r = 0; r < s_.m; ++r) updateInfeasibility(r);
 }
 
 // ---- CHUZC ------------------------------------------------------------------------------------
@@ -88,7 +90,10 @@ void DualSimplex::applyFlips() {
     s_.addColumn(v, s_.x[v] - old_value, work_);
   }
   s_.factor.ftran(work_);
-  for (int k : work_.index) s_.x[s_.basic[k]] -= work_.value[k];
+  for (int k : work_.index) {
+    s_.x[s_.basic[k]] -= work_.value[k];
+    updateInfeasibility(k);
+  }
 }
 
 // Dual steepest edge update ("dual algorithm II" of Forrest & Goldfarb 1992):
@@ -149,6 +154,7 @@ void DualSimplex::recompute() {
   shiftCostsToDualFeasible();
   s_.placeNonbasicAtBounds();
   s_.computePrimal();
+  computeInfeasibilities();
 }
 
 SimplexOutcome DualSimplex::runPhase2() {
@@ -250,7 +256,10 @@ SimplexOutcome DualSimplex::runPhase2() {
     applyFlips();
     const double bound = delta > 0 ? s_.upper[leaving] : s_.lower[leaving];
     const double theta_p = (s_.x[leaving] - bound) / alpha_rq;
-    for (int k : column_.index) s_.x[s_.basic[k]] -= theta_p * column_.value[k];
+    for (int k : column_.index) {
+      s_.x[s_.basic[k]] -= theta_p * column_.value[k];
+      updateInfeasibility(k);
+    }
     s_.x[q] += theta_p;
 
     updateWeights(r, alpha_rq);
@@ -261,6 +270,7 @@ SimplexOutcome DualSimplex::runPhase2() {
     s_.x[leaving] = bound;
     s_.basic[r] = q;
     s_.position[q] = r;
+    updateInfeasibility(r);
     ++budget_.iterations;
     fresh = false;
     cycle_.toggle(leaving, 0);

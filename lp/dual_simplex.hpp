@@ -73,6 +73,16 @@ class DualSimplex {
 
  private:
   int chooseRow() const;                       // CHUZR
+  /// infeasibility_[r] from the value of the variable at basis position r.
+  void updateInfeasibility(int r) {
+    const int v = s_.basic[r];
+    const double tol = opt_.primal_feasibility_tol;
+    double e = 0.0;
+    if (s_.x[v] < s_.lower[v] - tol) e = s_.lower[v] - s_.x[v];
+    else if (s_.x[v] > s_.upper[v] + tol) e = s_.x[v] - s_.upper[v];
+    infeasibility_[r] = e * e;
+  }
+  void computeInfeasibilities();
   int chooseColumn(int r, double delta);       // CHUZC (bound flipping ratio test)
   void applyFlips();                           // primal update of flipped bounds
   void updateWeights(int r, double alpha_rq);  // dual steepest edge (Forrest & Goldfarb 1992)
@@ -85,6 +95,10 @@ class DualSimplex {
   SolveBudget& budget_;
 
   std::vector<double>& weights_;  ///< DSE weights ||e_r^T B^{-1}||^2 per basis position (in the state)
+  /// Squared primal infeasibility of the basic variable at each position (0 when feasible
+  /// within the tolerance), kept current wherever x_B changes: CHUZR then streams over two
+  /// arrays by position instead of gathering x, lower and upper through basic[].
+  std::vector<double> infeasibility_;
   // The vectors of an iteration are scattered (lp/scattered_vector.hpp): every update loops
   // over their listed entries only (Hall & McKinnon 2005).
   ScatteredVector rho_;          ///< row r of B^{-1}
