@@ -9,6 +9,8 @@
 /// \endcode
 /// Lines are handed out without the trailing "\n" or "\r\n".
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace discern::core {
 
@@ -29,6 +31,13 @@ class LineReader {
 };
 
 /// Reads a plain or gzip-compressed file.
+///
+/// Lines come out exactly as a loop over zlib's gzgets with a 4096-byte buffer would give them
+/// (that is how this class used to read): a line is taken in pieces of at most 4095 bytes, and
+/// a NUL byte ends its piece (the rest of the piece is dropped, as strlen would drop it).
+/// Compressed files are still read with gzgets, so that a damaged stream fails at the same line
+/// as before. Plain files, the large ones in practice, are read in 64 KiB blocks and cut into
+/// pieces here: no library call and strlen per line.
 class FileLineReader : public LineReader {
  public:
   explicit FileLineReader(const std::string& path);
@@ -38,7 +47,23 @@ class FileLineReader : public LineReader {
   bool next(std::string& line) override;
 
  private:
+  static constexpr std::size_t kPieceSize = 4095;       // gzgets with a 4096-byte buffer
+  // Block size for plain files: big enough that the reads cost next to nothing, small enough
+  // to stay in the cache (and fewer fresh pages: page faults are a large part of reading).
+  static constexpr std::size_t kBlockSize = 64 * 1024;
+
+  /// The next piece (see above, already cut at a NUL byte), pointing into block_; false at the
+  /// end of the file or on a read error.
+  bool nextPiece(std::string_view& piece);
+  /// Unless `want` unread bytes are there already: moves the unread bytes to the front of
+  /// block_ and reads until there are `want` of them or the file ends.
+  void fill(std::size_t want);
+
   void* file_ = nullptr;  // gzFile, kept opaque so that users need not include zlib.h
+  bool direct_ = false;      // a plain (not compressed) file: read in blocks, cut here
+  std::vector<char> block_;  // plain files: the block read; compressed: gzgets' buffer
+  std::size_t begin_ = 0, end_ = 0;  // unread bytes: block_[begin_, end_)
+  bool at_end_ = false;              // gzread returned 0 (end of file) or -1 (error)
 };
 
 /// Reads lines out of a string held by the caller (it must outlive the reader).

@@ -7,15 +7,17 @@
 
 namespace discern::core {
 namespace {
+// The field text ("column 'x'") is built only when there is an error: checkBounds runs for
+// every row and column a reader adds, and the string would almost always be thrown away.
 void checkBounds(const char* what, const std::string& name, double lower, double upper) {
-  const std::string field = std::string(what) + " '" + name + "'";
-  if (std::isnan(lower) || std::isnan(upper)) throw InputError({}, 0, field, "bound is NaN");
+  const auto field = [&] { return std::string(what) + " '" + name + "'"; };
+  if (std::isnan(lower) || std::isnan(upper)) throw InputError({}, 0, field(), "bound is NaN");
   if (lower > upper)
-    throw InputError({}, 0, field,
+    throw InputError({}, 0, field(),
                      "lower bound " + std::to_string(lower) + " exceeds upper bound " +
                          std::to_string(upper));
   if (lower == kInf || upper == -kInf)
-    throw InputError({}, 0, field, "lower bound +inf or upper bound -inf");
+    throw InputError({}, 0, field(), "lower bound +inf or upper bound -inf");
 }
 void checkFinite(const char* what, const std::string& name, double v) {
   if (!std::isfinite(v))
@@ -28,13 +30,12 @@ int Model::addColumn(std::string name, double lower, double upper, double cost, 
   if (name.empty()) name = "C" + std::to_string(j);
   checkBounds("column", name, lower, upper);
   checkFinite("cost of column", name, cost);
-  if (!col_index_.emplace(name, j).second)
+  if (col_names_.add(name) < 0)
     throw InputError({}, 0, "column '" + name + "'", "duplicate column name");
   col_lower_.push_back(lower);
   col_upper_.push_back(upper);
   cost_.push_back(cost);
   type_.push_back(type);
-  col_names_.push_back(std::move(name));
   matrix_valid_ = false;
   return j;
 }
@@ -50,11 +51,10 @@ int Model::addRow(std::string name, double lower, double upper, std::span<const 
     checkColumn(cols[k]);
     checkFinite("coefficient in row", name, values[k]);
   }
-  if (indicator_index_.count(name) || !row_index_.emplace(name, i).second)
+  if (indicator_names_.contains(name) || row_names_.add(name) < 0)
     throw InputError({}, 0, "row '" + name + "'", "duplicate row name");
   row_lower_.push_back(lower);
   row_upper_.push_back(upper);
-  row_names_.push_back(std::move(name));
   for (std::size_t k = 0; k < cols.size(); ++k) entries_.push_back({i, cols[k], values[k]});
   matrix_valid_ = false;
   return i;
@@ -63,7 +63,7 @@ int Model::addRow(std::string name, double lower, double upper, std::span<const 
 void Model::addCoefficient(int row, int col, double value) {
   checkRow(row);
   checkColumn(col);
-  checkFinite("coefficient in row", row_names_[row], value);
+  checkFinite("coefficient in row", rowNames()[row], value);
   entries_.push_back({row, col, value});
   matrix_valid_ = false;
 }
@@ -95,7 +95,8 @@ int Model::addIndicator(std::string name, int binary, int active_value, double l
   if (binary < 0 || binary >= numColumns())
     throw InputError({}, 0, field, "unknown indicator column " + std::to_string(binary));
   if (type_[binary] != VarType::Integer || col_lower_[binary] < 0.0 || col_upper_[binary] > 1.0)
-    throw InputError({}, 0, field, "indicator column '" + col_names_[binary] + "' is not binary");
+    throw InputError({}, 0, field,
+                     "indicator column '" + columnNames()[binary] + "' is not binary");
   if (active_value != 0 && active_value != 1)
     throw InputError({}, 0, field, "active value " + std::to_string(active_value) + " is not 0 or 1");
   if (columns.size() != values.size())
@@ -106,7 +107,7 @@ int Model::addIndicator(std::string name, int binary, int active_value, double l
     checkFinite("coefficient in indicator", name, values[q]);
     if (!seen.insert(columns[q]).second) throw InputError({}, 0, field, "repeated column");
   }
-  if (row_index_.count(name) || !indicator_index_.emplace(name, k).second)
+  if (row_names_.contains(name) || indicator_names_.add(name) < 0)
     throw InputError({}, 0, field, "duplicate row or indicator name");
   indicators_.push_back({std::move(name), binary, active_value, lower, upper, std::move(columns),
                          std::move(values)});
@@ -119,18 +120,18 @@ void Model::setObjectiveConstant(double c0) {
 }
 void Model::setCost(int col, double cost) {
   checkColumn(col);
-  checkFinite("cost of column", col_names_[col], cost);
+  checkFinite("cost of column", columnNames()[col], cost);
   cost_[col] = cost;
 }
 void Model::setColumnBounds(int col, double lower, double upper) {
   checkColumn(col);
-  checkBounds("column", col_names_[col], lower, upper);
+  checkBounds("column", columnNames()[col], lower, upper);
   col_lower_[col] = lower;
   col_upper_[col] = upper;
 }
 void Model::setRowBounds(int row, double lower, double upper) {
   checkRow(row);
-  checkBounds("row", row_names_[row], lower, upper);
+  checkBounds("row", rowNames()[row], lower, upper);
   row_lower_[row] = lower;
   row_upper_[row] = upper;
 }
@@ -153,15 +154,15 @@ const SparseMatrix& Model::matrix() const {
   return matrix_;
 }
 
-std::optional<int> Model::findColumn(const std::string& name) const {
-  auto it = col_index_.find(name);
-  if (it == col_index_.end()) return std::nullopt;
-  return it->second;
+std::optional<int> Model::findColumn(std::string_view name) const {
+  const int j = col_names_.find(name);
+  if (j < 0) return std::nullopt;
+  return j;
 }
-std::optional<int> Model::findRow(const std::string& name) const {
-  auto it = row_index_.find(name);
-  if (it == row_index_.end()) return std::nullopt;
-  return it->second;
+std::optional<int> Model::findRow(std::string_view name) const {
+  const int i = row_names_.find(name);
+  if (i < 0) return std::nullopt;
+  return i;
 }
 
 double Model::objectiveValue(std::span<const double> x) const {

@@ -23,9 +23,10 @@
 #include <optional>
 #include <span>
 #include <string>
-#include <unordered_map>
+#include <string_view>
 #include <vector>
 
+#include "core/name_index.hpp"
 #include "core/sparse_matrix.hpp"
 
 namespace discern::core {
@@ -111,16 +112,17 @@ class Model {
   const std::vector<VarType>& types() const { return type_; }
   const std::vector<double>& rowLower() const { return row_lower_; }
   const std::vector<double>& rowUpper() const { return row_upper_; }
-  const std::vector<std::string>& columnNames() const { return col_names_; }
-  const std::vector<std::string>& rowNames() const { return row_names_; }
+  const std::vector<std::string>& columnNames() const { return col_names_.names(); }
+  const std::vector<std::string>& rowNames() const { return row_names_.names(); }
   const std::vector<SosSet>& sosSets() const { return sos_; }
   const std::vector<IndicatorConstraint>& indicators() const { return indicators_; }
 
   /// The constraint matrix in CSC form (rows x columns); built on first use after a change.
   const SparseMatrix& matrix() const;
 
-  std::optional<int> findColumn(const std::string& name) const;
-  std::optional<int> findRow(const std::string& name) const;
+  /// Index of the column or row with this name (a string_view: readers pass pieces of a line).
+  std::optional<int> findColumn(std::string_view name) const;
+  std::optional<int> findRow(std::string_view name) const;
 
   /// Objective value c^T x + c0 of a point (in the model's own sense).
   double objectiveValue(std::span<const double> x) const;
@@ -136,17 +138,15 @@ class Model {
 
   std::vector<double> col_lower_, col_upper_, cost_;
   std::vector<VarType> type_;
-  std::vector<std::string> col_names_;
-  std::unordered_map<std::string, int> col_index_;
+  NameIndex col_names_;
 
   std::vector<double> row_lower_, row_upper_;
-  std::vector<std::string> row_names_;
-  std::unordered_map<std::string, int> row_index_;
+  NameIndex row_names_;
 
   std::vector<Triplet> entries_;
   std::vector<SosSet> sos_;
   std::vector<IndicatorConstraint> indicators_;
-  std::unordered_map<std::string, int> indicator_index_;
+  NameIndex indicator_names_;  // the same names as indicators_[k].name, for lookups
 
   mutable SparseMatrix matrix_;
   mutable bool matrix_valid_ = true;

@@ -34,6 +34,7 @@
 #include "core/error.hpp"
 #include "core/line_reader.hpp"
 #include "core/mps.hpp"
+#include "core/name_index.hpp"
 
 namespace discern::core {
 namespace {
@@ -209,19 +210,21 @@ class MpsParser {
   bool ended_ = false;
   std::vector<std::string_view> tokens_;  // free split of the current line
 
-  // Rows: type E/L/G, RHS, range, line of the last RHS/RANGES entry.
+  // Rows: type E/L/G, RHS, range, line of the last RHS/RANGES entry. One per row of a large
+  // file, so the fields are ordered to fit in 32 bytes (with a std::optional range: 48).
   struct RowData {
-    char type = 'E';
     double rhs = 0.0;
-    std::optional<double> range;
-    bool has_rhs = false;
+    double range = 0.0;  // only if has_range
     long line = 0;
+    char type = 'E';
+    bool has_rhs = false;
+    bool has_range = false;
   };
   std::vector<RowData> rows_;
   std::optional<std::string> wanted_objective_;  // from OBJNAME
   std::optional<std::string> objective_;
   bool objective_rhs_seen_ = false;
-  std::unordered_set<std::string> dropped_rows_;
+  NameIndex dropped_rows_;  // N rows other than the objective (their entries are ignored)
 
   // Columns.
   struct ColumnData {
@@ -325,16 +328,17 @@ void MpsParser::handleSectionHeader(std::string_view line) {
   }
 }
 
+// Every section reads the free split first, so the line is split here, once; the readers below
+// use tokens_ (and `line` itself for the fixed-column fallback).
 void MpsParser::handleDataLine(std::string_view line) {
+  splitFree(line, tokens_);
   switch (section_) {
     case Section::None:
     case Section::Name:
       fail("section", "data line outside any section");
     case Section::ObjSense:
-      splitFree(line, tokens_);
       return readObjSense(tokens_[0]);
     case Section::ObjName:
-      splitFree(line, tokens_);
       return readObjName(tokens_[0]);
     case Section::Rows:
       return readRowsLine(line);
@@ -347,22 +351,20 @@ void MpsParser::handleDataLine(std::string_view line) {
     case Section::Bounds:
       return readBoundsLine(line);
     case Section::Sos:
-      splitFree(line, tokens_);
       return readSosLine();
     case Section::Indicators:
-      splitFree(line, tokens_);
       return readIndicatorLine();
   }
 }
 
-// The free split is tried first; `free_to_fields` places its tokens into the positional fields
-// (or reports a wrong count). If the free reading fails, the fixed columns are tried. When both
-// fail, the failure that got further into the line is reported (the free one on a tie).
+// The free split (tokens_) is tried first; `free_to_fields` places its tokens into the
+// positional fields (or reports a wrong count). If the free reading fails, the fixed columns are
+// tried. When both fail, the failure that got further into the line is reported (the free one on
+// a tie).
 template <class Result, class FreeToFields, class Interpret>
 Result MpsParser::readEitherWay(std::string_view line, FreeToFields free_to_fields,
                                 Interpret interpret) {
   Result result{};
-  splitFree(line, tokens_);
   Fields f{};
   std::optional<Failure> free_failure = free_to_fields(tokens_, f);
   if (!free_failure) free_failure = interpret(f, result);
@@ -422,34 +424,34 @@ void MpsParser::readRowsLine(std::string_view line) {
   const RowLine r = readEitherWay<RowLine>(line, free_to_fields, interpret);
 
   std::string name(r.name);
-  if (model_.findRow(name) || dropped_rows_.count(name) || (objective_ && *objective_ == name))
+  if (model_.findRow(name) || dropped_rows_.contains(name) || (objective_ && *objective_ == name))
     fail("row name", "duplicate row name '" + name + "'");
   if (r.type == 'N') {
     const bool is_objective = wanted_objective_ ? name == *wanted_objective_ : !objective_;
     if (is_objective)
-      objective_ = name;
+      objective_ = std::move(name);
     else
-      dropped_rows_.insert(name);  // later N rows carry no constraint: dropped
+      dropped_rows_.add(name);  // later N rows carry no constraint: dropped
     return;
   }
-  model_.addRow(name, -kInf, kInf);
-  rows_.push_back(RowData{r.type, 0.0, std::nullopt, false, in_.lineNumber()});
+  model_.addRow(std::move(name), -kInf, kInf);
+  rows_.push_back(RowData{0.0, 0.0, in_.lineNumber(), r.type, false, false});
   row_last_column_.push_back(-1);
 }
 
 // ---- COLUMNS, RHS, RANGES: "head row value [row value]" ------------------------------------
 
 std::optional<Failure> MpsParser::resolveRow(std::string_view name, int slot, RowRef& ref) const {
+  // `name` points into the current line; the lookups take it as it is (no std::string copy).
   if (name.empty()) return Failure{slot, "row name", "missing row name"};
-  const std::string s(name);
-  if (objective_ && s == *objective_) {
+  if (objective_ && name == *objective_) {
     ref = {RowRef::Objective, -1};
-  } else if (auto i = model_.findRow(s)) {
+  } else if (auto i = model_.findRow(name)) {
     ref = {RowRef::Constraint, *i};
-  } else if (dropped_rows_.count(s)) {
+  } else if (dropped_rows_.contains(name)) {
     ref = {RowRef::Dropped, -1};
   } else {
-    return Failure{slot, "row name", "unknown row '" + s + "'"};
+    return Failure{slot, "row name", "unknown row '" + std::string(name) + "'"};
   }
   return std::nullopt;
 }
@@ -470,7 +472,6 @@ std::optional<Failure> MpsParser::readPairFields(const Fields& f, PairLine& out)
 }
 
 void MpsParser::readColumnsLine(std::string_view line) {
-  splitFree(line, tokens_);
   // Marker line: "name 'MARKER' 'INTORG'" or "name 'MARKER' 'INTEND'".
   if (tokens_.size() >= 2 && tokens_[1] == "'MARKER'") {
     const std::string_view kind = tokens_.size() >= 3 ? tokens_[2] : std::string_view{};
@@ -498,17 +499,19 @@ void MpsParser::readColumnsLine(std::string_view line) {
   applyColumnEntries(readEitherWay<PairLine>(line, free_to_fields, interpret));
 }
 
+// A column's lines follow each other, so most lines continue the current column: that case
+// compares the name with the current column's and needs no lookup.
 void MpsParser::applyColumnEntries(const PairLine& p) {
-  const std::string name(p.head);
-  if (current_column_ < 0 || model_.columnNames()[current_column_] != name) {
-    if (model_.findColumn(name))
-      fail("column name",
-           "duplicate column name '" + name + "' (a column's entries must be contiguous)");
-    current_column_ = model_.addColumn(name, 0.0, kInf, 0.0,
+  if (current_column_ < 0 || model_.columnNames()[current_column_] != p.head) {
+    if (model_.findColumn(p.head))
+      fail("column name", "duplicate column name '" + std::string(p.head) +
+                              "' (a column's entries must be contiguous)");
+    current_column_ = model_.addColumn(std::string(p.head), 0.0, kInf, 0.0,
                                        integer_block_ ? VarType::Integer : VarType::Continuous);
     columns_.emplace_back();
     current_has_cost_ = false;
   }
+  const std::string& name = model_.columnNames()[current_column_];  // == p.head
   for (int k = 0; k < p.count; ++k) {
     const Entry& e = p.entries[k];
     if (e.row.kind == RowRef::Dropped) continue;
@@ -584,8 +587,9 @@ void MpsParser::applyRanges(const PairLine& p) {
     const Entry& e = p.entries[k];
     if (e.row.kind != RowRef::Constraint) continue;  // a range on an N row means nothing
     RowData& r = rows_[e.row.index];
-    if (r.range)
+    if (r.has_range)
       fail("row name", "duplicate RANGES entry for row '" + model_.rowNames()[e.row.index] + "'");
+    r.has_range = true;
     r.range = mpsInfinity(e.value);
     r.line = in_.lineNumber();
   }
@@ -607,7 +611,7 @@ std::optional<Failure> MpsParser::readBoundFields(const Fields& f, BoundLine& ou
     return Failure{1, "bound type", "unknown bound type '" + std::string(f[1]) + "'"};
   out.set = f[2];
   if (f[3].empty()) return Failure{3, "column name", "missing column name"};
-  auto j = model_.findColumn(std::string(f[3]));
+  auto j = model_.findColumn(f[3]);
   if (!j) return Failure{3, "column name", "unknown column '" + std::string(f[3]) + "'"};
   out.column = *j;
   if (boundNeedsValue(out.type) || !f[4].empty()) {
@@ -787,11 +791,11 @@ void MpsParser::finishRows() {
   for (int i = 0; i < model_.numRows(); ++i) {
     const RowData& r = rows_[i];
     double lo = r.rhs, up = r.rhs;
-    const double a = r.range ? std::fabs(*r.range) : 0.0;
-    if (r.type == 'L') lo = r.range ? r.rhs - a : -kInf;
-    if (r.type == 'G') up = r.range ? r.rhs + a : kInf;
-    if (r.type == 'E' && r.range && *r.range > 0) up = r.rhs + a;
-    if (r.type == 'E' && r.range && *r.range < 0) lo = r.rhs - a;
+    const double a = r.has_range ? std::fabs(r.range) : 0.0;
+    if (r.type == 'L') lo = r.has_range ? r.rhs - a : -kInf;
+    if (r.type == 'G') up = r.has_range ? r.rhs + a : kInf;
+    if (r.type == 'E' && r.has_range && r.range > 0) up = r.rhs + a;
+    if (r.type == 'E' && r.has_range && r.range < 0) lo = r.rhs - a;
     if (std::isnan(lo) || std::isnan(up) || lo == kInf || up == -kInf)
       throw InputError(in_.sourceName(), r.line, "row '" + model_.rowNames()[i] + "'",
                        "RHS/RANGES give no valid bounds");
