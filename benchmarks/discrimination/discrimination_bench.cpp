@@ -48,7 +48,22 @@ struct Settings {
   double band = 0.3;      ///< half width of the acceleration bounds
   double length = 300.0;  ///< p_x domain [0, length]
   double dt = 0.04;
+  /// Runs under kRepeatBelow seconds are repeated until this many were made, and the fastest
+  /// counts (for both solvers alike): a 0.1 s run varies by 10-20 % between runs on this VM.
+  int repeat = 1;
 };
+
+constexpr double kRepeatBelow = 1.0;
+
+/// The fastest of up to `repeat` runs of `solve` while they stay under kRepeatBelow seconds; the
+/// status and nodes are those of the first run.
+template <class Solve>
+discern::bench::MipRun fastestOf(int repeat, Solve&& solve) {
+  discern::bench::MipRun first = solve();
+  for (int k = 1; k < repeat && first.seconds < kRepeatBelow; ++k)
+    first.seconds = std::min(first.seconds, solve().seconds);
+  return first;
+}
 
 // A vehicle-like model: p_x+ = p_x + dt v_x, v_x+ = v_x + dt (e_x v_x + [a_lo, a_up]),
 // p_y+ = p_y + dt v_y, v_y+ = v_y + dt (e_y p_y + [b_lo, b_up]) + w, per region along p_x;
@@ -167,6 +182,9 @@ int main(int argc, char** argv) {
   app.add_option("--lateral", s.laterals, "lateral accelerations of the intents (+-), one pair each (list)")
       ->delimiter(',');
   app.add_option("--band", s.band, "half width of the acceleration bounds");
+  app.add_option("--repeat", s.repeat,
+                 "runs per solve for runs under 1 s (both solvers); the fastest counts")
+      ->check(CLI::PositiveNumber);
   bool no_cbc = false, no_search = false;
   app.add_flag("--no-cbc", no_cbc, "skip CBC");
   app.add_flag("--no-search", no_search, "skip the full T searches");
@@ -176,7 +194,8 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(s.dir);
 
   fmt::print("detection MILPs of seeded vehicle-like pairs (4 states, regions along p_x in [0, {}], "
-             "dt {}), seed {}, time limit {} s\n", s.length, s.dt, s.seed, s.time_limit);
+             "dt {}), seed {}, time limit {} s, fastest of {} run(s) below {} s\n", s.length, s.dt,
+             s.seed, s.time_limit, s.repeat, kRepeatBelow);
   fmt::print("{:>5} {:>3} {:>5} {:>5} {:>7} {:>7} {:>6} {:>6} {:>7} | {:>12} {:>8} {:>8} | {:>12} {:>8} {:>8} | {:>7}\n",
              "lat", "R", "T", "form", "rows", "cols", "bin", "fixed", "build s", "discern", "nodes", "time s",
              "cbc", "nodes", "time s", "ratio");
@@ -197,13 +216,17 @@ int main(int argc, char** argv) {
           discern::core::writeMps(model, file);
           // discern on the file CBC reads, timed the same way: a process of its own (forked)
           // that reads the MPS file and solves it in feasibility mode.
-          const discern::bench::MipRun d = solveFileForked(file, s.time_limit);
+          const discern::bench::MipRun d =
+              fastestOf(s.repeat, [&] { return solveFileForked(file, s.time_limit); });
           row.rec.solve_seconds = d.seconds;
           row.rec.nodes = d.nodes;
           row.rec.answer = d.status == "infeasible" ? dd::Feasibility::Infeasible
                            : d.status == "feasible" || d.status == "optimal" ? dd::Feasibility::Feasible
                                                                              : dd::Feasibility::Unknown;
-          if (s.cbc) row.cbc = discern::bench::runCbc(file, s.time_limit, false, 10.0);
+          if (s.cbc)
+            row.cbc = fastestOf(s.repeat, [&] {
+              return discern::bench::runCbc(file, s.time_limit, false, 10.0);
+            });
         }
         const double t_discern = row.rec.solve_seconds;
         const std::string ratio = row.cbc.seconds > 0 ? fmt::format("{:.3f}", t_discern / row.cbc.seconds) : "-";
