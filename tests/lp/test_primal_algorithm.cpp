@@ -5,11 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <fstream>
-#include <limits>
-#include <map>
 #include <random>
-#include <sstream>
 
 #include "core/model.hpp"
 #include "core/mps.hpp"
@@ -18,46 +14,18 @@
 #include "lp/primal_phase1.hpp"
 #include "lp/simplex_state.hpp"
 #include "lp/solver.hpp"
+#include "netlib_optima.hpp"
+#include "random_lp.hpp"
 
 using namespace discern;
 using core::Status;
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 lp::Options primalOptions() {
   lp::Options opt;
   opt.algorithm = lp::Algorithm::Primal;
   return opt;
-}
-
-/// A random LP of the kind of test_simplex.cpp's generator: all three outcomes occur.
-core::Model randomLp(std::mt19937& rng, int trial, bool zero_cost) {
-  std::uniform_real_distribution<double> u(-1, 1);
-  core::Model m;
-  const int n = 2 + trial % 9, rows = 1 + trial % 7;
-  for (int j = 0; j < n; ++j) {
-    const double kind = u(rng);
-    double lo = -kInf, up = kInf;
-    if (kind < -0.5) lo = std::round(u(rng) * 3);
-    else if (kind < 0.0) lo = std::round(u(rng) * 3), up = lo + std::round(1 + 3 * std::abs(u(rng)));
-    else if (kind < 0.3) up = std::round(u(rng) * 3);
-    else if (kind < 0.4) lo = up = std::round(u(rng) * 3);
-    m.addColumn("", lo, up, zero_cost ? 0.0 : std::round(u(rng) * 5));
-  }
-  for (int i = 0; i < rows; ++i) {
-    std::vector<int> c;
-    std::vector<double> v;
-    for (int j = 0; j < n; ++j)
-      if (u(rng) > -0.2) c.push_back(j), v.push_back(std::round(u(rng) * 4));
-    const double kind = u(rng), b = std::round(u(rng) * 6);
-    if (kind < -0.3) m.addRow("", -kInf, b, c, v);
-    else if (kind < 0.3) m.addRow("", b, kInf, c, v);
-    else if (kind < 0.6) m.addRow("", b, b + std::round(2 * std::abs(u(rng))), c, v);
-    else m.addRow("", b, b, c, v);
-  }
-  return m;
 }
 
 /// A staircase feasibility LP like the detection LPs of discrimination/: states x_t in a box,
@@ -80,20 +48,6 @@ core::Model staircase(std::mt19937& rng, int steps, double shift) {
   return m;
 }
 
-std::map<std::string, double> netlibOptima() {
-  std::ifstream in(std::string(DISCERN_DATA_DIR) + "/netlib/OPTIMA.txt");
-  std::map<std::string, double> optima;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ss(line);
-    std::string name, exact, clp;
-    ss >> name >> exact >> clp;
-    optima[name] = exact == "NA" ? std::stod(clp) : std::stod(exact);
-  }
-  return optima;
-}
-
 }  // namespace
 
 TEST_CASE("primal algorithm: random LPs agree with the dual simplex and pass the checker",
@@ -101,7 +55,7 @@ TEST_CASE("primal algorithm: random LPs agree with the dual simplex and pass the
   std::mt19937 rng(2026);
   int optimal = 0, infeasible = 0, unbounded = 0;
   for (int trial = 0; trial < 400; ++trial) {
-    const core::Model m = randomLp(rng, trial, trial % 4 == 0);
+    const core::Model m = test::randomLp(rng, trial, trial % 4 == 0);
     const lp::Result primal = lp::solve(m, primalOptions());
     const lp::Result dual = lp::solve(m);
     const lp::CheckReport rep = lp::checkResult(m, primal);
@@ -194,12 +148,12 @@ TEST_CASE("primal phase 1 alone: a feasible basis, or a Farkas row that proves i
 }
 
 TEST_CASE("primal algorithm: Netlib subset at the reference optima", "[primal][netlib]") {
-  const auto optima = netlibOptima();
+  const auto optima = test::netlibOptima();
   const auto name = GENERATE(as<std::string>{}, "afiro", "sc50a", "sc50b", "adlittle", "blend",
                              "share2b", "kb2", "sc105", "stocfor1", "recipe", "israel", "scagr7",
                              "boeing1", "brandy", "bore3d");
   const core::Model model =
-      core::readMps(std::string(DISCERN_DATA_DIR) + "/netlib/" + name + ".mps.gz");
+      core::readMps(test::kNetlibDir + name + ".mps.gz");
   const lp::Result r = lp::solve(model, primalOptions());
   INFO(name);
   REQUIRE(r.status == Status::Optimal);

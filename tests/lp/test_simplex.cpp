@@ -8,6 +8,7 @@
 #include "core/model.hpp"
 #include "lp/certificate_checker.hpp"
 #include "lp/solver.hpp"
+#include "random_lp.hpp"
 
 using namespace discern;
 using core::kInf;
@@ -193,32 +194,10 @@ TEST_CASE("warm start after bound and cost changes matches a cold solve", "[simp
 
 TEST_CASE("seeded random LPs pass the certificate checker", "[simplex][random]") {
   std::mt19937 rng(12345);
-  std::uniform_real_distribution<double> u(-1, 1);
   int optimal = 0, infeasible = 0, unbounded = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    core::Model m;
+    core::Model m = test::randomLp(rng, trial);
     if (trial % 2) m.setSense(core::ObjectiveSense::Maximize);
-    const int n = 2 + trial % 9, rows = 1 + trial % 7;
-    for (int j = 0; j < n; ++j) {
-      const double kind = u(rng);
-      double lo = -kInf, up = kInf;
-      if (kind < -0.5) lo = std::round(u(rng) * 3);
-      else if (kind < 0.0) lo = std::round(u(rng) * 3), up = lo + std::round(1 + 3 * std::abs(u(rng)));
-      else if (kind < 0.3) up = std::round(u(rng) * 3);
-      else if (kind < 0.4) lo = up = std::round(u(rng) * 3);
-      m.addColumn("", lo, up, std::round(u(rng) * 5));
-    }
-    for (int i = 0; i < rows; ++i) {
-      std::vector<int> c;
-      std::vector<double> v;
-      for (int j = 0; j < n; ++j)
-        if (u(rng) > -0.2) c.push_back(j), v.push_back(std::round(u(rng) * 4));
-      const double kind = u(rng), b = std::round(u(rng) * 6);
-      if (kind < -0.3) m.addRow("", -kInf, b, c, v);
-      else if (kind < 0.3) m.addRow("", b, kInf, c, v);
-      else if (kind < 0.6) m.addRow("", b, b + std::round(2 * std::abs(u(rng))), c, v);
-      else m.addRow("", b, b, c, v);
-    }
     lp::Options opt;
     opt.pricing = trial % 3 == 0 ? lp::DualPricing::Devex : lp::DualPricing::SteepestEdge;
     const lp::Result r = lp::solve(m, opt);
