@@ -33,6 +33,12 @@ namespace discern::lp {
 enum class SimplexOutcome { Optimal, Infeasible, Unbounded, IterationLimit, TimeLimit, Interrupted,
                             NumericalTrouble, Cycling };
 
+/// The outcomes that stop a solve at a limit (not a verdict).
+inline bool isLimit(SimplexOutcome o) {
+  return o == SimplexOutcome::IterationLimit || o == SimplexOutcome::TimeLimit ||
+         o == SimplexOutcome::Interrupted;
+}
+
 /// Clock and iteration budget shared by all phases of one solve.
 struct SolveBudget {
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();

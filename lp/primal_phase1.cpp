@@ -46,29 +46,6 @@ double PrimalPhase1::sumOfInfeasibilities() const {
   return w;
 }
 
-// Devex pricing (Forrest & Goldfarb 1992): the dual infeasible nonbasic q maximizing d_q^2 / w_q.
-int PrimalPhase1::choosePricing() const {
-  const double tol = opt_.dual_feasibility_tol;
-  int best = -1;
-  double best_score = 0.0;
-  const int nv = s_.n + s_.m;
-  for (int v = 0; v < nv; ++v) {
-    if (s_.position[v] >= 0) continue;
-    const double dv = s_.d[v];
-    double infeas;
-    if (s_.at[v] == NonbasicAt::Lower) infeas = -dv;
-    else if (s_.at[v] == NonbasicAt::Upper) infeas = dv;
-    else infeas = std::abs(dv);  // free, at zero
-    if (infeas <= tol || s_.lower[v] == s_.upper[v]) continue;
-    const double score = infeas * infeas / devex_[v];
-    if (score > best_score) {
-      best_score = score;
-      best = v;
-    }
-  }
-  return best;
-}
-
 // x_i(t) = x_i - t g_i with g_i = direction * alpha_iq. A basic variable moving toward a bound
 // it may reach gives a breakpoint there: a feasible one where it would turn infeasible, an
 // infeasible one where it turns feasible and, past that, at its other bound. Each adds |g_i| to
@@ -132,16 +109,6 @@ int PrimalPhase1::chooseRow(int q, double direction, double& step) {
   return best;
 }
 
-void PrimalPhase1::updateDevexWeights(int q, int r, double alpha_rq) {
-  const double w_q = devex_[q];
-  for (int v : alpha_row_.index) {
-    if (s_.position[v] >= 0 || alpha_row_.value[v] == 0.0) continue;
-    const double ratio = alpha_row_.value[v] / alpha_rq;
-    devex_[v] = std::max(devex_[v], ratio * ratio * w_q);
-  }
-  devex_[s_.basic[r]] = std::max(w_q / (alpha_rq * alpha_rq), 1.0);
-}
-
 // After the step, the variables of alpha_q's positions may have crossed bounds: their costs
 // change by dc, and d by -(B^{-T} dc)^T a_j.
 void PrimalPhase1::updateCosts() {
@@ -169,7 +136,7 @@ SimplexOutcome PrimalPhase1::run() {
   dc_.resize(m);
   alpha_row_.resize(nv);
   dc_row_.resize(nv);
-  devex_.assign(nv, 1.0);
+  pricing_.reset(nv);
   if (!s_.factor_valid) s_.refactorize();
   s_.placeNonbasicAtBounds();
   refresh();
@@ -202,7 +169,7 @@ SimplexOutcome PrimalPhase1::run() {
         return SimplexOutcome::Cycling;
       }
     }
-    const int q = choosePricing();
+    const int q = pricing_.choose(s_, opt_.dual_feasibility_tol);
     if (q < 0) {
       if (!fresh) {
         s_.refactorize();
@@ -247,7 +214,7 @@ SimplexOutcome PrimalPhase1::run() {
     const double theta_d = s_.d[q] / alpha_rq;
     for (int v : alpha_row_.index)
       if (s_.position[v] < 0) s_.d[v] -= theta_d * alpha_row_.value[v];
-    updateDevexWeights(q, r, alpha_rq);
+    pricing_.update(s_, alpha_row_, q, leaving, alpha_rq);
     s_.position[leaving] = -1;
     s_.at[leaving] = bound == s_.lower[leaving] ? NonbasicAt::Lower : NonbasicAt::Upper;
     s_.x[leaving] = s_.boundValue(leaving);

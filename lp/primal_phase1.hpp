@@ -18,7 +18,7 @@
 ///   costs      c_i = -1 (x_i < l_i), +1 (x_i > u_i), 0 (feasible) for the basic variables;
 ///   BTRAN      y = B^{-T} c_B, and the reduced costs d_j = -y^T a_j of the nonbasic variables;
 ///   pricing    a nonbasic q with d_q < 0 at its lower bound, > 0 at its upper (largest |d_q|
-///              relative to its Devex weight);
+///              relative to its Devex weight, lp/primal_devex_pricing.hpp);
 ///   FTRAN      alpha_q = B^{-1} a_q;
 ///   ratio test w is piecewise linear along the step (slope -|d_q| at t = 0); each basic
 ///              variable adds |alpha_iq| to the slope where it reaches a bound. The step goes
@@ -42,6 +42,7 @@
 #include <vector>
 
 #include "lp/dual_simplex.hpp"
+#include "lp/primal_devex_pricing.hpp"
 #include "lp/simplex_state.hpp"
 
 namespace discern::lp {
@@ -74,13 +75,11 @@ class PrimalPhase1 {
   void refresh();
   /// w of the current x_B.
   double sumOfInfeasibilities() const;
-  int choosePricing() const;
   /// The breakpoint that limits the step (its index in breaks_), or -1 for q's own bound flip
   /// with step = its range (step = inf when nothing limits it, impossible while w > 0).
   int chooseRow(int q, double direction, double& step);
   /// The positions of alpha_q whose variable changed status get their new cost; d follows.
   void updateCosts();
-  void updateDevexWeights(int q, int r, double alpha_rq);
 
   SimplexState& s_;
   const Options& opt_;
@@ -90,7 +89,7 @@ class PrimalPhase1 {
   ScatteredVector column_;         ///< alpha_q
   ScatteredVector rho_;            ///< B^{-T} e_r
   ScatteredVector dc_;             ///< the changes of c_B, then B^{-T} of them
-  std::vector<double> devex_;      ///< reference weights per variable
+  PrimalDevexPricing pricing_;
   SimplexState::PivotRow alpha_row_, dc_row_;
   std::vector<Breakpoint> breaks_;
   std::vector<double> farkas_;

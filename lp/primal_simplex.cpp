@@ -15,22 +15,6 @@ constexpr int kCycleRepeats = 4;
 PrimalSimplex::PrimalSimplex(SimplexState& state, const Options& options, SolveBudget& budget)
     : s_(state), opt_(options), budget_(budget), cycle_(kCycleRepeats) {}
 
-// Devex pricing: the dual infeasible nonbasic q maximizing d_q^2 / w_q.
-int PrimalSimplex::choosePricing() const {
-  int best = -1;
-  double best_score = 0.0;
-  for (int v = 0; v < s_.n + s_.m; ++v) {
-    const double infeas = s_.dualInfeasibility(v);
-    if (infeas <= opt_.dual_feasibility_tol) continue;
-    const double score = infeas * infeas / devex_[v];
-    if (score > best_score) {
-      best_score = score;
-      best = v;
-    }
-  }
-  return best;
-}
-
 // Harris' two-pass ratio test (Harris 1973). x_B(t) = x_B - t * direction * alpha_q.
 // Pass 1 finds the largest step with every basic variable inside its bounds relaxed by the
 // feasibility tolerance; pass 2 takes, among the rows that block within that step, the one with
@@ -78,17 +62,6 @@ int PrimalSimplex::chooseRow(int q, double direction, double& step, bool& flip) 
   return best;
 }
 
-// Devex reference weights (Forrest & Goldfarb 1992, Sec. 3): w_j = max(w_j, (alpha_rj/alpha_rq)^2 w_q).
-void PrimalSimplex::updateDevexWeights(int q, int leaving, double alpha_rq) {
-  const double w_q = devex_[q];
-  for (int v : alpha_row_.index) {
-    if (s_.position[v] >= 0 || alpha_row_.value[v] == 0.0) continue;
-    const double ratio = alpha_row_.value[v] / alpha_rq;
-    devex_[v] = std::max(devex_[v], ratio * ratio * w_q);
-  }
-  devex_[leaving] = std::max(w_q / (alpha_rq * alpha_rq), 1.0);
-}
-
 // Fresh factors and fresh primal and dual values (after an update limit, or to confirm a verdict).
 void PrimalSimplex::refresh() {
   if (s_.refactorize() > 0) cycle_.set(BasisCycleDetector::hashOf(s_, true));
@@ -102,7 +75,7 @@ SimplexOutcome PrimalSimplex::run() {
   column_.assign(m, 0.0);
   rho_.assign(m, 0.0);
   alpha_row_.resize(nv);
-  devex_.assign(nv, 1.0);
+  pricing_.reset(nv);
   if (!s_.factor_valid) s_.refactorize();
   s_.placeNonbasicAtBounds();
   s_.computePrimal();
@@ -119,7 +92,7 @@ SimplexOutcome PrimalSimplex::run() {
       refresh();
       fresh = true;
     }
-    const int q = choosePricing();
+    const int q = pricing_.choose(s_, opt_.dual_feasibility_tol);
     if (q < 0) {
       if (!fresh) {
         refresh();
@@ -171,7 +144,7 @@ SimplexOutcome PrimalSimplex::run() {
       if (s_.position[v] < 0) s_.d[v] -= theta_d * alpha_row_.value[v];
     s_.d[q] = 0.0;
     s_.d[leaving] = -theta_d;
-    updateDevexWeights(q, leaving, alpha_rq);
+    pricing_.update(s_, alpha_row_, q, leaving, alpha_rq);
 
     const double g = direction * alpha_rq;
     if (s_.at[q] == NonbasicAt::Upper) cycle_.toggle(q, 1);

@@ -13,6 +13,7 @@
 
 #include "lp/basis_cycle_detector.hpp"
 #include "lp/dual_simplex.hpp"
+#include "lp/primal_devex_pricing.hpp"
 #include "lp/simplex_state.hpp"
 
 namespace discern::lp {
@@ -30,14 +31,12 @@ class PrimalSimplex {
 
  private:
   void refresh();
-  int choosePricing() const;
   int chooseRow(int q, double direction, double& step, bool& flip) const;
-  void updateDevexWeights(int q, int leaving, double alpha_rq);
 
   SimplexState& s_;
   const Options& opt_;
   SolveBudget& budget_;
-  std::vector<double> devex_;  ///< Devex reference weights per variable
+  PrimalDevexPricing pricing_;
   std::vector<double> column_, rho_;
   SimplexState::PivotRow alpha_row_;
   std::vector<double> ray_;

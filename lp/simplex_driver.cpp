@@ -83,11 +83,6 @@ bool wantsPrimal(const SimplexState& s, const Options& opt) {
   return true;
 }
 
-bool isLimit(SimplexOutcome o) {
-  return o == SimplexOutcome::TimeLimit || o == SimplexOutcome::IterationLimit ||
-         o == SimplexOutcome::Interrupted;
-}
-
 // Primal phase 1, then primal phase 2 on the true costs. Returns false (with the basis it
 // reached) when the dual simplex should take over: phase 1 stalled or ran into numerical trouble,
 // or phase 2 did not end on a verified answer.

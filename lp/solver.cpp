@@ -32,11 +32,6 @@ core::Status toStatus(SimplexOutcome o) {
   return core::Status::NumericalTrouble;
 }
 
-bool isLimit(SimplexOutcome o) {
-  return o == SimplexOutcome::IterationLimit || o == SimplexOutcome::TimeLimit ||
-         o == SimplexOutcome::Interrupted;
-}
-
 /// |P - D| / (1 + |P|) with the dual objective D = sum_i y_i b_i(y_i) + sum_j d_j l_j(d_j) + c0,
 /// where b_i(y) is the row bound that y's sign selects (rl for y > 0, ru for y < 0) and l_j(d)
 /// the column bound (see lp_result.hpp). Terms with an infinite bound are dual infeasibilities
