@@ -118,6 +118,11 @@ lp::Algorithm lpAlgorithm(std::string name) {
   return name == "primal" ? lp::Algorithm::Primal : lp::Algorithm::Dual;
 }
 
+lp::BasisUpdate lpBasisUpdate(std::string name) {
+  for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return name == "product-form" ? lp::BasisUpdate::ProductForm : lp::BasisUpdate::ForrestTomlin;
+}
+
 bool isLpFormat(const std::string& path) { return endsWith(path, ".lp") || endsWith(path, ".lp.gz"); }
 
 /// MPS (free or fixed, plain or gzip'd); CPLEX LP format for names ending in .lp / .lp.gz.
@@ -353,6 +358,7 @@ int runMilp(const SolveSettings& s, const core::Model& model, Clock::time_point 
   options.lp.presolve = !s.no_presolve;
   options.lp.scale = !s.no_scale;
   options.lp.algorithm = lpAlgorithm(s.algorithm);
+  options.lp.basis_update = lpBasisUpdate(s.basis_update);
   // milp prints a progress line every few seconds (nodes, open nodes, incumbent, bound, time)
   // and each new incumbent on stderr; off with --log-level quiet or error.
   options.verbosity = core::logEnabled(core::LogLevel::Warning) ? 1 : 0;
@@ -489,6 +495,11 @@ CLI::App* SolveCommand::attach(CLI::App& app) {
                   "(primal phase 1 on the sum of infeasibilities, then primal phase 2)")
       ->check(CLI::IsMember({"dual", "primal"}, CLI::ignore_case))
       ->capture_default_str();
+  sub->add_option("--basis-update", settings_.basis_update,
+                  "How the basis LU follows the pivots between refactorizations: forrest-tomlin "
+                  "(U changed in place plus a row eta) or product-form (an eta column per pivot)")
+      ->check(CLI::IsMember({"forrest-tomlin", "product-form"}, CLI::ignore_case))
+      ->capture_default_str();
   sub->footer(std::string(kExitCodeHelp));
   return sub;
 }
@@ -513,6 +524,7 @@ int SolveCommand::run() const {
     options.presolve = !s.no_presolve;
     options.scale = !s.no_scale;
     options.algorithm = lpAlgorithm(s.algorithm);
+    options.basis_update = lpBasisUpdate(s.basis_update);
     options.interrupt = &g_interrupted;
 
     const auto t1 = Clock::now();

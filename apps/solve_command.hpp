@@ -29,6 +29,8 @@ struct SolveSettings {
   bool no_presolve = false;
   bool no_scale = false;
   std::string algorithm = "dual";  ///< of cold-start LPs: dual or primal (lp::Algorithm)
+  /// How the LU follows basis changes: forrest-tomlin or product-form (lp::BasisUpdate).
+  std::string basis_update = "forrest-tomlin";
   // ---- MILP only ----
   bool feasibility = false;     ///< stop at the first verified feasible point
   std::int64_t node_limit = -1; ///< negative: none

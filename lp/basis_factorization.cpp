@@ -1,5 +1,6 @@
 /// \file basis_factorization.cpp
-/// Fresh LU of the basis with KLU, updates in product form (an eta file).
+/// Fresh LU of the basis with KLU; updates by Forrest-Tomlin (lp/forrest_tomlin_lu.hpp, the
+/// default) or in product form (an eta file, below).
 ///
 /// Fresh factorization (Davis & Palamadai Natarajan 2010, "Algorithm 907: KLU"):
 ///   KLU permutes B to block upper triangular form (BTF, Duff's maximum transversal + Tarjan's
@@ -32,6 +33,7 @@
 
 #include <klu.h>
 
+#include "lp/forrest_tomlin_lu.hpp"
 #include "lp/klu_factors.hpp"
 #include "lp/lu_dependent_columns.hpp"
 
@@ -229,7 +231,10 @@ struct BasisFactorization::Impl {
   klu_symbolic* symbolic = nullptr;
   klu_numeric* numeric = nullptr;
   long lu_nonzeros = 0;
-  KluFactors factors;         ///< copy of the factors for the zero-skipping FTRAN/BTRAN
+  /// Which update the current factorization uses (options.update when it was factored).
+  bool forrest_tomlin = true;
+  ForrestTomlinLu ft;         ///< the factors with Forrest-Tomlin updates, or
+  KluFactors factors;         ///< a copy of KLU's factors for the product form's solves
   std::vector<double> work, work2;  ///< size m, scratch of the solves
   ScatteredVector sparse_work;      ///< size m, all zero between solves
   /// Expected result densities of the scattered solves (of the LU part): entering columns, the
@@ -256,9 +261,14 @@ struct BasisFactorization::Impl {
   ~Impl() { freeFactors(); }
 
   /// FTRAN of a scattered vector, hyper-sparse when `density` expects a sparse result.
-  void ftranScattered(ScatteredVector& rhs, DensityEstimate& density) {
+  void ftranScattered(ScatteredVector& rhs, DensityEstimate& density, bool keep_spike = false) {
     assert(rhs.size() == m && (m == 0 || numeric != nullptr));
     if (m == 0) return;
+    if (forrest_tomlin) {
+      ft.ftran(rhs, density.hyperSparse(), keep_spike);
+      density.record(rhs.count(), m);
+      return;
+    }
     factors.ftran(rhs, sparse_work, density.hyperSparse());  // x := B_0^{-1} b
     density.record(rhs.count(), m);
     etas.ftran(rhs);  // x := E_k^{-1}..E_1^{-1} x
@@ -318,8 +328,10 @@ struct BasisFactorization::Impl {
   void rememberMatching(const std::vector<int>& basic) {
     factored_basic = basic;
     pivot_row_of_position.assign(m, -1);
-    for (int k = 0; k < m; ++k) pivot_row_of_position[factors.positionOfPivot(k)] =
-        factors.rowOfPivot(k);
+    for (int k = 0; k < m; ++k) {
+      if (forrest_tomlin) pivot_row_of_position[ft.positionOfPivot(k)] = ft.rowOfPivot(k);
+      else pivot_row_of_position[factors.positionOfPivot(k)] = factors.rowOfPivot(k);
+    }
   }
 
   /// Fresh LU of the current B (klu_analyze: BTF + AMD; klu_factor). Throws only on KLU errors
@@ -424,7 +436,18 @@ int BasisFactorization::factorize(std::vector<int>& basic) {
     f.pure_partial_pivoting = true;
   }
   f.pure_partial_pivoting = false;
-  if (!f.factors.extract(f.symbolic, f.numeric, &f.common, f.b_position.data())) {
+  // Forrest-Tomlin unless asked otherwise, or unless folding F into U fills it in (then this
+  // factorization takes the product form; ForrestTomlinLu::extract).
+  bool extracted = true;
+  f.forrest_tomlin = f.options.update == BasisUpdate::ForrestTomlin;
+  if (f.forrest_tomlin) {
+    const auto result = f.ft.extract(f.symbolic, f.numeric, &f.common, f.b_position.data());
+    extracted = result != ForrestTomlinLu::Extract::KluFailed;
+    f.forrest_tomlin = result == ForrestTomlinLu::Extract::Ok;
+  }
+  if (extracted && !f.forrest_tomlin)
+    extracted = f.factors.extract(f.symbolic, f.numeric, &f.common, f.b_position.data());
+  if (!extracted) {
     throw std::runtime_error("BasisFactorization: klu_extract failed, status " +
                              std::to_string(f.common.status));
   }
@@ -434,6 +457,7 @@ int BasisFactorization::factorize(std::vector<int>& basic) {
   for (int k = 0; k < f.m; ++k) {
     if (basic[k] != original[k]) ++replaced;
   }
+  if (f.forrest_tomlin) return replaced;
   // The eta file gets room for max_updates columns of average density nnz(B)/m + a margin.
   const long per_eta = 2 + static_cast<long>(f.b_index.size()) / std::max(1, f.m);
   f.etas.reserve(f.options.max_updates,
@@ -446,12 +470,14 @@ void BasisFactorization::ftran(std::vector<double>& rhs) const {
   Impl& f = *impl_;
   assert(static_cast<int>(rhs.size()) == f.m && (f.m == 0 || f.numeric != nullptr));
   if (f.m == 0) return;
+  if (f.forrest_tomlin) return f.ft.ftran(rhs, false);
   f.factors.ftran(rhs, f.work);  // x := B_0^{-1} b
   f.etas.ftran(rhs.data());     // x := E_k^{-1}..E_1^{-1} x
 }
 
 void BasisFactorization::ftranForUpdate(std::vector<double>& rhs) {
-  ftran(rhs);
+  if (impl_->forrest_tomlin && impl_->m > 0) impl_->ft.ftran(rhs, true);
+  else ftran(rhs);
   impl_->alpha.value = rhs;  // same size m: copies without allocating
   impl_->alpha.rebuildIndex();
   impl_->alpha_valid = true;
@@ -462,10 +488,15 @@ void BasisFactorization::ftranForUpdateWith(std::vector<double>& column,
   Impl& f = *impl_;
   assert(static_cast<int>(column.size()) == f.m && static_cast<int>(other.size()) == f.m);
   if (f.m == 0) return;
-  if (f.work2.size() != column.size()) f.work2.assign(f.m, 0.0);
-  f.factors.ftran2(column, other, f.work, f.work2);  // both := B_0^{-1} (both)
-  f.etas.ftran(column.data());
-  f.etas.ftran(other.data());
+  if (f.forrest_tomlin) {
+    f.ft.ftran(other, false);
+    f.ft.ftran(column, true);
+  } else {
+    if (f.work2.size() != column.size()) f.work2.assign(f.m, 0.0);
+    f.factors.ftran2(column, other, f.work, f.work2);  // both := B_0^{-1} (both)
+    f.etas.ftran(column.data());
+    f.etas.ftran(other.data());
+  }
   f.alpha.value = column;
   f.alpha.rebuildIndex();
   f.alpha_valid = true;
@@ -476,14 +507,15 @@ void BasisFactorization::ftran(ScatteredVector& rhs) const {
 }
 
 void BasisFactorization::ftranForUpdate(ScatteredVector& column) {
-  impl_->ftranScattered(column, impl_->column_density);
+  impl_->ftranScattered(column, impl_->column_density, true);
   impl_->alpha.copyFrom(column);
   impl_->alpha_valid = true;
 }
 
 void BasisFactorization::ftranForUpdateWith(ScatteredVector& column, ScatteredVector& other) {
   Impl& f = *impl_;
-  if (f.m > 0 && !f.column_density.hyperSparse() && !f.other_density.hyperSparse()) {
+  if (f.m > 0 && !f.forrest_tomlin && !f.column_density.hyperSparse() &&
+      !f.other_density.hyperSparse()) {
     // Both results dense: one plain pass over the factors serves both (as the dense API).
     if (f.work2.size() != column.value.size()) f.work2.assign(f.m, 0.0);
     f.factors.ftran2(column.value, other.value, f.work, f.work2);
@@ -505,6 +537,11 @@ void BasisFactorization::btran(ScatteredVector& rhs) const {
   Impl& f = *impl_;
   assert(rhs.size() == f.m && (f.m == 0 || f.numeric != nullptr));
   if (f.m == 0) return;
+  if (f.forrest_tomlin) {
+    f.ft.btran(rhs, f.btran_density.hyperSparse());
+    f.btran_density.record(rhs.count(), f.m);
+    return;
+  }
   f.etas.btran(rhs, f.eta_btran_density.hyperSparse());  // y := E_1^{-T}..E_k^{-T} c
   f.eta_btran_density.record(rhs.count(), f.m);
   f.factors.btran(rhs, f.sparse_work, f.btran_density.hyperSparse());  // y := B_0^{-T} y
@@ -515,6 +552,7 @@ void BasisFactorization::btran(std::vector<double>& rhs) const {
   Impl& f = *impl_;
   assert(static_cast<int>(rhs.size()) == f.m && (f.m == 0 || f.numeric != nullptr));
   if (f.m == 0) return;
+  if (f.forrest_tomlin) return f.ft.btran(rhs);
   f.etas.btran(rhs.data());     // y := E_1^{-T}..E_k^{-T} c
   f.factors.btran(rhs, f.work);  // y := B_0^{-T} y
 }
@@ -522,21 +560,35 @@ void BasisFactorization::btran(std::vector<double>& rhs) const {
 bool BasisFactorization::update(int pos) {
   Impl& f = *impl_;
   if (!f.alpha_valid || pos < 0 || pos >= f.m) return false;
-  if (f.etas.count() >= f.options.max_updates) return false;
+  if (updatesSinceFactorization() >= f.options.max_updates) return false;
   // Stability test: alpha_p is the pivot of E; a tiny one relative to the column makes E^{-1}
   // blow up every later solve.
   double alpha_max = 0.0;
   for (int i : f.alpha.index) alpha_max = std::max(alpha_max, std::abs(f.alpha.value[i]));
   const double pivot = f.alpha.value[pos];
   if (!(std::abs(pivot) >= f.options.update_pivot_tol * alpha_max) || pivot == 0.0) return false;
+  if (f.forrest_tomlin) {
+    // Refused when U's new pivot disagrees with alpha_p u_pp (lost accuracy): refactorize.
+    if (!f.ft.update(pos, pivot, f.options.eta_drop_tol)) return false;
+    f.alpha_valid = false;
+    return true;
+  }
   f.etas.append(pos, f.alpha, f.options.eta_drop_tol * alpha_max);
   f.alpha_valid = false;
   return true;
 }
 
-int BasisFactorization::updatesSinceFactorization() const { return impl_->etas.count(); }
+BasisUpdate BasisFactorization::currentUpdate() const {
+  return impl_->forrest_tomlin ? BasisUpdate::ForrestTomlin : BasisUpdate::ProductForm;
+}
+
+int BasisFactorization::updatesSinceFactorization() const {
+  return impl_->forrest_tomlin ? impl_->ft.updates() : impl_->etas.count();
+}
 int BasisFactorization::size() const { return impl_->m; }
 long BasisFactorization::factorNonzeros() const { return impl_->lu_nonzeros; }
-long BasisFactorization::etaNonzeros() const { return impl_->etas.nonzeros(); }
+long BasisFactorization::etaNonzeros() const {
+  return impl_->forrest_tomlin ? impl_->ft.updateNonzeros() : impl_->etas.nonzeros();
+}
 
 }  // namespace discern::lp

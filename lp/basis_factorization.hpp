@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "core/sparse_matrix.hpp"
+#include "lp/lp_options.hpp"
 #include "lp/scattered_vector.hpp"
 
 namespace discern::lp {
@@ -41,6 +42,10 @@ struct BasisFactorizationOptions {
   /// |u_kk| >= klu_pivot_tol * max |column|. KLU's default 1e-3 lost 1e-10 of accuracy on
   /// well-conditioned random bases; 0.1 is the usual choice for simplex bases (Suhl & Suhl 1990).
   double klu_pivot_tol = 0.1;
+  /// How the factors follow basis changes between refactorizations (lp/lp_options.hpp): U
+  /// changed in place plus a row eta (lp/forrest_tomlin_lu.hpp), or an eta column B^{-1} a_q per
+  /// update. Read by factorize().
+  BasisUpdate update = BasisUpdate::ForrestTomlin;
 };
 
 class BasisFactorization {
@@ -83,11 +88,16 @@ class BasisFactorization {
   bool update(int pos);
 
   int updatesSinceFactorization() const;
+  /// The update the current factorization uses: options().update, except that a
+  /// Forrest-Tomlin factorization whose fold of the BTF's off-diagonal blocks into U fills in
+  /// takes the product form (lp/forrest_tomlin_lu.hpp).
+  BasisUpdate currentUpdate() const;
   int size() const;
 
   void setOptions(const BasisFactorizationOptions& options);
   const BasisFactorizationOptions& options() const;
-  /// Nonzeros of the fresh factors L + U (KLU, incl. off-diagonal BTF blocks) and of the eta file.
+  /// Nonzeros of the fresh factors L + U (KLU, incl. off-diagonal BTF blocks), and those the
+  /// updates added since (the eta file; or the row etas and new columns of U).
   long factorNonzeros() const;
   long etaNonzeros() const;
 

@@ -18,6 +18,14 @@ enum class DualPricing { SteepestEdge, Devex, Dantzig };
 ///           costs a third of a dual iteration; on most other LPs the dual is faster.
 enum class Algorithm { Dual, Primal };
 
+/// How the basis factorization follows the basis changes between refactorizations
+/// (lp/basis_factorization.hpp):
+///   ForrestTomlin: U is changed in place and one row eta is stored (Forrest & Tomlin 1972);
+///                  on staircase LPs its updates are a few entries where a product-form eta
+///                  column B^{-1} a_q holds a fifth of m.
+///   ProductForm:   one eta column B^{-1} a_q per update (Dantzig & Orchard-Hays 1954).
+enum class BasisUpdate { ForrestTomlin, ProductForm };
+
 struct Options {
   // Tolerances (on the scaled problem).
   double primal_feasibility_tol = 1e-7;  ///< |bound violation| allowed for a basic variable
@@ -50,6 +58,7 @@ struct Options {
   bool presolve = true;       ///< removes singletons, empty and fixed parts (not used for warm starts)
   bool perturb_costs = true;  ///< cost perturbation against dual degeneracy, removed at the end
   Algorithm algorithm = Algorithm::Dual;  ///< of cold starts; see Algorithm
+  BasisUpdate basis_update = BasisUpdate::ForrestTomlin;
   int refactor_interval = 100;  ///< most basis updates between fresh factorizations
   double refactor_eta_ratio = 1.0;  ///< refactorize once the eta file outgrows the LU this much
   std::uint64_t seed = 1;       ///< for the perturbation

@@ -5,27 +5,68 @@
 
 namespace discern::lp {
 
-// The loop spells out SimplexState::dualInfeasibility (a call per variable would cost more than
-// the arithmetic on large LPs): fixed variables never enter, free ones in either direction.
-int PrimalDevexPricing::choose(const SimplexState& s, double tol) const {
-  int best = -1;
-  double best_score = 0.0;
+// SimplexState::dualInfeasibility spelled out: fixed variables never enter, free ones in
+// either direction.
+double PrimalDevexPricing::scoreOf(const SimplexState& s, int v) const {
+  if (s.position[v] >= 0 || s.lower[v] == s.upper[v]) return 0.0;
+  const double d = s.d[v];
+  double infeas;
+  if (s.at[v] == NonbasicAt::Zero || s.isFree(v)) infeas = std::abs(d);
+  else if (s.at[v] == NonbasicAt::Lower) infeas = -d;
+  else infeas = d;
+  if (infeas <= tol_) return 0.0;
+  return infeas * infeas / weights_[v];
+}
+
+void PrimalDevexPricing::reset(const SimplexState& s, double tol) {
+  tol_ = tol;
+  weights_.assign(s.n + s.m, 1.0);
+  rescore(s);
+}
+
+void PrimalDevexPricing::rescore(const SimplexState& s) {
   const int nv = s.n + s.m;
+  score_.assign(nv, 0.0);
+  heap_.clear();
   for (int v = 0; v < nv; ++v) {
-    if (s.position[v] >= 0 || s.lower[v] == s.upper[v]) continue;
-    const double d = s.d[v];
-    double infeas;
-    if (s.isFree(v) || s.at[v] == NonbasicAt::Zero) infeas = std::abs(d);
-    else if (s.at[v] == NonbasicAt::Lower) infeas = -d;
-    else infeas = d;
-    if (infeas <= tol) continue;
-    const double score = infeas * infeas / weights_[v];
-    if (score > best_score) {
-      best_score = score;
-      best = v;
-    }
+    const double score = scoreOf(s, v);
+    score_[v] = score;
+    if (score > 0.0) heap_.push_back({score, v});
   }
-  return best;
+  std::make_heap(heap_.begin(), heap_.end(), before);
+}
+
+void PrimalDevexPricing::push(int v, double score) {
+  score_[v] = score;
+  if (score <= 0.0) return;
+  heap_.push_back({score, v});
+  std::push_heap(heap_.begin(), heap_.end(), before);
+}
+
+void PrimalDevexPricing::touch(const SimplexState& s, int v) {
+  const double score = scoreOf(s, v);
+  if (score != score_[v]) push(v, score);
+}
+
+int PrimalDevexPricing::choose(const SimplexState& s) {
+  // Stale entries accumulate (one per change); past a few per variable, start afresh.
+  if (heap_.size() > 4 * score_.size() + 1024) rescore(s);
+  while (!heap_.empty()) {
+    const Entry top = heap_.front();
+    if (top.score == score_[top.v]) {
+      const double now = scoreOf(s, top.v);
+      if (now == top.score) return top.v;
+      std::pop_heap(heap_.begin(), heap_.end(), before);  // a change nobody touched
+      heap_.pop_back();
+      push(top.v, now);
+      continue;
+    }
+    std::pop_heap(heap_.begin(), heap_.end(), before);  // superseded by a newer entry
+    heap_.pop_back();
+  }
+  // No candidate left in the heap: confirm by a full scan (and keep what it finds).
+  rescore(s);
+  return heap_.empty() ? -1 : heap_.front().v;
 }
 
 void PrimalDevexPricing::update(const SimplexState& s, const SimplexState::PivotRow& alpha_row,

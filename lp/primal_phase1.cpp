@@ -34,6 +34,7 @@ void PrimalPhase1::refresh() {
   s_.factor.btran(y);  // y = B^{-T} c_B, d_j = 0 - y^T a_j
   for (int j = 0; j < s_.n; ++j) s_.d[j] = s_.position[j] >= 0 ? 0.0 : -s_.a.columnDot(j, y);
   for (int i = 0; i < s_.m; ++i) s_.d[s_.n + i] = s_.position[s_.n + i] >= 0 ? 0.0 : -y[i];
+  pricing_.rescore(s_);
 }
 
 double PrimalPhase1::sumOfInfeasibilities() const {
@@ -125,6 +126,7 @@ void PrimalPhase1::updateCosts() {
   s_.priceVector(dc_, dc_row_, opt_.zero_tol);
   for (int v : dc_row_.index)
     if (s_.position[v] < 0) s_.d[v] -= dc_row_.value[v];
+  pricing_.touch(s_, dc_row_.index);
 }
 
 SimplexOutcome PrimalPhase1::run() {
@@ -136,7 +138,7 @@ SimplexOutcome PrimalPhase1::run() {
   dc_.resize(m);
   alpha_row_.resize(nv);
   dc_row_.resize(nv);
-  pricing_.reset(nv);
+  pricing_.reset(s_, opt_.dual_feasibility_tol);
   if (!s_.factor_valid) s_.refactorize();
   s_.placeNonbasicAtBounds();
   refresh();
@@ -169,7 +171,7 @@ SimplexOutcome PrimalPhase1::run() {
         return SimplexOutcome::Cycling;
       }
     }
-    const int q = pricing_.choose(s_, opt_.dual_feasibility_tol);
+    const int q = pricing_.choose(s_);
     if (q < 0) {
       if (!fresh) {
         s_.refactorize();
@@ -200,6 +202,7 @@ SimplexOutcome PrimalPhase1::run() {
     if (b < 0) {  // q's own bound flip
       s_.at[q] = s_.at[q] == NonbasicAt::Lower ? NonbasicAt::Upper : NonbasicAt::Lower;
       s_.x[q] = s_.boundValue(q);
+      pricing_.touch(s_, q);
       updateCosts();
       continue;
     }
@@ -224,6 +227,9 @@ SimplexOutcome PrimalPhase1::run() {
     s_.basic[r] = q;
     s_.position[q] = r;
     s_.d[q] = 0.0;
+    pricing_.touch(s_, alpha_row_.index);
+    pricing_.touch(s_, leaving);
+    pricing_.touch(s_, q);
     s_.dual_weights.clear();  // the dual's edge weights no longer match this basis
     if (!s_.factor.update(r)) {
       s_.refactorize();

@@ -67,6 +67,7 @@ void PrimalSimplex::refresh() {
   if (s_.refactorize() > 0) cycle_.set(BasisCycleDetector::hashOf(s_, true));
   s_.computePrimal();
   s_.computeDuals();
+  pricing_.rescore(s_);
 }
 
 SimplexOutcome PrimalSimplex::run() {
@@ -75,11 +76,11 @@ SimplexOutcome PrimalSimplex::run() {
   column_.assign(m, 0.0);
   rho_.assign(m, 0.0);
   alpha_row_.resize(nv);
-  pricing_.reset(nv);
   if (!s_.factor_valid) s_.refactorize();
   s_.placeNonbasicAtBounds();
   s_.computePrimal();
   s_.computeDuals();
+  pricing_.reset(s_, opt_.dual_feasibility_tol);
   bool fresh = true;
   // The primal objective falls strictly on a nondegenerate step, so in exact arithmetic a basis
   // with the same nonbasic bounds never comes back; the key includes the bounds because a flip
@@ -92,7 +93,7 @@ SimplexOutcome PrimalSimplex::run() {
       refresh();
       fresh = true;
     }
-    const int q = pricing_.choose(s_, opt_.dual_feasibility_tol);
+    const int q = pricing_.choose(s_);
     if (q < 0) {
       if (!fresh) {
         refresh();
@@ -131,6 +132,7 @@ SimplexOutcome PrimalSimplex::run() {
     if (flip) {
       s_.at[q] = s_.at[q] == NonbasicAt::Lower ? NonbasicAt::Upper : NonbasicAt::Lower;
       s_.x[q] = s_.boundValue(q);
+      pricing_.touch(s_, q);
       cycle_.toggle(q, 1);
       if (cycle_.visitAndCheck()) return SimplexOutcome::Cycling;
       continue;
@@ -154,6 +156,9 @@ SimplexOutcome PrimalSimplex::run() {
     s_.x[leaving] = s_.boundValue(leaving);
     s_.basic[r] = q;
     s_.position[q] = r;
+    pricing_.touch(s_, alpha_row_.index);
+    pricing_.touch(s_, leaving);
+    pricing_.touch(s_, q);
     cycle_.toggle(q, 0);
     cycle_.toggle(leaving, 0);
     if (s_.at[leaving] == NonbasicAt::Upper) cycle_.toggle(leaving, 1);

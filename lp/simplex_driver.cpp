@@ -111,6 +111,12 @@ bool runPrimalPhases(SimplexState& s, const Options& opt, SolveBudget& budget, S
 
 SimplexRun runSimplex(SimplexState& s, const Options& opt, SolveBudget& budget) {
   SimplexRun run;
+  BasisFactorizationOptions factor_options = s.factor.options();
+  if (factor_options.update != opt.basis_update) {  // takes effect at the next factorization
+    factor_options.update = opt.basis_update;
+    s.factor.setOptions(factor_options);
+    s.factor_valid = false;
+  }
   DualSimplex dual(s, opt, budget);
   s.cost = s.original_cost;
   if (wantsPrimal(s, opt)) {
@@ -148,6 +154,16 @@ SimplexRun runSimplex(SimplexState& s, const Options& opt, SolveBudget& budget) 
     if (o == SimplexOutcome::Infeasible) {
       run.outcome = o;
       run.farkas_row = dual.farkasRow();
+      return run;
+    }
+    if (o == SimplexOutcome::Cycling) {
+      // The dual came back to a basis it had visited (stalled on a degenerate vertex, or
+      // rounding that undoes its own repairs): the primal simplex goes on from this basis, as
+      // HiGHS falls back on its primal. Its answers face the same certificate tests.
+      core::logf(core::LogLevel::Debug, "dual phase 2 cycled after %lld iterations: primal",
+                 static_cast<long long>(budget.iterations));
+      if (runPrimalPhases(s, opt, budget, run)) return run;
+      run.outcome = SimplexOutcome::Cycling;
       return run;
     }
     if (o != SimplexOutcome::Optimal) {

@@ -107,6 +107,11 @@ if(TARGET discern)
     EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON" JSON_NEAR "objective=27")
   discern_cli_test(bad_algorithm "solve|${_demo}|--algorithm|simplex" EXPECT_RC 2
     STDERR_REGEX "algorithm")
+  # The product-form update instead of Forrest-Tomlin: the same verified optimum.
+  discern_cli_test(demo_product_form "solve|${_demo}|--basis-update|product-form|--verify|--json"
+    EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON" JSON_NEAR "objective=27")
+  discern_cli_test(bad_basis_update "solve|${_demo}|--basis-update|bartels-golub" EXPECT_RC 2
+    STDERR_REGEX "basis-update")
   if(EXISTS ${PROJECT_SOURCE_DIR}/core/lp_format_reader.hpp)
     discern_cli_test(demo_lp_format "solve|${CMAKE_CURRENT_SOURCE_DIR}/cli/demo.lp|--verify|--json"
       EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON|rows=5" JSON_NEAR "objective=27")

@@ -36,6 +36,8 @@ struct Settings {
   std::vector<int> horizons{25, 50, 100, 200};
   std::vector<std::string> formulations{"sos1", "bigm", "hull"};
   double time_limit = 60.0;
+  /// discern's LU update (lp::BasisUpdate): "forrest-tomlin" (the default) or "product-form"
+  std::string basis_update = "forrest-tomlin";
   unsigned seed = 1;
   bool cbc = true;
   bool search = true;
@@ -125,13 +127,17 @@ struct Row {
 
 /// `discern`'s MILP engine on an MPS file in a forked child (reading included, as for CBC):
 /// status (feasible / infeasible / a limit), nodes, wall-clock seconds of the child.
-discern::bench::MipRun solveFileForked(const std::string& file, double time_limit) {
+discern::bench::MipRun solveFileForked(const std::string& file, double time_limit,
+                                       const std::string& basis_update) {
   const discern::bench::ProcessResult p = discern::bench::runForked(
       [&]() {
         const discern::core::Model m = discern::core::readMps(file);
         discern::milp::Options mo;
         mo.feasibility_mode = true;
         mo.time_limit = time_limit;
+        mo.lp.basis_update = basis_update == "product-form"
+                                 ? discern::lp::BasisUpdate::ProductForm
+                                 : discern::lp::BasisUpdate::ForrestTomlin;
         const discern::milp::Result r = discern::milp::solve(m, mo);
         const bool has_point = r.has_solution && (r.status == discern::core::Status::Feasible ||
                                                   r.status == discern::core::Status::Optimal);
@@ -176,6 +182,8 @@ int main(int argc, char** argv) {
   app.add_option("--formulations", s.formulations, "sos1,bigm,hull")->delimiter(',');
   app.add_option("--time-limit", s.time_limit, "seconds per solve (discern and CBC)");
   app.add_option("--seed", s.seed, "generator seed");
+  app.add_option("--basis-update", s.basis_update, "discern's LU update between refactorizations")
+      ->check(CLI::IsMember({"forrest-tomlin", "product-form"}));
   app.add_option("--dir", s.dir, "directory for the MPS files");
   app.add_option("--length", s.length, "p_x domain length");
   app.add_option("--search-formulation", s.search_formulation, "formulation of the full searches");
@@ -194,8 +202,8 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(s.dir);
 
   fmt::print("detection MILPs of seeded vehicle-like pairs (4 states, regions along p_x in [0, {}], "
-             "dt {}), seed {}, time limit {} s, fastest of {} run(s) below {} s\n", s.length, s.dt,
-             s.seed, s.time_limit, s.repeat, kRepeatBelow);
+             "dt {}), seed {}, time limit {} s, fastest of {} run(s) below {} s, discern's LU update {}\n",
+             s.length, s.dt, s.seed, s.time_limit, s.repeat, kRepeatBelow, s.basis_update);
   fmt::print("{:>5} {:>3} {:>5} {:>5} {:>7} {:>7} {:>6} {:>6} {:>7} | {:>12} {:>8} {:>8} | {:>12} {:>8} {:>8} | {:>7}\n",
              "lat", "R", "T", "form", "rows", "cols", "bin", "fixed", "build s", "discern", "nodes", "time s",
              "cbc", "nodes", "time s", "ratio");
@@ -217,7 +225,7 @@ int main(int argc, char** argv) {
           // discern on the file CBC reads, timed the same way: a process of its own (forked)
           // that reads the MPS file and solves it in feasibility mode.
           const discern::bench::MipRun d =
-              fastestOf(s.repeat, [&] { return solveFileForked(file, s.time_limit); });
+              fastestOf(s.repeat, [&] { return solveFileForked(file, s.time_limit, s.basis_update); });
           row.rec.solve_seconds = d.seconds;
           row.rec.nodes = d.nodes;
           row.rec.answer = d.status == "infeasible" ? dd::Feasibility::Infeasible

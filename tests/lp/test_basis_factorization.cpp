@@ -1,5 +1,6 @@
-// Tests of lp::BasisFactorization: KLU factorization + product-form updates, checked against
-// dense Eigen LU solves of the same basis, and fresh factorizations after every update.
+// Tests of lp::BasisFactorization: KLU factorization + Forrest-Tomlin or product-form updates,
+// checked against dense Eigen LU solves of the same basis, fresh factorizations after every
+// update, and each other (the update tests run once per method).
 #include <catch2/catch.hpp>
 #include <zlib.h>
 
@@ -20,9 +21,20 @@
 using discern::core::SparseMatrix;
 using discern::core::Triplet;
 using discern::lp::BasisFactorization;
+using discern::lp::BasisUpdate;
 using discern::lp::ScatteredVector;
 
 namespace {
+
+void useUpdate(BasisFactorization& f, BasisUpdate update) {
+  auto options = f.options();
+  options.update = update;
+  f.setOptions(options);
+}
+
+const char* nameOf(BasisUpdate u) {
+  return u == BasisUpdate::ForrestTomlin ? "Forrest-Tomlin" : "product form";
+}
 
 constexpr double kSolveTol = 1e-10;  // relative error of a solve against the dense reference
 
@@ -370,12 +382,15 @@ int factorizeAndCheckRepair(BasisFactorization& f, const SparseMatrix& a, std::v
 // =============================================================================================
 
 TEST_CASE("FTRAN and BTRAN match a dense LU on random sparse bases", "[lp][factorization]") {
+  const BasisUpdate update = GENERATE(BasisUpdate::ForrestTomlin, BasisUpdate::ProductForm);
+  INFO(nameOf(update));
   std::mt19937_64 rng(20261214);
   for (int m : {1, 5, 12, 40, 100, 300}) {
     for (int rep = 0; rep < 4; ++rep) {
       const SparseMatrix a = dominantMatrix(m, rng);
       std::vector<int> basic = dominantBasis(m, rng, 0.1 + 0.25 * rep);
       BasisFactorization f;
+      useUpdate(f, update);
       f.setMatrix(a);
       const std::vector<int> before = basic;
       REQUIRE(f.factorize(basic) == 0);
@@ -394,13 +409,16 @@ TEST_CASE("FTRAN and BTRAN match a dense LU on random sparse bases", "[lp][facto
   }
 }
 
-TEST_CASE("150 product-form updates agree with fresh factorizations", "[lp][factorization]") {
+TEST_CASE("150 updates agree with fresh factorizations", "[lp][factorization]") {
   // (Odd steps take the entering column through ftranForUpdateWith, the fused two-vector FTRAN.)
+  const BasisUpdate update = GENERATE(BasisUpdate::ForrestTomlin, BasisUpdate::ProductForm);
+  INFO(nameOf(update));
   std::mt19937_64 rng(7);
   const int m = 80;
   const SparseMatrix a = dominantMatrix(m, rng);
   std::vector<int> basic = dominantBasis(m, rng, 0.5);
   BasisFactorization f;
+  useUpdate(f, update);
   f.setMatrix(a);
   REQUIRE(f.factorize(basic) == 0);
   std::vector<char> is_basic(a.cols + m, 0);
@@ -500,10 +518,139 @@ TEST_CASE("150 product-form updates agree with fresh factorizations", "[lp][fact
   checkSolvesAgainstDense(f, a, basic, rng);
 }
 
+TEST_CASE("Forrest-Tomlin and product form agree through 400 updates", "[lp][factorization]") {
+  // Both factorizations of one basis take the same 400 exchanges (refactorizing together every
+  // 100, as the simplex does), on bases whose BTF has large blocks (L and the folded F of the
+  // Forrest-Tomlin factors are not trivial). Their solves must agree with each other at every
+  // step, and with a dense LU every 20 steps, for dense and scattered right-hand sides.
+  std::mt19937_64 rng(11);
+  const int m = 150;
+  const SparseMatrix a = dominantMatrix(m, rng);
+  std::vector<int> basic = dominantBasis(m, rng, 0.7);
+  BasisFactorization ft, pf;
+  useUpdate(ft, BasisUpdate::ForrestTomlin);
+  useUpdate(pf, BasisUpdate::ProductForm);
+  ft.setMatrix(a);
+  pf.setMatrix(a);
+  {
+    std::vector<int> copy = basic;
+    REQUIRE(ft.factorize(basic) == 0);
+    REQUIRE(pf.factorize(copy) == 0);
+  }
+  REQUIRE(ft.currentUpdate() == BasisUpdate::ForrestTomlin);
+  CHECK(pf.currentUpdate() == BasisUpdate::ProductForm);
+  std::vector<char> is_basic(a.cols + m, 0);
+  for (int j : basic) is_basic[j] = 1;
+  int refused = 0;
+  for (int step = 0; step < 400; ++step) {
+    int q;
+    do q = static_cast<int>(rng() % (a.cols + m)); while (is_basic[q]);
+    ScatteredVector col_ft, col_pf;
+    col_ft.resize(m);
+    col_pf.resize(m);
+    const std::vector<double> aq = column(a, q);
+    for (int i = 0; i < m; ++i)
+      if (aq[i] != 0.0) col_ft.add(i, aq[i]), col_pf.add(i, aq[i]);
+    ft.ftranForUpdate(col_ft);
+    pf.ftranForUpdate(col_pf);
+    checkListing(col_ft);
+    REQUIRE(relativeError(col_ft.value, toEigen(col_pf.value)) < 1e-9);
+    const double amax = infNorm(col_pf.value);
+    std::vector<int> candidates;
+    for (int p = 0; p < m; ++p)
+      if (std::abs(col_pf.value[p]) >= 0.05 * amax) candidates.push_back(p);
+    REQUIRE_FALSE(candidates.empty());
+    const int pos = candidates[rng() % candidates.size()];
+    const bool ok_pf = pf.update(pos);
+    const bool ok_ft = ft.update(pos);
+    REQUIRE(ok_pf);
+    is_basic[basic[pos]] = 0;
+    is_basic[q] = 1;
+    basic[pos] = q;
+    if (!ok_ft) ++refused;
+    if (!ok_ft || step % 100 == 99) {
+      std::vector<int> copy = basic;
+      REQUIRE(ft.factorize(basic) == 0);
+      REQUIRE(pf.factorize(copy) == 0);
+      CHECK(ft.currentUpdate() == BasisUpdate::ForrestTomlin);  // no fill-in fallback here
+    }
+    for (const bool sparse_rhs : {true, false}) {
+      ScatteredVector x, y;
+      x.resize(m);
+      if (sparse_rhs) x.add(static_cast<int>(rng() % m), 1.0);
+      else
+        for (int i = 0; i < m; ++i) x.add(i, std::sin(1.0 + i + step));
+      y = x;
+      ScatteredVector x2 = x, y2 = y;
+      ft.ftran(x);
+      pf.ftran(x2);
+      ft.btran(y);
+      pf.btran(y2);
+      checkListing(x);
+      checkListing(y);
+      CHECK(relativeError(x.value, toEigen(x2.value)) < 1e-9);
+      CHECK(relativeError(y.value, toEigen(y2.value)) < 1e-9);
+    }
+    if (step % 20 == 19) {
+      checkSolvesAgainstDense(ft, a, basic, rng, 1e-9);
+      checkScatteredSolves(ft, a, basic, rng, 1e-9);
+    }
+  }
+  // A refused update is legal (the simplex refactorizes), but on these well-conditioned bases
+  // the new pivot of U agrees with alpha_p u_pp to 1e-7.
+  CHECK(refused == 0);
+}
+
+TEST_CASE("a Forrest-Tomlin factorization whose fold fills in takes the product form",
+          "[lp][factorization]") {
+  // B = [D F; 0 2I]: D a dense 60 x 60 block (dense L and U), and 240 singleton columns with
+  // one entry each in a row of D. Folding F into U gives each such column L_D^{-1} e_i, about
+  // 30 entries instead of 1: U would grow from about 1,800 + 240 off-diagonal entries to about
+  // 9,000, past the limit of ForrestTomlinLu::kFoldGrowth. The factorization then uses the
+  // product form, and its solves and updates stay right.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int k = 60, m = 300;
+  std::vector<Triplet> t;
+  for (int j = 0; j < k; ++j)
+    for (int i = 0; i < k; ++i) t.push_back({i, j, u(rng) + (i == j ? 2.0 * k : 0.0)});
+  for (int j = k; j < m; ++j) {
+    t.push_back({j, j, 2.0});
+    t.push_back({static_cast<int>(rng() % k), j, 1.0});
+  }
+  const SparseMatrix a = SparseMatrix::fromTriplets(m, m, t);
+  std::vector<int> basic(m);
+  for (int j = 0; j < m; ++j) basic[j] = j;
+  BasisFactorization f;
+  useUpdate(f, BasisUpdate::ForrestTomlin);
+  f.setMatrix(a);
+  REQUIRE(f.factorize(basic) == 0);
+  CHECK(f.currentUpdate() == BasisUpdate::ProductForm);
+  checkSolvesAgainstDense(f, a, basic, rng);
+  checkScatteredSolves(f, a, basic, rng);
+  // Exchanges through the product form: logical j replaces the column at position j (j >= k).
+  for (int j = k; j < k + 20; ++j) {
+    std::vector<double> alpha = column(a, m + j);  // e_j
+    f.ftranForUpdate(alpha);
+    REQUIRE(f.update(j));
+    basic[j] = m + j;
+  }
+  checkSolvesAgainstDense(f, a, basic, rng, 1e-9);
+  // Without the singleton columns the same D factors with Forrest-Tomlin.
+  std::vector<int> small(m);
+  for (int j = 0; j < m; ++j) small[j] = j < k ? j : m + j;
+  REQUIRE(f.factorize(small) == 0);
+  CHECK(f.currentUpdate() == BasisUpdate::ForrestTomlin);
+  checkSolvesAgainstDense(f, a, small, rng);
+}
+
 TEST_CASE("update() refuses tiny and zero pivots", "[lp][factorization]") {
+  const BasisUpdate update = GENERATE(BasisUpdate::ForrestTomlin, BasisUpdate::ProductForm);
+  INFO(nameOf(update));
   // B = I (all logicals); the entering column e_0 + 1e-12 e_1 has alpha = (1, 1e-12, 0, 0).
   const SparseMatrix a = SparseMatrix::fromTriplets(4, 1, {{0, 0, 1.0}, {1, 0, 1e-12}});
   BasisFactorization f;
+  useUpdate(f, update);
   f.setMatrix(a);
   std::vector<int> basic = {1, 2, 3, 4};
   REQUIRE(f.factorize(basic) == 0);
@@ -650,6 +797,8 @@ TEST_CASE("singular bases are repaired with logicals", "[lp][factorization][sing
 }
 
 TEST_CASE("bases from Netlib matrices", "[lp][factorization][netlib]") {
+  const BasisUpdate update = GENERATE(BasisUpdate::ForrestTomlin, BasisUpdate::ProductForm);
+  INFO(nameOf(update));
   struct Case {
     const char* name;
     bool dense_check;
@@ -673,6 +822,7 @@ TEST_CASE("bases from Netlib matrices", "[lp][factorization][netlib]") {
     // 1. A triangular crash basis: nonsingular, no replacements.
     std::vector<int> basic = triangularCrash(a, rng);
     BasisFactorization f;
+    useUpdate(f, update);
     f.setMatrix(a);
     auto t0 = clock::now();
     REQUIRE(f.factorize(basic) == 0);
@@ -790,11 +940,11 @@ TEST_CASE("bases from Netlib matrices", "[lp][factorization][netlib]") {
     CHECK(residual(basisTimes(a, rnd, xr), b, xr, b_max) < 1e-11);
     checkScatteredAgainstPlain(f, a, rnd, rng, b_max);  // a basis with large BTF blocks
     std::printf(
-        "%-8s m=%5d n=%6d nnz(A)=%7d | crash fact %.2f ms | 100 upd: ftran %.3f btran %.3f "
+        "%-14s %-8s m=%5d n=%6d nnz(A)=%7d | crash fact %.2f ms | 100 upd: ftran %.3f btran %.3f "
         "update %.3f ms avg, eta nnz %ld | refactor %.2f ms, nnz(LU) %ld, ftran %.3f ms | "
         "random basis: %d replaced, %.1f ms; then factorize %.2f ms, nnz(LU) %ld, ftran %.3f, "
         "btran %.3f ms\n",
-        c.name, a.rows, a.cols, a.nonzeros(), t_crash, t_ftran / updates, t_btran / updates,
+        nameOf(update), c.name, a.rows, a.cols, a.nonzeros(), t_crash, t_ftran / updates, t_btran / updates,
         t_update / updates, eta_nz, t_refactor, lu_nz, t_ftran_fresh, replaced,
         t_singular, t_random_fact, f.factorNonzeros(), t_random_ftran, t_random_btran);
   }

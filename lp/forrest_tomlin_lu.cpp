@@ -1,0 +1,559 @@
+/// \file forrest_tomlin_lu.cpp
+/// Forrest-Tomlin updated LU of the simplex basis; see forrest_tomlin_lu.hpp for the math.
+#include "lp/forrest_tomlin_lu.hpp"
+
+#include <klu.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace discern::lp {
+
+namespace {
+
+/// Stores v, or kListedZero for an exact cancellation in a listed entry.
+inline double keepListed(double v) { return v != 0.0 ? v : kListedZero; }
+
+/// Transposes a pivot-space matrix held by (start, len, index, value) into compressed form;
+/// `slot_out` receives, for each entry of the transpose, the place of the entry it came from.
+void transpose(int n, const std::vector<int>& start, const std::vector<int>& len,
+               const std::vector<int>& index, const std::vector<double>& value,
+               std::vector<int>& t_start, std::vector<int>& t_len, std::vector<int>& t_index,
+               std::vector<double>& t_value, std::vector<int>* slot_out) {
+  t_len.assign(n, 0);
+  for (int k = 0; k < n; ++k)
+    for (int t = start[k]; t < start[k] + len[k]; ++t) ++t_len[index[t]];
+  t_start.assign(n + 1, 0);
+  for (int i = 0; i < n; ++i) t_start[i + 1] = t_start[i] + t_len[i];
+  const int total = t_start[n];
+  t_index.resize(total);
+  t_value.resize(total);
+  if (slot_out != nullptr) slot_out->resize(total);
+  std::vector<int> next(t_start.begin(), t_start.end() - 1);
+  for (int k = 0; k < n; ++k) {
+    for (int t = start[k]; t < start[k] + len[k]; ++t) {
+      const int place = next[index[t]]++;
+      t_index[place] = k;
+      t_value[place] = value[t];
+      if (slot_out != nullptr) (*slot_out)[place] = t;
+    }
+  }
+  t_start.resize(n);  // the pools keep one start per node (len gives the end)
+}
+
+}  // namespace
+
+ForrestTomlinLu::Extract ForrestTomlinLu::extract(void* symbolic_ptr, void* numeric_ptr,
+                                                  void* common_ptr, const int* column_map) {
+  auto* symbolic = static_cast<klu_symbolic*>(symbolic_ptr);
+  auto* numeric = static_cast<klu_numeric*>(numeric_ptr);
+  auto* common = static_cast<klu_common*>(common_ptr);
+  n_ = symbolic->n;
+  const int n = n_;
+  std::vector<int> lp(n + 1), li(numeric->lnz), up(n + 1), ui(numeric->unz);
+  std::vector<double> lx(numeric->lnz), ux(numeric->unz);
+  std::vector<int> fp(n + 1), fi(numeric->nzoff), q(n), blocks(symbolic->nblocks + 1);
+  std::vector<double> fx(numeric->nzoff), r(n);
+  row_of_pivot_.resize(n);
+  // KLU rejects null output arrays that it is asked to fill; empty vectors may hand out null.
+  if (li.empty()) li.reserve(1), lx.reserve(1);
+  if (ui.empty()) ui.reserve(1), ux.reserve(1);
+  if (fi.empty()) fi.reserve(1), fx.reserve(1);
+  if (!klu_extract(numeric, symbolic, lp.data(), li.data(), lx.data(), up.data(), ui.data(),
+                   ux.data(), fp.data(), fi.data(), fx.data(), row_of_pivot_.data(), q.data(),
+                   r.data(), blocks.data(), common)) {
+    return Extract::KluFailed;
+  }
+  position_of_pivot_.resize(n);
+  pivot_of_row_.resize(n);
+  pivot_of_position_.resize(n);
+  for (int k = 0; k < n; ++k) {
+    position_of_pivot_[k] = column_map != nullptr ? column_map[q[k]] : q[k];
+    pivot_of_row_[row_of_pivot_[k]] = k;
+    pivot_of_position_[position_of_pivot_[k]] = k;
+  }
+  // Scratch first: the fold of F below uses the hyper-sparse L solve.
+  w_.resize(n);
+  scratch_.resize(n);
+  spike_.resize(n);
+  dense_.assign(n, 0.0);
+  mark_.assign(n, 0);
+  reach_.resize(n);
+  stack_.resize(n);
+  next_edge_.resize(n);
+
+  // L~ = D L D^{-1}, strict part, by column: l~_ik = r_i l_ik / r_k.
+  l_col_start_.assign(n, 0);
+  l_col_len_.assign(n, 0);
+  l_col_index_.clear();
+  l_col_value_.clear();
+  for (int k = 0; k < n; ++k) {
+    l_col_start_[k] = static_cast<int>(l_col_index_.size());
+    for (int t = lp[k]; t < lp[k + 1]; ++t) {
+      const int i = li[t];
+      if (i == k || lx[t] == 0.0) continue;
+      l_col_index_.push_back(i);
+      l_col_value_.push_back(r[i] * lx[t] / r[k]);
+    }
+    l_col_len_[k] = static_cast<int>(l_col_index_.size()) - l_col_start_[k];
+  }
+  transpose(n, l_col_start_, l_col_len_, l_col_index_, l_col_value_, l_row_start_, l_row_len_,
+            l_row_index_, l_row_value_, nullptr);
+  l_nonempty_columns_.clear();
+  l_nonempty_rows_.clear();
+  for (int k = 0; k < n; ++k) {
+    if (l_col_len_[k] > 0) l_nonempty_columns_.push_back(k);
+    if (l_row_len_[k] > 0) l_nonempty_rows_.push_back(k);
+  }
+
+  // U = D U_klu + L~^{-1} D F, by column: the block's own entries, then the folded F column.
+  u_col_start_.assign(n, 0);
+  u_col_len_.assign(n, 0);
+  u_col_index_.clear();
+  u_col_value_.clear();
+  u_col_index_.reserve(numeric->unz + numeric->nzoff + n);
+  u_col_value_.reserve(numeric->unz + numeric->nzoff + n);
+  u_diagonal_.assign(n, 0.0);
+  const bool has_l = !l_col_index_.empty();
+  const double budget = kFoldGrowth * (static_cast<double>(numeric->unz) + numeric->nzoff);
+  ScatteredVector& f_col = scratch_;
+  for (int k = 0; k < n; ++k) {
+    u_col_start_[k] = static_cast<int>(u_col_index_.size());
+    for (int t = up[k]; t < up[k + 1]; ++t) {
+      const int i = ui[t];
+      if (i == k) {
+        u_diagonal_[k] = r[k] * ux[t];
+      } else if (ux[t] != 0.0) {
+        u_col_index_.push_back(i);
+        u_col_value_.push_back(r[i] * ux[t]);
+      }
+    }
+    if (fp[k + 1] > fp[k]) {
+      for (int t = fp[k]; t < fp[k + 1]; ++t)
+        if (fx[t] != 0.0) f_col.add(fi[t], r[fi[t]] * fx[t]);
+      bool listed = true;
+      if (has_l) solveL(f_col, listed, true);
+      if (!listed) f_col.rebuildIndex();
+      for (int i : f_col.index) {
+        if (f_col.value[i] != 0.0 && std::abs(f_col.value[i]) > 1e-300) {
+          u_col_index_.push_back(i);
+          u_col_value_.push_back(f_col.value[i]);
+        }
+      }
+      f_col.clear();
+    }
+    u_col_len_[k] = static_cast<int>(u_col_index_.size()) - u_col_start_[k];
+    if (static_cast<double>(u_col_index_.size()) > budget) return Extract::TooDense;
+  }
+  u_inverse_.resize(n);
+  for (int k = 0; k < n; ++k) u_inverse_[k] = 1.0 / u_diagonal_[k];
+  transpose(n, u_col_start_, u_col_len_, u_col_index_, u_col_value_, u_row_start_, u_row_len_,
+            u_row_index_, u_row_value_, &u_row_slot_);
+  u_row_capacity_ = u_row_len_;
+
+  order_.resize(n);
+  place_in_order_.resize(n);
+  for (int k = 0; k < n; ++k) order_[k] = place_in_order_[k] = k;
+  eta_pivot_.clear();
+  eta_start_.assign(1, 0);
+  eta_index_.clear();
+  eta_value_.clear();
+  update_nonzeros_ = 0;
+  spike_valid_ = false;
+  return Extract::Ok;
+}
+
+// ---- depth-first search ---------------------------------------------------------------------
+
+int ForrestTomlinLu::reach(const Graph& g, const std::vector<int>& seeds, int max_nodes) const {
+  const int n = n_;
+  int top = n;
+  for (int s : seeds) {
+    if (mark_[s]) continue;
+    mark_[s] = 1;
+    next_edge_[s] = g.start[s];
+    int depth = 0;
+    stack_[0] = s;
+    while (depth >= 0) {
+      const int k = stack_[depth];
+      const int end = g.start[k] + g.len[k];
+      int t = next_edge_[k];
+      while (t < end && (g.value[t] == 0.0 || mark_[g.index[t]])) ++t;
+      if (t < end) {
+        const int c = g.index[t];
+        next_edge_[k] = t + 1;
+        mark_[c] = 1;
+        next_edge_[c] = g.start[c];
+        stack_[++depth] = c;
+      } else {
+        next_edge_[k] = end;
+        --depth;
+        reach_[--top] = k;
+      }
+    }
+    if (n - top > max_nodes) {
+      for (int t = top; t < n; ++t) mark_[reach_[t]] = 0;
+      return -1;
+    }
+  }
+  return top;
+}
+
+// ---- the triangular stages ------------------------------------------------------------------
+// Each runs on a listed w by its reach when `sparse` allows and the reach is small; otherwise
+// by the plain loop, after which w's list is stale (listed = false).
+
+namespace {
+
+/// out[slot[k]] := w[k] for every pivot k, listing the nonzeros and clearing w, in one pass
+/// (each slot is written and listed; the list grows only past nonzeros: no branch).
+void moveOut(ScatteredVector& w, ScatteredVector& out, const std::vector<int>& slot) {
+  const int n = w.size();
+  out.index.resize(n);
+  int* listed = out.index.data();
+  double* v = w.value.data();
+  double* o = out.value.data();
+  int count = 0;
+  for (int k = 0; k < n; ++k) {
+    const double z = v[k];
+    v[k] = 0.0;
+    const int s = slot[k];
+    o[s] = z;
+    listed[count] = s;
+    count += z != 0.0;
+  }
+  out.index.resize(count);
+  w.index.clear();
+}
+
+/// Lists the reached pivots that hold a nonzero (every nonzero of w lies in the reach).
+inline void listReach(ScatteredVector& w, const int* reach, int top, int n) {
+  w.index.clear();
+  for (int t = top; t < n; ++t)
+    if (w.value[reach[t]] != 0.0) w.index.push_back(reach[t]);
+}
+
+}  // namespace
+
+// L w' = w: column j spreads w_j to the rows below it.
+void ForrestTomlinLu::solveL(ScatteredVector& w, bool& listed, bool sparse) const {
+  if (l_col_index_.empty()) return;
+  double* v = w.value.data();
+  auto step = [&](int j) {
+    const double wj = v[j];
+    if (wj == 0.0) return;
+    for (int t = l_col_start_[j], end = t + l_col_len_[j]; t < end; ++t)
+      v[l_col_index_[t]] -= l_col_value_[t] * wj;
+  };
+  if (listed && sparse && w.count() <= kDenseInputFraction * n_) {
+    const int top = reach(lColumns(), w.index, n_);  // L is block diagonal: reaches stay local
+    for (int t = top; t < n_; ++t) {
+      mark_[reach_[t]] = 0;
+      step(reach_[t]);
+    }
+    listReach(w, reach_.data(), top, n_);
+    return;
+  }
+  for (int j : l_nonempty_columns_) step(j);  // ascending
+  listed = false;
+}
+
+// U w' = w, last pivot first: w_k /= u_kk, then column k spreads w_k to the rows above.
+void ForrestTomlinLu::solveU(ScatteredVector& w, bool& listed, bool sparse) const {
+  double* v = w.value.data();
+  auto step = [&](int k) {
+    if (v[k] == 0.0) return;
+    const double wk = v[k] * u_inverse_[k];
+    v[k] = wk;
+    for (int t = u_col_start_[k], end = t + u_col_len_[k]; t < end; ++t)
+      v[u_col_index_[t]] -= u_col_value_[t] * wk;
+  };
+  if (listed && sparse && w.count() <= kDenseInputFraction * n_) {
+    const int top = reach(uColumns(), w.index, static_cast<int>(kDenseReachFraction * n_));
+    if (top >= 0) {
+      for (int t = top; t < n_; ++t) {
+        mark_[reach_[t]] = 0;
+        step(reach_[t]);
+      }
+      listReach(w, reach_.data(), top, n_);
+      return;
+    }
+  }
+  for (int place = static_cast<int>(order_.size()) - 1; place >= 0; --place)
+    if (order_[place] >= 0) step(order_[place]);
+  listed = false;
+}
+
+// U^T w' = w, first pivot first: w_k /= u_kk, then row k spreads w_k to the columns right of it.
+void ForrestTomlinLu::solveUTransposed(ScatteredVector& w, bool& listed, bool sparse) const {
+  double* v = w.value.data();
+  auto step = [&](int k) {
+    if (v[k] == 0.0) return;
+    const double wk = v[k] * u_inverse_[k];
+    v[k] = wk;
+    for (int t = u_row_start_[k], end = t + u_row_len_[k]; t < end; ++t)
+      v[u_row_index_[t]] -= u_row_value_[t] * wk;
+  };
+  if (listed && sparse && w.count() <= kDenseInputFraction * n_) {
+    const int top = reach(uRows(), w.index, static_cast<int>(kDenseReachFraction * n_));
+    if (top >= 0) {
+      for (int t = top; t < n_; ++t) {
+        mark_[reach_[t]] = 0;
+        step(reach_[t]);
+      }
+      listReach(w, reach_.data(), top, n_);
+      return;
+    }
+  }
+  for (int k : order_)
+    if (k >= 0) step(k);
+  listed = false;
+}
+
+// L^T w' = w, last row first: row i spreads w_i to the columns left of it.
+void ForrestTomlinLu::solveLTransposed(ScatteredVector& w, bool& listed, bool sparse) const {
+  if (l_row_index_.empty()) return;
+  double* v = w.value.data();
+  auto step = [&](int i) {
+    const double wi = v[i];
+    if (wi == 0.0) return;
+    for (int t = l_row_start_[i], end = t + l_row_len_[i]; t < end; ++t)
+      v[l_row_index_[t]] -= l_row_value_[t] * wi;
+  };
+  if (listed && sparse && w.count() <= kDenseInputFraction * n_) {
+    const int top = reach(lRows(), w.index, n_);
+    for (int t = top; t < n_; ++t) {
+      mark_[reach_[t]] = 0;
+      step(reach_[t]);
+    }
+    listReach(w, reach_.data(), top, n_);
+    return;
+  }
+  for (auto it = l_nonempty_rows_.rbegin(); it != l_nonempty_rows_.rend(); ++it) step(*it);
+  listed = false;
+}
+
+// y_{p_i} -= r_i^T y for i = 1..t (oldest first).
+void ForrestTomlinLu::applyRowEtas(ScatteredVector& w, bool listed) const {
+  double* v = w.value.data();
+  for (size_t e = 0; e < eta_pivot_.size(); ++e) {
+    double s = 0.0;
+    for (int t = eta_start_[e]; t < eta_start_[e + 1]; ++t) s += eta_value_[t] * v[eta_index_[t]];
+    if (s == 0.0) continue;
+    const int p = eta_pivot_[e];
+    if (listed && v[p] == 0.0) w.index.push_back(p);
+    v[p] = keepListed(v[p] - s);
+  }
+}
+
+// w -= r_i w_{p_i} for i = t..1 (newest first).
+void ForrestTomlinLu::applyRowEtasTransposed(ScatteredVector& w, bool listed) const {
+  double* v = w.value.data();
+  for (int e = static_cast<int>(eta_pivot_.size()) - 1; e >= 0; --e) {
+    const double wp = v[eta_pivot_[e]];
+    if (wp == 0.0) continue;
+    for (int t = eta_start_[e]; t < eta_start_[e + 1]; ++t) {
+      const int j = eta_index_[t];
+      if (listed && v[j] == 0.0) w.index.push_back(j);
+      v[j] = keepListed(v[j] - eta_value_[t] * wp);
+    }
+  }
+}
+
+// ---- solves ---------------------------------------------------------------------------------
+
+void ForrestTomlinLu::ftran(ScatteredVector& x, bool hyper_sparse, bool keep_spike) {
+  ScatteredVector& w = w_;
+  for (int i : x.index) {  // w = P x (pivot space)
+    const double xi = x.value[i];
+    x.value[i] = 0.0;
+    if (xi == 0.0) continue;
+    const int k = pivot_of_row_[i];
+    w.value[k] = xi;
+    w.index.push_back(k);
+  }
+  x.index.clear();
+  bool listed = true;
+  solveL(w, listed, hyper_sparse);
+  applyRowEtas(w, listed);
+  if (keep_spike) {
+    if (!listed) w.rebuildIndex(), listed = true;
+    spike_.copyFrom(w);
+    spike_valid_ = true;
+  }
+  solveU(w, listed, hyper_sparse);
+  if (listed) {
+    for (int k : w.index) {  // x = Q w (basis positions)
+      const double z = w.value[k];
+      w.value[k] = 0.0;
+      if (z == 0.0) continue;
+      const int pos = position_of_pivot_[k];
+      x.value[pos] = z;
+      x.index.push_back(pos);
+    }
+    w.index.clear();
+  } else {
+    moveOut(w, x, position_of_pivot_);
+  }
+}
+
+void ForrestTomlinLu::btran(ScatteredVector& y, bool hyper_sparse) const {
+  ScatteredVector& w = w_;
+  for (int pos : y.index) {  // w = Q^T y (pivot space)
+    const double yi = y.value[pos];
+    y.value[pos] = 0.0;
+    if (yi == 0.0) continue;
+    const int k = pivot_of_position_[pos];
+    w.value[k] = yi;
+    w.index.push_back(k);
+  }
+  y.index.clear();
+  bool listed = true;
+  solveUTransposed(w, listed, hyper_sparse);
+  applyRowEtasTransposed(w, listed);
+  solveLTransposed(w, listed, hyper_sparse);
+  if (listed) {
+    for (int k : w.index) {  // y = P^T w (rows of B)
+      const double z = w.value[k];
+      w.value[k] = 0.0;
+      if (z == 0.0) continue;
+      const int row = row_of_pivot_[k];
+      y.value[row] = z;
+      y.index.push_back(row);
+    }
+    w.index.clear();
+  } else {
+    moveOut(w, y, row_of_pivot_);
+  }
+}
+
+void ForrestTomlinLu::ftran(std::vector<double>& x, bool keep_spike) {
+  ScatteredVector& w = w_;
+  for (int k = 0; k < n_; ++k) w.value[k] = x[row_of_pivot_[k]];
+  bool listed = false;
+  solveL(w, listed, false);
+  applyRowEtas(w, false);
+  if (keep_spike) {
+    spike_.clear();
+    spike_.value = w.value;
+    spike_.rebuildIndex();
+    spike_valid_ = true;
+  }
+  solveU(w, listed, false);
+  for (int k = 0; k < n_; ++k) x[position_of_pivot_[k]] = w.value[k];
+  std::fill(w.value.begin(), w.value.end(), 0.0);
+}
+
+void ForrestTomlinLu::btran(std::vector<double>& y) const {
+  ScatteredVector& w = w_;
+  for (int k = 0; k < n_; ++k) w.value[k] = y[position_of_pivot_[k]];
+  bool listed = false;
+  solveUTransposed(w, listed, false);
+  applyRowEtasTransposed(w, false);
+  solveLTransposed(w, listed, false);
+  for (int k = 0; k < n_; ++k) y[row_of_pivot_[k]] = w.value[k];
+  std::fill(w.value.begin(), w.value.end(), 0.0);
+}
+
+// ---- the update -----------------------------------------------------------------------------
+
+void ForrestTomlinLu::appendToRow(int i, int column, double value, int column_slot) {
+  if (u_row_len_[i] == u_row_capacity_[i]) {  // full: move row i to the end with more room
+    const int old = u_row_start_[i], len = u_row_len_[i];
+    const int capacity = 2 * len + 4;
+    const int start = static_cast<int>(u_row_index_.size());
+    u_row_index_.resize(start + capacity);
+    u_row_slot_.resize(start + capacity);
+    u_row_value_.resize(start + capacity);
+    std::copy(u_row_index_.begin() + old, u_row_index_.begin() + old + len,
+              u_row_index_.begin() + start);
+    std::copy(u_row_slot_.begin() + old, u_row_slot_.begin() + old + len,
+              u_row_slot_.begin() + start);
+    std::copy(u_row_value_.begin() + old, u_row_value_.begin() + old + len,
+              u_row_value_.begin() + start);
+    u_row_start_[i] = start;
+    u_row_capacity_[i] = capacity;
+  }
+  const int t = u_row_start_[i] + u_row_len_[i]++;
+  u_row_index_[t] = column;
+  u_row_value_[t] = value;
+  u_row_slot_[t] = column_slot;
+}
+
+void ForrestTomlinLu::removeFromRow(int i, int column_slot) {
+  const int start = u_row_start_[i];
+  const int last = start + u_row_len_[i] - 1;
+  for (int t = start; t <= last; ++t) {
+    if (u_row_slot_[t] != column_slot) continue;
+    u_row_index_[t] = u_row_index_[last];
+    u_row_value_[t] = u_row_value_[last];
+    u_row_slot_[t] = u_row_slot_[last];
+    --u_row_len_[i];
+    return;
+  }
+}
+
+bool ForrestTomlinLu::update(int position, double alpha, double drop) {
+  if (!spike_valid_ || position < 0 || position >= n_) return false;
+  const int p = pivot_of_position_[position];
+  // v = U^{-T} e_p; r = -u_pp v off p (file comment).
+  ScatteredVector& v = scratch_;
+  v.clear();
+  v.add(p, 1.0);
+  bool listed = true;
+  solveUTransposed(v, listed, true);
+  if (!listed) v.rebuildIndex();
+  const double u_pp = u_diagonal_[p];
+  const double* s = spike_.value.data();
+  double pivot = s[p];
+  for (int j : v.index)
+    if (j != p) pivot += u_pp * v.value[j] * s[j];  // s_p - r^T s with r_j = -u_pp v_j
+  const double expected = alpha * u_pp;
+  if (!(std::abs(pivot - expected) <= kPivotAgreement * std::max(1.0, std::abs(expected))) ||
+      pivot == 0.0) {
+    v.clear();
+    return false;
+  }
+  // The row eta R = I - e_p r^T.
+  for (int j : v.index) {
+    if (j == p || v.value[j] == 0.0) continue;
+    eta_index_.push_back(j);
+    eta_value_.push_back(-u_pp * v.value[j]);
+  }
+  eta_pivot_.push_back(p);
+  eta_start_.push_back(static_cast<int>(eta_index_.size()));
+  update_nonzeros_ += eta_start_.back() - eta_start_[eta_start_.size() - 2];
+  v.clear();
+  // Row p leaves U: its entries are zeroed in the column pool.
+  for (int t = u_row_start_[p], end = t + u_row_len_[p]; t < end; ++t)
+    u_col_value_[u_row_slot_[t]] = 0.0;
+  u_row_len_[p] = 0;
+  // The old column p leaves U: its entries leave their rows.
+  for (int t = u_col_start_[p], end = t + u_col_len_[p]; t < end; ++t)
+    if (u_col_value_[t] != 0.0) removeFromRow(u_col_index_[t], t);
+  // The spike becomes column p, appended to the pool (and to its rows).
+  double spike_max = 0.0;
+  for (int i : spike_.index) spike_max = std::max(spike_max, std::abs(s[i]));
+  const double cut = drop * spike_max;
+  u_col_start_[p] = static_cast<int>(u_col_index_.size());
+  for (int i : spike_.index) {
+    if (i == p || !(std::abs(s[i]) > cut)) continue;
+    const int t = static_cast<int>(u_col_index_.size());
+    u_col_index_.push_back(i);
+    u_col_value_.push_back(s[i]);
+    appendToRow(i, p, s[i], t);
+  }
+  u_col_len_[p] = static_cast<int>(u_col_index_.size()) - u_col_start_[p];
+  update_nonzeros_ += u_col_len_[p];
+  u_diagonal_[p] = pivot;
+  u_inverse_[p] = 1.0 / pivot;
+  // Pivot p moves to the end of the order.
+  order_[place_in_order_[p]] = -1;
+  place_in_order_[p] = static_cast<int>(order_.size());
+  order_.push_back(p);
+  spike_.clear();
+  spike_valid_ = false;
+  return true;
+}
+
+}  // namespace discern::lp
