@@ -75,7 +75,7 @@ class BasisFactorization {
 
   /// The same four on scattered vectors of size m (lp/scattered_vector.hpp): only the listed
   /// entries of the right-hand side are read, a sparse one takes the hyper-sparse paths of the
-  /// LU factors and the eta file, and the result lists its entries (Hall & McKinnon 2005).
+  /// factors and their updates, and the result lists its entries (Hall & McKinnon 2005).
   void ftran(ScatteredVector& rhs) const;
   void ftranForUpdate(ScatteredVector& column);
   void ftranForUpdateWith(ScatteredVector& column, ScatteredVector& other);
@@ -83,7 +83,8 @@ class BasisFactorization {
 
   /// Replaces the column at basis position `pos` by the column last passed to ftranForUpdate().
   /// Returns false if the update is numerically unsafe (|alpha_pos| < update_pivot_tol *
-  /// max|alpha|), if no column is remembered, or if the eta file is full; nothing is changed then
+  /// max|alpha|), if no column is remembered, if max_updates are stored, or (Forrest-Tomlin) if U's
+  /// new pivot disagrees with alpha_pos u_pp; nothing is changed then
   /// and the caller must refactorize (with basic[pos] = q, if it still wants the exchange).
   bool update(int pos);
 

@@ -135,7 +135,7 @@ ForrestTomlinLu::Extract ForrestTomlinLu::extract(void* symbolic_ptr, void* nume
       if (has_l) solveL(f_col, listed, true);
       if (!listed) f_col.rebuildIndex();
       for (int i : f_col.index) {
-        if (f_col.value[i] != 0.0 && std::abs(f_col.value[i]) > 1e-300) {
+        if (std::abs(f_col.value[i]) > kListedZero) {  // not cancelled to (about) zero
           u_col_index_.push_back(i);
           u_col_value_.push_back(f_col.value[i]);
         }

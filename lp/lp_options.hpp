@@ -60,7 +60,9 @@ struct Options {
   Algorithm algorithm = Algorithm::Dual;  ///< of cold starts; see Algorithm
   BasisUpdate basis_update = BasisUpdate::ForrestTomlin;
   int refactor_interval = 100;  ///< most basis updates between fresh factorizations
-  double refactor_eta_ratio = 1.0;  ///< refactorize once the eta file outgrows the LU this much
+  /// refactorize once the updates' entries (eta file, or row etas and new U columns) outgrow
+  /// the LU this much
+  double refactor_eta_ratio = 1.0;
   std::uint64_t seed = 1;       ///< for the perturbation
 };
 

@@ -63,8 +63,8 @@ class SimplexState {
   void setBasis(const Basis& basis);
   Basis exportBasis() const;
 
-  /// Time for a fresh factorization: the update count reached `interval`, or the eta file has
-  /// grown past `eta_ratio` times the size of the LU factors (then every FTRAN/BTRAN pays more
+  /// Time for a fresh factorization: the update count reached `interval`, or the updates
+  /// stored grew past `eta_ratio` times the size of the LU factors (then every FTRAN/BTRAN pays more
   /// for the etas than a refactorization would cost, amortized).
   bool refactorDue(int interval, double eta_ratio) const {
     return updates_since_refactor >= interval ||
