@@ -2,7 +2,7 @@
 /// Forrest-Tomlin updated LU of the simplex basis; see forrest_tomlin_lu.hpp for the math.
 #include "lp/forrest_tomlin_lu.hpp"
 
-#include <klu.h>
+#include "lp/klu_factors.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -45,25 +45,14 @@ void transpose(int n, const std::vector<int>& start, const std::vector<int>& len
 
 ForrestTomlinLu::Extract ForrestTomlinLu::extract(void* symbolic_ptr, void* numeric_ptr,
                                                   void* common_ptr, const int* column_map) {
-  auto* symbolic = static_cast<klu_symbolic*>(symbolic_ptr);
-  auto* numeric = static_cast<klu_numeric*>(numeric_ptr);
-  auto* common = static_cast<klu_common*>(common_ptr);
-  n_ = symbolic->n;
+  KluParts parts;
+  if (!parts.extract(symbolic_ptr, numeric_ptr, common_ptr)) return Extract::KluFailed;
+  n_ = parts.n;
   const int n = n_;
-  std::vector<int> lp(n + 1), li(numeric->lnz), up(n + 1), ui(numeric->unz);
-  std::vector<double> lx(numeric->lnz), ux(numeric->unz);
-  std::vector<int> fp(n + 1), fi(numeric->nzoff), q(n), blocks(symbolic->nblocks + 1);
-  std::vector<double> fx(numeric->nzoff), r(n);
-  row_of_pivot_.resize(n);
-  // KLU rejects null output arrays that it is asked to fill; empty vectors may hand out null.
-  if (li.empty()) li.reserve(1), lx.reserve(1);
-  if (ui.empty()) ui.reserve(1), ux.reserve(1);
-  if (fi.empty()) fi.reserve(1), fx.reserve(1);
-  if (!klu_extract(numeric, symbolic, lp.data(), li.data(), lx.data(), up.data(), ui.data(),
-                   ux.data(), fp.data(), fi.data(), fx.data(), row_of_pivot_.data(), q.data(),
-                   r.data(), blocks.data(), common)) {
-    return Extract::KluFailed;
-  }
+  const auto &lp = parts.lp, &li = parts.li, &up = parts.up, &ui = parts.ui, &fp = parts.fp,
+             &fi = parts.fi, &q = parts.q;
+  const auto &lx = parts.lx, &ux = parts.ux, &fx = parts.fx, &r = parts.r;
+  row_of_pivot_ = parts.p;
   position_of_pivot_.resize(n);
   pivot_of_row_.resize(n);
   pivot_of_position_.resize(n);
@@ -111,11 +100,11 @@ ForrestTomlinLu::Extract ForrestTomlinLu::extract(void* symbolic_ptr, void* nume
   u_col_len_.assign(n, 0);
   u_col_index_.clear();
   u_col_value_.clear();
-  u_col_index_.reserve(numeric->unz + numeric->nzoff + n);
-  u_col_value_.reserve(numeric->unz + numeric->nzoff + n);
+  u_col_index_.reserve(parts.unz + parts.nzoff + n);
+  u_col_value_.reserve(parts.unz + parts.nzoff + n);
   u_diagonal_.assign(n, 0.0);
   const bool has_l = !l_col_index_.empty();
-  const double budget = kFoldGrowth * (static_cast<double>(numeric->unz) + numeric->nzoff);
+  const double budget = kFoldGrowth * (static_cast<double>(parts.unz) + parts.nzoff);
   ScatteredVector& f_col = scratch_;
   for (int k = 0; k < n; ++k) {
     u_col_start_[k] = static_cast<int>(u_col_index_.size());
@@ -235,7 +224,29 @@ inline void listReach(ScatteredVector& w, const int* reach, int top, int n) {
 
 }  // namespace
 
-// L w' = w: column j spreads w_j to the rows below it.
+// Runs `step` on the pivots the listed entries of w reach in graph g, in topological order,
+// when `sparse` allows, w's input is sparse and the reach holds at most max_reach pivots;
+// otherwise `plain` runs step on every pivot in the stage's own order (w unlisted after).
+template <class Step, class Plain>
+void ForrestTomlinLu::stage(ScatteredVector& w, bool& listed, bool sparse, const Graph& g,
+                            int max_reach, Step step, Plain plain) const {
+  if (listed && sparse && w.count() <= kDenseInputFraction * n_) {
+    const int top = reach(g, w.index, max_reach);
+    if (top >= 0) {
+      for (int t = top; t < n_; ++t) {
+        mark_[reach_[t]] = 0;
+        step(reach_[t]);
+      }
+      listReach(w, reach_.data(), top, n_);
+      return;
+    }
+  }
+  plain(step);
+  listed = false;
+}
+
+// L w' = w: column j spreads w_j to the rows below it. L is block diagonal, so reaches stay
+// inside KLU's blocks and the search always pays.
 void ForrestTomlinLu::solveL(ScatteredVector& w, bool& listed, bool sparse) const {
   if (l_col_index_.empty()) return;
   double* v = w.value.data();
@@ -245,17 +256,9 @@ void ForrestTomlinLu::solveL(ScatteredVector& w, bool& listed, bool sparse) cons
     for (int t = l_col_start_[j], end = t + l_col_len_[j]; t < end; ++t)
       v[l_col_index_[t]] -= l_col_value_[t] * wj;
   };
-  if (listed && sparse && w.count() <= kDenseInputFraction * n_) {
-    const int top = reach(lColumns(), w.index, n_);  // L is block diagonal: reaches stay local
-    for (int t = top; t < n_; ++t) {
-      mark_[reach_[t]] = 0;
-      step(reach_[t]);
-    }
-    listReach(w, reach_.data(), top, n_);
-    return;
-  }
-  for (int j : l_nonempty_columns_) step(j);  // ascending
-  listed = false;
+  stage(w, listed, sparse, lColumns(), n_, step, [&](auto& f) {
+    for (int j : l_nonempty_columns_) f(j);  // ascending
+  });
 }
 
 // U w' = w, last pivot first: w_k /= u_kk, then column k spreads w_k to the rows above.
@@ -268,20 +271,11 @@ void ForrestTomlinLu::solveU(ScatteredVector& w, bool& listed, bool sparse) cons
     for (int t = u_col_start_[k], end = t + u_col_len_[k]; t < end; ++t)
       v[u_col_index_[t]] -= u_col_value_[t] * wk;
   };
-  if (listed && sparse && w.count() <= kDenseInputFraction * n_) {
-    const int top = reach(uColumns(), w.index, static_cast<int>(kDenseReachFraction * n_));
-    if (top >= 0) {
-      for (int t = top; t < n_; ++t) {
-        mark_[reach_[t]] = 0;
-        step(reach_[t]);
-      }
-      listReach(w, reach_.data(), top, n_);
-      return;
-    }
-  }
-  for (int place = static_cast<int>(order_.size()) - 1; place >= 0; --place)
-    if (order_[place] >= 0) step(order_[place]);
-  listed = false;
+  stage(w, listed, sparse, uColumns(), static_cast<int>(kDenseReachFraction * n_), step,
+        [&](auto& f) {
+          for (int place = static_cast<int>(order_.size()) - 1; place >= 0; --place)
+            if (order_[place] >= 0) f(order_[place]);
+        });
 }
 
 // U^T w' = w, first pivot first: w_k /= u_kk, then row k spreads w_k to the columns right of it.
@@ -294,20 +288,11 @@ void ForrestTomlinLu::solveUTransposed(ScatteredVector& w, bool& listed, bool sp
     for (int t = u_row_start_[k], end = t + u_row_len_[k]; t < end; ++t)
       v[u_row_index_[t]] -= u_row_value_[t] * wk;
   };
-  if (listed && sparse && w.count() <= kDenseInputFraction * n_) {
-    const int top = reach(uRows(), w.index, static_cast<int>(kDenseReachFraction * n_));
-    if (top >= 0) {
-      for (int t = top; t < n_; ++t) {
-        mark_[reach_[t]] = 0;
-        step(reach_[t]);
-      }
-      listReach(w, reach_.data(), top, n_);
-      return;
-    }
-  }
-  for (int k : order_)
-    if (k >= 0) step(k);
-  listed = false;
+  stage(w, listed, sparse, uRows(), static_cast<int>(kDenseReachFraction * n_), step,
+        [&](auto& f) {
+          for (int k : order_)
+            if (k >= 0) f(k);
+        });
 }
 
 // L^T w' = w, last row first: row i spreads w_i to the columns left of it.
@@ -320,17 +305,9 @@ void ForrestTomlinLu::solveLTransposed(ScatteredVector& w, bool& listed, bool sp
     for (int t = l_row_start_[i], end = t + l_row_len_[i]; t < end; ++t)
       v[l_row_index_[t]] -= l_row_value_[t] * wi;
   };
-  if (listed && sparse && w.count() <= kDenseInputFraction * n_) {
-    const int top = reach(lRows(), w.index, n_);
-    for (int t = top; t < n_; ++t) {
-      mark_[reach_[t]] = 0;
-      step(reach_[t]);
-    }
-    listReach(w, reach_.data(), top, n_);
-    return;
-  }
-  for (auto it = l_nonempty_rows_.rbegin(); it != l_nonempty_rows_.rend(); ++it) step(*it);
-  listed = false;
+  stage(w, listed, sparse, lRows(), n_, step, [&](auto& f) {
+    for (auto it = l_nonempty_rows_.rbegin(); it != l_nonempty_rows_.rend(); ++it) f(*it);
+  });
 }
 
 // y_{p_i} -= r_i^T y for i = 1..t (oldest first).

@@ -104,6 +104,11 @@ class ForrestTomlinLu {
   /// than max_nodes are reached.
   int reach(const Graph& g, const std::vector<int>& seeds, int max_nodes) const;
 
+  /// One triangular stage: `step(k)` on the reach of w's entries in g (topological order), or
+  /// `plain(step)` over all pivots when the search does not pay (see the .cpp).
+  template <class Step, class Plain>
+  void stage(ScatteredVector& w, bool& listed, bool sparse, const Graph& g, int max_reach,
+             Step step, Plain plain) const;
   // The four triangular stages on the pivot-space vector w (see the file comment), each
   // hyper-sparse when `sparse` and the reach is small, else by the plain loop (w unlisted).
   void solveL(ScatteredVector& w, bool& listed, bool sparse) const;

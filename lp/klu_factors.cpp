@@ -83,31 +83,40 @@ inline double KluFactors::divideByPivot(double& z, int k) const {
   return z;
 }
 
-bool KluFactors::extract(void* symbolic_ptr, void* numeric_ptr, void* common_ptr,
-                         const int* column_map) {
+bool KluParts::extract(void* symbolic_ptr, void* numeric_ptr, void* common_ptr) {
   auto* symbolic = static_cast<klu_symbolic*>(symbolic_ptr);
   auto* numeric = static_cast<klu_numeric*>(numeric_ptr);
   auto* common = static_cast<klu_common*>(common_ptr);
-  n_ = symbolic->n;
-  const int n = n_;
-  std::vector<int> lp(n + 1), li(numeric->lnz), up(n + 1), ui(numeric->unz);
-  std::vector<double> lx(numeric->lnz), ux(numeric->unz);
-  std::vector<int> fp(n + 1), fi(numeric->nzoff);
-  std::vector<double> fx(numeric->nzoff), r(n);
-  row_of_pivot_.resize(n);
-  col_of_pivot_.resize(n);
-  block_start_.resize(symbolic->nblocks + 1);
+  n = symbolic->n;
+  unz = numeric->unz;
+  nzoff = numeric->nzoff;
+  lp.assign(n + 1, 0), li.assign(numeric->lnz, 0), lx.assign(numeric->lnz, 0.0);
+  up.assign(n + 1, 0), ui.assign(numeric->unz, 0), ux.assign(numeric->unz, 0.0);
+  fp.assign(n + 1, 0), fi.assign(numeric->nzoff, 0), fx.assign(numeric->nzoff, 0.0);
+  p.assign(n, 0), q.assign(n, 0), r.assign(n, 0.0), blocks.assign(symbolic->nblocks + 1, 0);
   // KLU rejects null output arrays that it is asked to fill; empty vectors may hand out null.
   if (li.empty()) li.reserve(1), lx.reserve(1);
   if (ui.empty()) ui.reserve(1), ux.reserve(1);
   if (fi.empty()) fi.reserve(1), fx.reserve(1);
-  if (!klu_extract(numeric, symbolic, lp.data(), li.data(), lx.data(), up.data(), ui.data(),
-                   ux.data(), fp.data(), fi.data(), fx.data(), row_of_pivot_.data(),
-                   col_of_pivot_.data(), r.data(), block_start_.data(), common)) {
-    return false;
-  }
-  // klu_extract hands out KLU's scale factors by pivot position (klu_factor permutes them so),
-  // all ones without scaling.
+  // The scale factors come by pivot position (klu_factor permutes them so), all ones without
+  // scaling.
+  return klu_extract(numeric, symbolic, lp.data(), li.data(), lx.data(), up.data(), ui.data(),
+                     ux.data(), fp.data(), fi.data(), fx.data(), p.data(), q.data(), r.data(),
+                     blocks.data(), common) != 0;
+}
+
+bool KluFactors::extract(void* symbolic_ptr, void* numeric_ptr, void* common_ptr,
+                         const int* column_map) {
+  KluParts parts;
+  if (!parts.extract(symbolic_ptr, numeric_ptr, common_ptr)) return false;
+  n_ = parts.n;
+  const int n = n_;
+  const auto &lp = parts.lp, &li = parts.li, &up = parts.up, &ui = parts.ui, &fp = parts.fp,
+             &fi = parts.fi;
+  const auto &lx = parts.lx, &ux = parts.ux, &fx = parts.fx, &r = parts.r;
+  row_of_pivot_ = parts.p;
+  col_of_pivot_ = parts.q;
+  block_start_ = parts.blocks;
   if (column_map != nullptr)
     for (int k = 0; k < n; ++k) col_of_pivot_[k] = column_map[col_of_pivot_[k]];
   std::vector<int> pivot_of_row(n), pivot_of_col(n);
@@ -133,7 +142,7 @@ bool KluFactors::extract(void* symbolic_ptr, void* numeric_ptr, void* common_ptr
   transposeRenamed(n, f_cols_.start, f_cols_.index, f_cols_.value, pivot_of_row, col_of_pivot_,
                    f_rows_.start, f_rows_.index, f_rows_.value);
   // The block graphs of the hyper-sparse solves.
-  const int blocks = symbolic->nblocks;
+  const int blocks = static_cast<int>(block_start_.size()) - 1;
   block_of_pivot_.resize(n);
   for (int b = 0; b < blocks; ++b)
     for (int k = block_start_[b]; k < block_start_[b + 1]; ++k) block_of_pivot_[k] = b;

@@ -50,6 +50,20 @@
 
 namespace discern::lp {
 
+/// The parts of one KLU factorization as klu_extract hands them out, in pivot space: L and U
+/// of the diagonal blocks and F above them by compressed columns (inner indices are pivot
+/// positions, diagonals of L and U included), P (the row of B of each pivot), Q (the column of
+/// each pivot), KLU's row scale factors r by pivot, and the block starts. Both factor copies
+/// (KluFactors for the product form, ForrestTomlinLu) are built from these.
+struct KluParts {
+  int n = 0;
+  std::vector<int> lp, li, up, ui, fp, fi, p, q, blocks;
+  std::vector<double> lx, ux, fx, r;
+  long unz = 0, nzoff = 0;  ///< entries of U (with its diagonal) and of F
+  /// From klu_symbolic*, klu_numeric*, klu_common*; false if klu_extract fails.
+  bool extract(void* symbolic, void* numeric, void* common);
+};
+
 class KluFactors {
  public:
   /// Copies the factors of klu_factor's result. The arguments are KLU's klu_symbolic*,
