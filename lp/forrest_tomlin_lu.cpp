@@ -65,7 +65,6 @@ ForrestTomlinLu::Extract ForrestTomlinLu::extract(void* symbolic_ptr, void* nume
   w_.resize(n);
   scratch_.resize(n);
   spike_.resize(n);
-  dense_.assign(n, 0.0);
   mark_.assign(n, 0);
   reach_.resize(n);
   stack_.resize(n);

@@ -149,7 +149,6 @@ class ForrestTomlinLu {
   bool spike_valid_ = false;
   // Scratch (all zero / unmarked between calls).
   mutable ScatteredVector w_, scratch_;
-  mutable std::vector<double> dense_;
   mutable std::vector<char> mark_;
   mutable std::vector<int> reach_, stack_, next_edge_;
 };

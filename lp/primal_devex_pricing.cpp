@@ -5,15 +5,10 @@
 
 namespace discern::lp {
 
-// SimplexState::dualInfeasibility spelled out: fixed variables never enter, free ones in
-// either direction.
+// Basic and fixed variables never enter, free ones in either direction
+// (SimplexState::dualInfeasibility).
 double PrimalDevexPricing::scoreOf(const SimplexState& s, int v) const {
-  if (s.position[v] >= 0 || s.lower[v] == s.upper[v]) return 0.0;
-  const double d = s.d[v];
-  double infeas;
-  if (s.at[v] == NonbasicAt::Zero || s.isFree(v)) infeas = std::abs(d);
-  else if (s.at[v] == NonbasicAt::Lower) infeas = -d;
-  else infeas = d;
+  const double infeas = s.dualInfeasibility(v);
   if (infeas <= tol_) return 0.0;
   return infeas * infeas / weights_[v];
 }

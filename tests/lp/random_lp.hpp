@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/model.hpp"
+#include "core/status.hpp"
 
 namespace discern::test {
 
@@ -41,5 +42,16 @@ inline core::Model randomLp(std::mt19937& rng, int trial, bool zero_cost = false
   }
   return m;
 }
+
+/// How many solves ended optimal, infeasible and unbounded: the generator makes all three, and
+/// the tests check that each occurred (a solver that always said one thing would fail there).
+struct OutcomeTally {
+  int optimal = 0, infeasible = 0, unbounded = 0;
+  void count(core::Status s) {
+    optimal += s == core::Status::Optimal;
+    infeasible += s == core::Status::Infeasible;
+    unbounded += s == core::Status::Unbounded;
+  }
+};
 
 }  // namespace discern::test

@@ -31,7 +31,7 @@ lp::Options withUpdate(lp::BasisUpdate update, lp::Algorithm algorithm) {
 TEST_CASE("basis updates: random LPs give the same answers with either update",
           "[lp][factorization][random]") {
   std::mt19937 rng(17);
-  int optimal = 0, infeasible = 0, unbounded = 0;
+  test::OutcomeTally tally;
   for (int trial = 0; trial < 300; ++trial) {
     const core::Model m = test::randomLp(rng, trial, trial % 5 == 0);
     for (const lp::Algorithm algorithm : {lp::Algorithm::Dual, lp::Algorithm::Primal}) {
@@ -45,16 +45,12 @@ TEST_CASE("basis updates: random LPs give the same answers with either update",
       REQUIRE(ft.status == pf.status);
       if (ft.status == Status::Optimal)
         CHECK(ft.objective == Approx(pf.objective).epsilon(1e-9).margin(1e-9));
-      if (algorithm == lp::Algorithm::Dual) {
-        optimal += ft.status == Status::Optimal;
-        infeasible += ft.status == Status::Infeasible;
-        unbounded += ft.status == Status::Unbounded;
-      }
+      if (algorithm == lp::Algorithm::Dual) tally.count(ft.status);
     }
   }
-  CHECK(optimal > 30);
-  CHECK(infeasible > 10);
-  CHECK(unbounded > 10);
+  CHECK(tally.optimal > 30);
+  CHECK(tally.infeasible > 10);
+  CHECK(tally.unbounded > 10);
 }
 
 TEST_CASE("basis updates: Netlib LPs with thousands of pivots reach the reference optima",

@@ -53,7 +53,7 @@ core::Model staircase(std::mt19937& rng, int steps, double shift) {
 TEST_CASE("primal algorithm: random LPs agree with the dual simplex and pass the checker",
           "[primal][random]") {
   std::mt19937 rng(2026);
-  int optimal = 0, infeasible = 0, unbounded = 0;
+  test::OutcomeTally tally;
   for (int trial = 0; trial < 400; ++trial) {
     const core::Model m = test::randomLp(rng, trial, trial % 4 == 0);
     const lp::Result primal = lp::solve(m, primalOptions());
@@ -64,13 +64,11 @@ TEST_CASE("primal algorithm: random LPs agree with the dual simplex and pass the
     REQUIRE(primal.status == dual.status);
     if (dual.status == Status::Optimal)
       CHECK(primal.objective == Approx(dual.objective).epsilon(1e-9).margin(1e-9));
-    optimal += primal.status == Status::Optimal;
-    infeasible += primal.status == Status::Infeasible;
-    unbounded += primal.status == Status::Unbounded;
+    tally.count(primal.status);
   }
-  CHECK(optimal > 30);
-  CHECK(infeasible > 10);
-  CHECK(unbounded > 10);
+  CHECK(tally.optimal > 30);
+  CHECK(tally.infeasible > 10);
+  CHECK(tally.unbounded > 10);
 }
 
 TEST_CASE("primal algorithm: staircase feasibility LPs, feasible and infeasible",

@@ -194,7 +194,7 @@ TEST_CASE("warm start after bound and cost changes matches a cold solve", "[simp
 
 TEST_CASE("seeded random LPs pass the certificate checker", "[simplex][random]") {
   std::mt19937 rng(12345);
-  int optimal = 0, infeasible = 0, unbounded = 0;
+  test::OutcomeTally tally;
   for (int trial = 0; trial < 300; ++trial) {
     core::Model m = test::randomLp(rng, trial);
     if (trial % 2) m.setSense(core::ObjectiveSense::Maximize);
@@ -206,14 +206,12 @@ TEST_CASE("seeded random LPs pass the certificate checker", "[simplex][random]")
     REQUIRE(rep.ok);
     REQUIRE((r.status == Status::Optimal || r.status == Status::Infeasible ||
              r.status == Status::Unbounded));
-    optimal += r.status == Status::Optimal;
-    infeasible += r.status == Status::Infeasible;
-    unbounded += r.status == Status::Unbounded;
+    tally.count(r.status);
   }
   // The generator makes all three outcomes; a solver that always said one thing would fail here.
-  CHECK(optimal > 30);
-  CHECK(infeasible > 10);
-  CHECK(unbounded > 10);
+  CHECK(tally.optimal > 30);
+  CHECK(tally.infeasible > 10);
+  CHECK(tally.unbounded > 10);
 }
 
 TEST_CASE("restoring a saved basis resumes where it was", "[simplex][warm]") {
