@@ -17,6 +17,7 @@
 #include "milp/gomory_cuts.hpp"
 #include "milp/mir_cuts.hpp"
 #include "milp/domain_propagation.hpp"
+#include "milp/feasibility_pump.hpp"
 #include "milp/final_lp_polish.hpp"
 #include "milp/heuristics.hpp"
 #include "milp/incumbent_check.hpp"
@@ -136,6 +137,29 @@ class BranchAndBound {
   void polishIncumbent();
   /// roundAndResolve (round_and_resolve.hpp) from the node LP point r; restores the LP after.
   void tryRoundAndResolve(const lp::Result& r);
+  /// The feasibility pump (feasibility_pump.hpp) starts from the root: its LP point, bounds
+  /// and iteration count are kept when the root's heuristics are done.
+  void rememberRootForPump(const lp::Result& r) {
+    pump_x_ = r.x;
+    pump_lo_ = lo_;
+    pump_up_ = up_;
+    root_iterations_ = lp_.iterations;
+  }
+  /// The pump runs once, when the tree has spent pump_delay times the root's LP iterations
+  /// without an incumbent: proofs of infeasibility that close quickly do not pay for it.
+  bool pumpDue() const {
+    return opt_.feasibility_pump && !pump_done_ && !has_inc_ && !pump_x_.empty() &&
+           static_cast<double>(lp_.iterations - root_iterations_) >=
+               opt_.pump_delay * static_cast<double>(root_iterations_);
+  }
+  /// feasibilityPump from the root's point and bounds, on an LP of its own.
+  void tryFeasibilityPump();
+  /// Simplex iterations a root heuristic's LPs may take: factor times the root LP's so far, at
+  /// least dive_iterations.
+  std::int64_t rootHeuristicIterations(double factor) const {
+    return std::max<std::int64_t>(opt_.dive_iterations,
+                                  static_cast<std::int64_t>(factor * static_cast<double>(lp_.iterations)));
+  }
   bool tryCandidate(const std::vector<double>& x, bool heuristic) {
     return offer(x, heuristic) == Candidate::Accepted;
   }
@@ -210,6 +234,11 @@ class BranchAndBound {
   double inc_ = kInf;
   std::vector<double> inc_x_;
   double gap_pruned_min_ = kInf;
+  std::int64_t pump_iterations_ = 0;  ///< simplex iterations of the feasibility pump's own LP
+  double pump_seconds_ = 0.0;
+  bool pump_done_ = false;
+  std::int64_t root_iterations_ = 0;
+  std::vector<double> pump_x_, pump_lo_, pump_up_;
   std::vector<int> changed_, seeds_;
   std::vector<char> mark_;
   std::vector<double> dmin_;
@@ -258,9 +287,25 @@ BranchAndBound::Candidate BranchAndBound::offer(const std::vector<double>& x, bo
 void BranchAndBound::tryRoundAndResolve(const lp::Result& r) {
   if (!opt_.round_and_resolve) return;
   DiveContext ctx{lp_, prop_, is_int_, sos_, opt_, sigma_, pruneThreshold(), timeLeft()};
-  if (auto p = roundAndResolve(ctx, lo_, up_, r.x)) tryCandidate(*p, true);
+  const std::int64_t limit = rootHeuristicIterations(opt_.round_and_resolve_iteration_factor);
+  if (auto p = roundAndResolve(ctx, lo_, up_, r.x, limit)) tryCandidate(*p, true);
   lp_.syncBounds(lo_, up_);
   lp_.setBasis(r.basis);
+}
+
+void BranchAndBound::tryFeasibilityPump() {
+  pump_done_ = true;
+  const lp::Options lp_options = nodeLpOptions(opt_);
+  const PumpContext ctx{work_, is_int_, sos_, opt_, lp_options, &prop_, sigma_, timeLeft()};
+  const std::int64_t budget = std::max<std::int64_t>(
+      opt_.dive_iterations,
+      static_cast<std::int64_t>(opt_.pump_iteration_factor * static_cast<double>(root_iterations_)));
+  PumpStats stats;
+  const auto t0 = Clock::now();
+  if (auto p = feasibilityPump(ctx, pump_lo_, pump_up_, pump_x_, budget, &stats))
+    tryCandidate(*p, true);
+  pump_iterations_ += stats.iterations;
+  pump_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
 void BranchAndBound::polishIncumbent() {
@@ -487,6 +532,8 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
         lp_.syncBounds(lo_, up_);
         lp_.setBasis(r.basis);
       }
+      if (node.depth == 0) rememberRootForPump(r);
+      else if (pumpDue()) tryFeasibilityPump();
       if (opt_.feasibility_mode && has_inc_) {
         stop_ = true;
         return;
@@ -768,8 +815,8 @@ Result BranchAndBound::run() {
   progress(true);
 
   res_.seconds = elapsed();
-  res_.lp_iterations = lp_.iterations;
-  res_.time_in_lp = lp_.seconds;
+  res_.lp_iterations = lp_.iterations + pump_iterations_;
+  res_.time_in_lp = lp_.seconds + pump_seconds_;
   res_.strong_branch_lps = sb_stats_.lps;
   res_.coefficients_tightened = tightened_;
   res_.open_nodes = static_cast<std::int64_t>(queue_.size());

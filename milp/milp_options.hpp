@@ -126,6 +126,17 @@ struct Options {
   /// Round-and-resolve (round_and_resolve.hpp) at the root until there is an incumbent.
   bool round_and_resolve = true;
   double round_and_resolve_seconds = 5.0;  ///< time budget of its one-at-a-time roundings
+  /// Its LP may take this many times the root LP's iterations so far (at least dive_iterations):
+  /// with every integer fixed it is a re-solve about as hard as the root's.
+  double round_and_resolve_iteration_factor = 1.0;
+  /// Feasibility pump (feasibility_pump.hpp) from the root's LP point, once, when the tree
+  /// below the root has taken pump_delay times the root's LP iterations without an incumbent.
+  bool feasibility_pump = true;
+  double pump_delay = 3.0;
+  int pump_max_passes = 30;
+  /// Simplex iterations of the pump: this many times the root's LP iterations (at least
+  /// dive_iterations).
+  double pump_iteration_factor = 1.0;
   /// Re-solve the final incumbent's continuous part exactly (final_lp_polish.hpp).
   bool final_lp_polish = true;
   bool diving = true;         ///< fractional diving at the root and every dive_frequency nodes

@@ -23,7 +23,8 @@ bool fixAt(int j, double v, std::vector<double>& lo, std::vector<double>& up,
 
 std::optional<std::vector<double>> roundAndResolve(DiveContext& ctx, std::vector<double> lo,
                                                    std::vector<double> up,
-                                                   const std::vector<double>& x) {
+                                                   const std::vector<double>& x,
+                                                   std::int64_t iteration_limit) {
   const double tol = ctx.options.integrality_tol;
   // The integral columns of x are fixed together with one propagation (on set partitioning
   // problems that is nearly every column); the fractional ones then one at a time, most decided
@@ -91,7 +92,7 @@ std::optional<std::vector<double>> roundAndResolve(DiveContext& ctx, std::vector
                              DomainPropagator::Outcome::Feasible)
     return std::nullopt;
   ctx.lp.syncBounds(lo, up);
-  const lp::Result r = ctx.lp.solve(ctx.time_left, ctx.options.dive_iterations);
+  const lp::Result r = ctx.lp.solve(ctx.time_left, iteration_limit);
   if (ctx.options.verbosity > 0)
     std::fprintf(stderr, "milp: round-and-resolve: LP over the continuous columns %s\n",
                  std::string(core::toString(r.status)).c_str());

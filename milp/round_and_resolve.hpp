@@ -18,12 +18,13 @@
 ///       if the domains become empty: undo, take the integer on the other side of x_j instead;
 ///       if that is empty too: give up;
 ///   SOS-1: all members but the largest |x_k| := 0;  SOS-2: all but the largest adjacent pair;
-///   propagate; re-solve the LP with those bounds (warm, within dive_iterations).
+///   propagate; re-solve the LP with those bounds (warm, within iteration_limit).
 /// A step costs the bound changes it makes (a failed one is undone column by column), and the
 /// one-at-a-time roundings stop at Options::round_and_resolve_seconds.
 /// Propagation is sound, so when the plain nearest rounding has a continuous completion, no
 /// step is ever undone and that rounding is what gets solved. The result is a candidate only:
 /// the caller verifies it (incumbent_check.hpp).
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -34,6 +35,7 @@ namespace discern::milp {
 /// Leaves the LP with changed bounds and basis, like fractionalDive: the caller restores both.
 std::optional<std::vector<double>> roundAndResolve(DiveContext& ctx, std::vector<double> lo,
                                                    std::vector<double> up,
-                                                   const std::vector<double>& x);
+                                                   const std::vector<double>& x,
+                                                   std::int64_t iteration_limit);
 
 }  // namespace discern::milp

@@ -20,6 +20,7 @@
 #include "milp/node_lp.hpp"
 #include "milp/round_and_resolve.hpp"
 #include "milp/sos_branching.hpp"
+#include "nearest_rounding.hpp"
 
 using namespace discern;
 using core::kInf;
@@ -68,24 +69,6 @@ core::Model randomModeProblem(std::mt19937& rng) {
   return m;
 }
 
-/// The fixings the heuristic is defined by, computed here on their own.
-core::Model roundedModel(const core::Model& m, const std::vector<double>& x) {
-  core::Model f = m;
-  for (int j = 0; j < m.numColumns(); ++j) {
-    if (m.types()[j] != core::VarType::Integer) continue;
-    const double v = std::clamp(std::round(x[j]), m.colLower()[j], m.colUpper()[j]);
-    f.setColumnBounds(j, v, v);
-  }
-  for (const milp::SosSetView& s : milp::buildSosViews(m)) {
-    std::size_t keep = 0;
-    for (std::size_t k = 1; k < s.members.size(); ++k)
-      if (std::abs(x[s.members[k]]) > std::abs(x[s.members[keep]])) keep = k;
-    for (std::size_t k = 0; k < s.members.size(); ++k)
-      if (k != keep) f.setColumnBounds(s.members[k], 0.0, 0.0);
-  }
-  return f;
-}
-
 }  // namespace
 
 TEST_CASE("round and resolve: finds every feasible nearest rounding, and only feasible points",
@@ -107,9 +90,9 @@ TEST_CASE("round and resolve: finds every feasible nearest rounding, and only fe
     for (int j = 0; j < m.numColumns(); ++j) is_int[j] = m.types()[j] == core::VarType::Integer;
     const std::vector<milp::SosSetView> sos = milp::buildSosViews(m);
     milp::DiveContext ctx{node_lp, propagator, is_int, sos, opt, 1.0, kInf, 10.0};
-    const auto point = milp::roundAndResolve(ctx, m.colLower(), m.colUpper(), root.x);
+    const auto point = milp::roundAndResolve(ctx, m.colLower(), m.colUpper(), root.x, opt.dive_iterations);
 
-    const core::Model fixed = roundedModel(m, root.x);
+    const core::Model fixed = test::nearestRoundingModel(m, root.x);
     const lp::Result reference = lp::solve(fixed);
     if (reference.status == core::Status::Optimal) {
       REQUIRE(point);

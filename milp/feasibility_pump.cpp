@@ -1,0 +1,252 @@
+#include "milp/feasibility_pump.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <random>
+
+#include "lp/solver.hpp"
+
+namespace discern::milp {
+
+namespace {
+
+constexpr double kAlphaDecay = 0.9;  ///< phi of Achterberg & Berthold: alpha_k = phi^k
+constexpr int kFlipBase = 20;        ///< T of Fischetti, Glover & Lodi: flip TT in [T/2, 3T/2]
+constexpr int kCycleMemory = 3;      ///< earlier roundings a new one is compared with
+
+/// x~: the rounded value of every free integer column, and the kept support of every SOS set.
+struct Rounding {
+  std::vector<double> value;  ///< by position in Pump::free_
+  std::vector<int> keep;      ///< by set: first kept member (heaviestSupport)
+  bool operator==(const Rounding&) const = default;
+};
+
+class Pump {
+ public:
+  Pump(const PumpContext& ctx, const std::vector<double>& lo, const std::vector<double>& up)
+      : ctx_(ctx), cost_(ctx.model.cost()), lo_(lo), up_(up), lp_(ctx.lp), rng_(20050101) {
+    for (std::size_t j = 0; j < lo.size(); ++j)
+      if (ctx.is_int[j] && lo[j] < up[j]) free_.push_back(static_cast<int>(j));
+    for (double c : cost_) cost_norm_ += c * c;
+    cost_norm_ = std::sqrt(cost_norm_);
+    lp_.load(ctx.model);
+    const std::vector<double>& ml = ctx.model.colLower();
+    const std::vector<double>& mu = ctx.model.colUpper();
+    for (std::size_t j = 0; j < lo.size(); ++j)
+      if (lo[j] != ml[j] || up[j] != mu[j]) lp_.setColumnBounds(static_cast<int>(j), lo[j], up[j]);
+  }
+
+  std::optional<std::vector<double>> run(std::vector<double> x, std::int64_t budget, PumpStats& st);
+
+ private:
+  bool integral(const std::vector<double>& x) const;
+  Rounding round(const std::vector<double>& x) const;
+  /// Sets the LP costs to the distance to r mixed with the true objective by alpha.
+  void setDistanceCosts(const Rounding& r, double alpha);
+  /// The LP with every free integer column fixed at its rounding (and every SOS member outside
+  /// the kept support at 0): the point if it is feasible. The bounds are restored after.
+  std::optional<std::vector<double>> solveFixed(const Rounding& r, std::int64_t budget, PumpStats& st);
+  /// 1-cycle: moves the TT free columns farthest from x toward x; false if none differs.
+  bool flip(Rounding& r, const std::vector<double>& x);
+  /// Longer cycle: random perturbation of the rounding.
+  void perturb(Rounding& r, const std::vector<double>& x);
+
+  const PumpContext& ctx_;
+  const std::vector<double>& cost_;
+  const std::vector<double>& lo_;
+  const std::vector<double>& up_;
+  lp::Solver lp_;
+  std::vector<int> free_;
+  double cost_norm_ = 0.0;
+  std::mt19937 rng_;
+};
+
+bool Pump::integral(const std::vector<double>& x) const {
+  const double tol = ctx_.options.integrality_tol;
+  for (int j : free_)
+    if (std::abs(x[j] - std::round(x[j])) > tol) return false;
+  for (const SosSetView& s : ctx_.sos)
+    if (sosViolated(s, x, ctx_.options.sos_zero_tol)) return false;
+  return true;
+}
+
+Rounding Pump::round(const std::vector<double>& x) const {
+  Rounding r;
+  r.value.reserve(free_.size());
+  for (int j : free_) r.value.push_back(std::clamp(std::round(x[j]), lo_[j], up_[j]));
+  for (const SosSetView& s : ctx_.sos) r.keep.push_back(heaviestSupport(s, x));
+  if (!ctx_.propagator) return r;
+  // Rounding with propagation: the columns one at a time, most decided first, each to its
+  // nearest value within the domain the earlier roundings left (the other side if the nearest
+  // empties a domain; left unpropagated if both do).
+  std::vector<std::pair<double, int>> order;
+  for (std::size_t k = 0; k < free_.size(); ++k)
+    order.push_back({std::abs(x[free_[k]] - r.value[k]), static_cast<int>(k)});
+  std::sort(order.begin(), order.end());
+  std::vector<double> lo = lo_, up = up_, lo_kept = lo_, up_kept = up_;
+  std::vector<int> changed, seed(1);
+  for (const auto& [dist, k] : order) {
+    const int j = free_[k];
+    if (lo[j] == up[j]) { r.value[k] = lo[j]; continue; }
+    const double nearest = std::clamp(std::round(x[j]), std::ceil(lo[j]), std::floor(up[j]));
+    const double other = nearest > x[j] ? nearest - 1.0 : nearest + 1.0;
+    r.value[k] = nearest;
+    for (const double v : {nearest, other}) {
+      if (v < lo[j] || v > up[j]) continue;
+      changed.assign(1, j);
+      lo[j] = up[j] = v;
+      seed[0] = j;
+      const bool ok = ctx_.propagator->propagate(lo, up, seed, false, changed) ==
+                      DomainPropagator::Outcome::Feasible;
+      for (const int c : changed) {
+        if (ok) lo_kept[c] = lo[c], up_kept[c] = up[c];
+        else lo[c] = lo_kept[c], up[c] = up_kept[c];
+      }
+      if (ok) { r.value[k] = v; break; }
+    }
+  }
+  return r;
+}
+
+void Pump::setDistanceCosts(const Rounding& r, double alpha) {
+  // d_j = +1 pulls x_j down to its lower bound, -1 up to its upper bound, 0 no pull.
+  std::vector<double> d(cost_.size(), 0.0);
+  for (std::size_t k = 0; k < free_.size(); ++k) {
+    const int j = free_[k];
+    if (r.value[k] == lo_[j]) d[j] = 1.0;
+    else if (r.value[k] == up_[j]) d[j] = -1.0;
+  }
+  for (std::size_t s = 0; s < ctx_.sos.size(); ++s) {
+    const SosSetView& set = ctx_.sos[s];
+    const int width = supportWidth(set);
+    for (int k = 0; k < static_cast<int>(set.members.size()); ++k) {
+      if (k >= r.keep[s] && k < r.keep[s] + width) continue;
+      const int j = set.members[k];  // target 0: a linear pull only if 0 is a bound
+      d[j] = lo_[j] == 0.0 ? 1.0 : up_[j] == 0.0 ? -1.0 : 0.0;
+    }
+  }
+  double d_norm = 0.0;
+  for (double v : d) d_norm += v * v;
+  d_norm = std::sqrt(d_norm);
+  const double scale = cost_norm_ > 0.0 ? alpha * d_norm / cost_norm_ : 0.0;
+  // The LP takes costs in the model's sense; sigma turns the distance into the same sense.
+  for (std::size_t j = 0; j < d.size(); ++j)
+    lp_.setCost(static_cast<int>(j), ctx_.sigma * (1.0 - alpha) * d[j] + scale * cost_[j]);
+}
+
+std::optional<std::vector<double>> Pump::solveFixed(const Rounding& r, std::int64_t budget,
+                                                    PumpStats& st) {
+  std::vector<int> changed;
+  for (std::size_t k = 0; k < free_.size(); ++k) {
+    lp_.setColumnBounds(free_[k], r.value[k], r.value[k]);
+    changed.push_back(free_[k]);
+  }
+  for (std::size_t s = 0; s < ctx_.sos.size(); ++s) {
+    const SosSetView& set = ctx_.sos[s];
+    for (int k = 0; k < static_cast<int>(set.members.size()); ++k) {
+      const int j = set.members[k];
+      if ((k >= r.keep[s] && k < r.keep[s] + supportWidth(set)) || lo_[j] > 0.0 || up_[j] < 0.0) continue;
+      lp_.setColumnBounds(j, 0.0, 0.0);
+      changed.push_back(j);
+    }
+  }
+  lp_.options().iteration_limit = std::max<std::int64_t>(1, budget - st.iterations);
+  const lp::Result res = lp_.solve();
+  st.iterations += res.iterations;
+  ++st.fixed_solves;
+  for (int j : changed) lp_.setColumnBounds(j, lo_[j], up_[j]);
+  if (res.status != core::Status::Optimal) return std::nullopt;
+  return res.x;
+}
+
+bool Pump::flip(Rounding& r, const std::vector<double>& x) {
+  std::vector<std::pair<double, int>> distance;  // (-|x_j - x~_j|, position)
+  for (std::size_t k = 0; k < free_.size(); ++k) {
+    const double dist = std::abs(x[free_[k]] - r.value[k]);
+    if (dist > ctx_.options.integrality_tol) distance.push_back({-dist, static_cast<int>(k)});
+  }
+  if (distance.empty()) return false;
+  std::uniform_int_distribution<int> tt(kFlipBase / 2, 3 * kFlipBase / 2);
+  const std::size_t count = std::min<std::size_t>(distance.size(), tt(rng_));
+  std::partial_sort(distance.begin(), distance.begin() + count, distance.end());
+  for (std::size_t i = 0; i < count; ++i) {
+    const int k = distance[i].second, j = free_[k];
+    const double step = x[j] > r.value[k] ? 1.0 : -1.0;  // a binary flips to its other value
+    r.value[k] = std::clamp(r.value[k] + step, lo_[j], up_[j]);
+  }
+  return true;
+}
+
+void Pump::perturb(Rounding& r, const std::vector<double>& x) {
+  std::uniform_real_distribution<double> rho(-0.3, 0.7);
+  for (std::size_t k = 0; k < free_.size(); ++k) {
+    const int j = free_[k];
+    const double dist = std::abs(x[j] - r.value[k]);
+    if (dist + std::max(rho(rng_), 0.0) <= 0.5) continue;
+    const double step = x[j] > r.value[k] ? 1.0 : x[j] < r.value[k] ? -1.0
+                        : r.value[k] < up_[j] ? 1.0 : -1.0;
+    r.value[k] = std::clamp(r.value[k] + step, lo_[j], up_[j]);
+  }
+}
+
+std::optional<std::vector<double>> Pump::run(std::vector<double> x, std::int64_t budget,
+                                             PumpStats& st) {
+  using Clock = std::chrono::steady_clock;
+  const auto deadline = Clock::now() + std::chrono::duration<double>(ctx_.time_left);
+  std::deque<Rounding> recent;
+  Rounding r = round(x);
+  double alpha = 1.0;
+  std::optional<std::vector<double>> found;
+  for (int pass = 0; pass < ctx_.options.pump_max_passes && !found; ++pass) {
+    if (st.iterations >= budget || Clock::now() >= deadline) break;
+    alpha *= kAlphaDecay;
+    setDistanceCosts(r, alpha);
+    lp_.options().time_limit = std::max(0.0, std::chrono::duration<double>(deadline - Clock::now()).count());
+    lp_.options().iteration_limit = budget - st.iterations;
+    const lp::Result res = lp_.solve();
+    st.iterations += res.iterations;
+    ++st.passes;
+    if (res.status != core::Status::Optimal) break;
+    x = res.x;
+    if (integral(x)) {
+      found = x;
+      break;
+    }
+    Rounding next = round(x);
+    if (next == r) {  // 1-cycle: the LP point rounds back to where it came from
+      if (!flip(next, x)) break;
+      ++st.flips;
+    } else if (std::find(recent.begin(), recent.end(), next) != recent.end()) {
+      perturb(next, x);
+      ++st.restarts;
+    }
+    recent.push_back(r);
+    if (static_cast<int>(recent.size()) > kCycleMemory) recent.pop_front();
+    r = std::move(next);
+    // x~ may have a continuous completion although the LP point is not integral: big-M rows
+    // let the LP keep binaries a little off 0 or 1 at no cost.
+    if ((found = solveFixed(r, budget, st))) break;
+  }
+  if (ctx_.options.verbosity > 0)
+    std::fprintf(stderr, "milp: feasibility pump: %s after %d passes (%d flips, %d restarts, %lld iterations)\n",
+                 found ? "integral point" : "nothing", st.passes, st.flips, st.restarts,
+                 static_cast<long long>(st.iterations));
+  return found;
+}
+
+}  // namespace
+
+std::optional<std::vector<double>> feasibilityPump(const PumpContext& ctx,
+                                                   const std::vector<double>& lo,
+                                                   const std::vector<double>& up,
+                                                   std::vector<double> x,
+                                                   std::int64_t iteration_budget, PumpStats* stats) {
+  PumpStats local;
+  Pump pump(ctx, lo, up);
+  return pump.run(std::move(x), iteration_budget, stats ? *stats : local);
+}
+
+}  // namespace discern::milp
