@@ -154,11 +154,11 @@ class BranchAndBound {
   }
   /// feasibilityPump from the root's point and bounds, on an LP of its own.
   void tryFeasibilityPump();
-  /// Simplex iterations a root heuristic's LPs may take: factor times the root LP's so far, at
-  /// least dive_iterations.
-  std::int64_t rootHeuristicIterations(double factor) const {
+  /// Simplex iterations a root heuristic's LPs may take: factor times the root's LP iterations
+  /// `root`, at least dive_iterations.
+  std::int64_t rootHeuristicIterations(double factor, std::int64_t root) const {
     return std::max<std::int64_t>(opt_.dive_iterations,
-                                  static_cast<std::int64_t>(factor * static_cast<double>(lp_.iterations)));
+                                  static_cast<std::int64_t>(factor * static_cast<double>(root)));
   }
   bool tryCandidate(const std::vector<double>& x, bool heuristic) {
     return offer(x, heuristic) == Candidate::Accepted;
@@ -287,7 +287,8 @@ BranchAndBound::Candidate BranchAndBound::offer(const std::vector<double>& x, bo
 void BranchAndBound::tryRoundAndResolve(const lp::Result& r) {
   if (!opt_.round_and_resolve) return;
   DiveContext ctx{lp_, prop_, is_int_, sos_, opt_, sigma_, pruneThreshold(), timeLeft()};
-  const std::int64_t limit = rootHeuristicIterations(opt_.round_and_resolve_iteration_factor);
+  const std::int64_t limit =
+      rootHeuristicIterations(opt_.round_and_resolve_iteration_factor, lp_.iterations);
   if (auto p = roundAndResolve(ctx, lo_, up_, r.x, limit)) tryCandidate(*p, true);
   lp_.syncBounds(lo_, up_);
   lp_.setBasis(r.basis);
@@ -297,9 +298,7 @@ void BranchAndBound::tryFeasibilityPump() {
   pump_done_ = true;
   const lp::Options lp_options = nodeLpOptions(opt_);
   const PumpContext ctx{work_, is_int_, sos_, opt_, lp_options, &prop_, sigma_, timeLeft()};
-  const std::int64_t budget = std::max<std::int64_t>(
-      opt_.dive_iterations,
-      static_cast<std::int64_t>(opt_.pump_iteration_factor * static_cast<double>(root_iterations_)));
+  const std::int64_t budget = rootHeuristicIterations(opt_.pump_iteration_factor, root_iterations_);
   PumpStats stats;
   const auto t0 = Clock::now();
   if (auto p = feasibilityPump(ctx, pump_lo_, pump_up_, pump_x_, budget, &stats))

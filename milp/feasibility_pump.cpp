@@ -8,6 +8,7 @@
 #include <random>
 
 #include "lp/solver.hpp"
+#include "milp/propagated_rounding.hpp"
 
 namespace discern::milp {
 
@@ -27,7 +28,9 @@ struct Rounding {
 class Pump {
  public:
   Pump(const PumpContext& ctx, const std::vector<double>& lo, const std::vector<double>& up)
-      : ctx_(ctx), cost_(ctx.model.cost()), lo_(lo), up_(up), lp_(ctx.lp), rng_(20050101) {
+      : ctx_(ctx), cost_(ctx.model.cost()), lo_(lo), up_(up), lp_(ctx.lp),
+        deadline_(std::chrono::steady_clock::now() + std::chrono::duration<double>(ctx.time_left)),
+        rng_(20050101) {
     for (std::size_t j = 0; j < lo.size(); ++j)
       if (ctx.is_int[j] && lo[j] < up[j]) free_.push_back(static_cast<int>(j));
     for (double c : cost_) cost_norm_ += c * c;
@@ -49,6 +52,8 @@ class Pump {
   /// The LP with every free integer column fixed at its rounding (and every SOS member outside
   /// the kept support at 0): the point if it is feasible. The bounds are restored after.
   std::optional<std::vector<double>> solveFixed(const Rounding& r, std::int64_t budget, PumpStats& st);
+  /// Solves the pump's LP within what is left of the budget and the time.
+  lp::Result solveWithin(std::int64_t budget, PumpStats& st);
   /// 1-cycle: moves the TT free columns farthest from x toward x; false if none differs.
   bool flip(Rounding& r, const std::vector<double>& x);
   /// Longer cycle: random perturbation of the rounding.
@@ -59,6 +64,8 @@ class Pump {
   const std::vector<double>& lo_;
   const std::vector<double>& up_;
   lp::Solver lp_;
+  /// Floating-point time: an infinite time limit stays representable.
+  decltype(std::chrono::steady_clock::now() + std::chrono::duration<double>()) deadline_;
   std::vector<int> free_;
   double cost_norm_ = 0.0;
   std::mt19937 rng_;
@@ -79,34 +86,18 @@ Rounding Pump::round(const std::vector<double>& x) const {
   for (int j : free_) r.value.push_back(std::clamp(std::round(x[j]), lo_[j], up_[j]));
   for (const SosSetView& s : ctx_.sos) r.keep.push_back(heaviestSupport(s, x));
   if (!ctx_.propagator) return r;
-  // Rounding with propagation: the columns one at a time, most decided first, each to its
-  // nearest value within the domain the earlier roundings left (the other side if the nearest
-  // empties a domain; left unpropagated if both do).
+  // Rounding with propagation (propagated_rounding.hpp), most decided columns first; a column
+  // no value of which propagates keeps its nearest value, unpropagated.
   std::vector<std::pair<double, int>> order;
   for (std::size_t k = 0; k < free_.size(); ++k)
     order.push_back({std::abs(x[free_[k]] - r.value[k]), static_cast<int>(k)});
   std::sort(order.begin(), order.end());
-  std::vector<double> lo = lo_, up = up_, lo_kept = lo_, up_kept = up_;
-  std::vector<int> changed, seed(1);
+  std::vector<double> lo = lo_, up = up_;
+  PropagatedRounding rounding(*ctx_.propagator, lo, up);
   for (const auto& [dist, k] : order) {
     const int j = free_[k];
-    if (lo[j] == up[j]) { r.value[k] = lo[j]; continue; }
-    const double nearest = std::clamp(std::round(x[j]), std::ceil(lo[j]), std::floor(up[j]));
-    const double other = nearest > x[j] ? nearest - 1.0 : nearest + 1.0;
-    r.value[k] = nearest;
-    for (const double v : {nearest, other}) {
-      if (v < lo[j] || v > up[j]) continue;
-      changed.assign(1, j);
-      lo[j] = up[j] = v;
-      seed[0] = j;
-      const bool ok = ctx_.propagator->propagate(lo, up, seed, false, changed) ==
-                      DomainPropagator::Outcome::Feasible;
-      for (const int c : changed) {
-        if (ok) lo_kept[c] = lo[c], up_kept[c] = up[c];
-        else lo[c] = lo_kept[c], up[c] = up_kept[c];
-      }
-      if (ok) { r.value[k] = v; break; }
-    }
+    if (lo[j] == up[j]) r.value[k] = lo[j];
+    else r.value[k] = rounding.fix(j, x[j]).value_or(PropagatedRounding::nearest(x[j], lo[j], up[j]));
   }
   return r;
 }
@@ -153,13 +144,20 @@ std::optional<std::vector<double>> Pump::solveFixed(const Rounding& r, std::int6
       changed.push_back(j);
     }
   }
-  lp_.options().iteration_limit = std::max<std::int64_t>(1, budget - st.iterations);
-  const lp::Result res = lp_.solve();
-  st.iterations += res.iterations;
+  const lp::Result res = solveWithin(budget, st);
   ++st.fixed_solves;
   for (int j : changed) lp_.setColumnBounds(j, lo_[j], up_[j]);
   if (res.status != core::Status::Optimal) return std::nullopt;
   return res.x;
+}
+
+lp::Result Pump::solveWithin(std::int64_t budget, PumpStats& st) {
+  const double left = std::chrono::duration<double>(deadline_ - std::chrono::steady_clock::now()).count();
+  lp_.options().time_limit = std::max(0.0, left);
+  lp_.options().iteration_limit = std::max<std::int64_t>(1, budget - st.iterations);
+  const lp::Result res = lp_.solve();
+  st.iterations += res.iterations;
+  return res;
 }
 
 bool Pump::flip(Rounding& r, const std::vector<double>& x) {
@@ -194,20 +192,15 @@ void Pump::perturb(Rounding& r, const std::vector<double>& x) {
 
 std::optional<std::vector<double>> Pump::run(std::vector<double> x, std::int64_t budget,
                                              PumpStats& st) {
-  using Clock = std::chrono::steady_clock;
-  const auto deadline = Clock::now() + std::chrono::duration<double>(ctx_.time_left);
   std::deque<Rounding> recent;
   Rounding r = round(x);
   double alpha = 1.0;
   std::optional<std::vector<double>> found;
   for (int pass = 0; pass < ctx_.options.pump_max_passes && !found; ++pass) {
-    if (st.iterations >= budget || Clock::now() >= deadline) break;
+    if (st.iterations >= budget || std::chrono::steady_clock::now() >= deadline_) break;
     alpha *= kAlphaDecay;
     setDistanceCosts(r, alpha);
-    lp_.options().time_limit = std::max(0.0, std::chrono::duration<double>(deadline - Clock::now()).count());
-    lp_.options().iteration_limit = budget - st.iterations;
-    const lp::Result res = lp_.solve();
-    st.iterations += res.iterations;
+    const lp::Result res = solveWithin(budget, st);
     ++st.passes;
     if (res.status != core::Status::Optimal) break;
     x = res.x;
@@ -231,9 +224,9 @@ std::optional<std::vector<double>> Pump::run(std::vector<double> x, std::int64_t
     if ((found = solveFixed(r, budget, st))) break;
   }
   if (ctx_.options.verbosity > 0)
-    std::fprintf(stderr, "milp: feasibility pump: %s after %d passes (%d flips, %d restarts, %lld iterations)\n",
-                 found ? "integral point" : "nothing", st.passes, st.flips, st.restarts,
-                 static_cast<long long>(st.iterations));
+    std::fprintf(stderr, "milp: feasibility pump: %s after %d passes (%d flips, %d restarts, "
+                 "%d fixed LPs, %lld iterations)\n", found ? "a point" : "nothing", st.passes,
+                 st.flips, st.restarts, st.fixed_solves, static_cast<long long>(st.iterations));
   return found;
 }
 

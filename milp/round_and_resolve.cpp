@@ -1,5 +1,7 @@
 #include "milp/round_and_resolve.hpp"
 
+#include "milp/propagated_rounding.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -38,7 +40,7 @@ std::optional<std::vector<double>> roundAndResolve(DiveContext& ctx, std::vector
       fractional.push_back({distance, static_cast<int>(j)});
       continue;
     }
-    const double v = std::clamp(std::round(x[j]), std::ceil(lo[j]), std::floor(up[j]));
+    const double v = PropagatedRounding::nearest(x[j], lo[j], up[j]);
     if (!fixAt(static_cast<int>(j), v, lo, up, integral)) return std::nullopt;
   }
   if (!integral.empty() && ctx.propagator.propagate(lo, up, integral, false, changed) !=
@@ -46,10 +48,7 @@ std::optional<std::vector<double>> roundAndResolve(DiveContext& ctx, std::vector
     return std::nullopt;
   std::sort(fractional.begin(), fractional.end());
 
-  // A failed step is undone from a copy of the bounds that is kept equal to them between steps;
-  // only the columns a step changed are copied back (or forward), so a step costs its changes.
-  std::vector<double> lo_kept = lo, up_kept = up;
-  std::vector<int> seed(1);
+  PropagatedRounding rounding(ctx.propagator, lo, up);
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::duration<double>(std::min(ctx.time_left,
                                                                ctx.options.round_and_resolve_seconds));
@@ -57,24 +56,7 @@ std::optional<std::vector<double>> roundAndResolve(DiveContext& ctx, std::vector
     const int j = fractional[step].second;
     if ((step & 63) == 63 && std::chrono::steady_clock::now() > deadline) return std::nullopt;
     if (lo[j] == up[j]) continue;  // fixed by the propagation of earlier roundings
-    const double nearest = std::clamp(std::round(x[j]), std::ceil(lo[j]), std::floor(up[j]));
-    // The other side of x_j, in case the nearest value propagates to an empty domain.
-    const double other = nearest > x[j] ? nearest - 1.0 : nearest + 1.0;
-    bool fixed = false;
-    for (const double v : {nearest, other}) {
-      if (v < lo[j] || v > up[j]) continue;
-      changed.assign(1, j);
-      lo[j] = up[j] = v;
-      seed[0] = j;
-      fixed = ctx.propagator.propagate(lo, up, seed, false, changed) ==
-              DomainPropagator::Outcome::Feasible;
-      for (const int c : changed) {  // keep the copy, or undo the step
-        if (fixed) lo_kept[c] = lo[c], up_kept[c] = up[c];
-        else lo[c] = lo_kept[c], up[c] = up_kept[c];
-      }
-      if (fixed) break;
-    }
-    if (!fixed) {
+    if (!rounding.fix(j, x[j])) {
       if (ctx.options.verbosity > 0)
         std::fprintf(stderr, "milp: round-and-resolve: no value of column %d propagates\n", j);
       return std::nullopt;
