@@ -26,25 +26,37 @@ DualSimplex::DualSimplex(SimplexState& state, const Options& options, SolveBudge
 // ---- CHUZR: dual steepest edge pricing --------------------------------------------------------
 // Pick the basic variable maximizing infeasibility^2 / w_r, where w_r = ||e_r^T B^{-1}||^2
 // (Forrest & Goldfarb 1992, "steepest edge simplex algorithms for linear programming").
-int DualSimplex::chooseRow() const {
+// The candidates are the listed rows (every row turned infeasible since the last full
+// computation; the feasible ones leave the list here). Ties go to the lowest position, as a
+// scan of all m rows would find them.
+int DualSimplex::chooseRow() {
   const bool dantzig = opt_.pricing == DualPricing::Dantzig;
   const double* e = infeasibility_.data();
   const double* w = weights_.data();
   int best = -1;
   double best_score = 0.0;
-  for (int r = 0; r < s_.m; ++r) {
-    if (e[r] == 0.0) continue;
+  std::size_t kept = 0;
+  for (std::size_t t = 0; t < infeasible_rows_.size(); ++t) {
+    const int r = infeasible_rows_[t];
+    if (e[r] == 0.0) {
+      listed_[r] = 0;
+      continue;
+    }
+    infeasible_rows_[kept++] = r;
     const double score = dantzig ? e[r] : e[r] / w[r];
-    if (score > best_score) {
+    if (score > best_score || (score == best_score && r < best)) {
       best_score = score;
       best = r;
     }
   }
+  infeasible_rows_.resize(kept);
   return best;
 }
 
 void DualSimplex::computeInfeasibilities() {
   infeasibility_.resize(s_.m);
+  listed_.assign(s_.m, 0);
+  infeasible_rows_.clear();
   for (int r = 0; r < s_.m; ++r) updateInfeasibility(r);
 }
 

@@ -78,8 +78,9 @@ class DualSimplex {
   void resetWeights() { s_.dual_weights.clear(); }
 
  private:
-  int chooseRow() const;                       // CHUZR
-  /// infeasibility_[r] from the value of the variable at basis position r.
+  int chooseRow();                             // CHUZR
+  /// infeasibility_[r] from the value of the variable at basis position r; an infeasible row
+  /// joins the candidate list.
   void updateInfeasibility(int r) {
     const int v = s_.basic[r];
     const double tol = opt_.primal_feasibility_tol;
@@ -87,6 +88,10 @@ class DualSimplex {
     if (s_.x[v] < s_.lower[v] - tol) e = s_.lower[v] - s_.x[v];
     else if (s_.x[v] > s_.upper[v] + tol) e = s_.x[v] - s_.upper[v];
     infeasibility_[r] = e * e;
+    if (e != 0.0 && !listed_[r]) {
+      listed_[r] = 1;
+      infeasible_rows_.push_back(r);
+    }
   }
   void computeInfeasibilities();
   int chooseColumn(int r, double delta);       // CHUZC (bound flipping ratio test)
@@ -105,6 +110,11 @@ class DualSimplex {
   /// within the tolerance), kept current wherever x_B changes: CHUZR then streams over two
   /// arrays by position instead of gathering x, lower and upper through basic[].
   std::vector<double> infeasibility_;
+  /// The CHUZR candidates: a superset of the infeasible positions (listed_[r] marks them), so
+  /// that CHUZR costs the infeasible rows, not all m (the infeasibility list of HiGHS' CHUZR,
+  /// Hall & McKinnon 2005).
+  std::vector<int> infeasible_rows_;
+  std::vector<char> listed_;
   // The vectors of an iteration are scattered (lp/scattered_vector.hpp): every update loops
   // over their listed entries only (Hall & McKinnon 2005).
   ScatteredVector rho_;          ///< row r of B^{-1}

@@ -25,6 +25,12 @@ enum class BasisStatus : std::int8_t {
 struct Basis {
   std::vector<BasisStatus> columns;
   std::vector<BasisStatus> rows;
+  /// The dual steepest edge weights ||e_r^T B^{-1}||^2 the solver held for this basis (of its
+  /// scaled LP), one per basic variable in increasing variable order (columns, then rows), or
+  /// empty. They depend on the basis alone, not on the bounds, so a warm start from this basis
+  /// (a branch-and-bound child, a strong-branching LP) prices with them instead of restarting
+  /// from unit weights. A basis of another size or origin ignores them.
+  std::vector<double> dual_edge_weights;
   bool empty() const { return columns.empty() && rows.empty(); }
 };
 

@@ -102,6 +102,9 @@ void SimplexState::setBasis(const Basis& b) {
     else if (st == BasisStatus::AtUpper) st = BasisStatus::AtLower;
     place(n + i, st);
   }
+  // The weights follow the basic variables in the order just placed (increasing index).
+  const bool weights_fit = static_cast<int>(basic.size()) == m &&
+                           static_cast<int>(b.dual_edge_weights.size()) == m;
   // Too few basic variables: fill with logicals of rows (the factorization repairs dependence).
   for (int i = 0; i < m && static_cast<int>(basic.size()) < m; ++i) {
     if (position[n + i] >= 0) continue;
@@ -110,10 +113,11 @@ void SimplexState::setBasis(const Basis& b) {
   }
   updates_since_refactor = 0;
   factor_valid = false;
-  dual_weights.clear();
+  if (weights_fit) dual_weights = b.dual_edge_weights;
+  else dual_weights.clear();
 }
 
-Basis SimplexState::exportBasis() const {
+Basis SimplexState::exportBasis(bool with_weights) const {
   Basis b;
   b.columns.resize(n);
   b.rows.resize(m);
@@ -134,6 +138,11 @@ Basis SimplexState::exportBasis() const {
     if (s == BasisStatus::AtLower) s = BasisStatus::AtUpper;
     else if (s == BasisStatus::AtUpper) s = BasisStatus::AtLower;
     b.rows[i] = s;
+  }
+  if (with_weights && static_cast<int>(dual_weights.size()) == m) {
+    b.dual_edge_weights.reserve(m);
+    for (int v = 0; v < n + m; ++v)
+      if (position[v] >= 0) b.dual_edge_weights.push_back(dual_weights[position[v]]);
   }
   return b;
 }

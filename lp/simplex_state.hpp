@@ -60,8 +60,10 @@ class SimplexState {
   /// The slack basis: every logical basic, structurals at a finite bound (or 0 if free).
   void setSlackBasis();
   /// A basis given by statuses (sizes n and m); repaired to have exactly m basic variables.
+  /// Its dual edge weights are taken when it lists exactly m basic variables and m weights.
   void setBasis(const Basis& basis);
-  Basis exportBasis() const;
+  /// The statuses; with `with_weights` also the dual steepest edge weights, when current.
+  Basis exportBasis(bool with_weights = false) const;
 
   /// Time for a fresh factorization: the update count reached `interval`, or the updates
   /// stored grew past `eta_ratio` times the size of the LU factors (then every FTRAN/BTRAN pays more

@@ -158,7 +158,7 @@ struct ScaledLp {
     for (int i = 0; i < m; ++i) s.y[i] = y[i] * row_scale[i];
     s.d.resize(n);
     for (int j = 0; j < n; ++j) s.d[j] = state.d[j] / col_scale[j];
-    s.basis = state.exportBasis();
+    s.basis = state.exportBasis(true);
     return s;
   }
 

@@ -160,6 +160,14 @@ class BranchAndBound {
     return std::max<std::int64_t>(opt_.dive_iterations,
                                   static_cast<std::int64_t>(factor * static_cast<double>(root)));
   }
+  /// Simplex iterations the next dive may take: at most dive_iterations, and what the quota
+  /// (Options::dive_iteration_quota) leaves of the solve's other LP iterations.
+  std::int64_t diveAllowance() const {
+    const double others = static_cast<double>(lp_.iterations - dive_lp_iterations_);
+    const auto quota = static_cast<std::int64_t>(opt_.dive_iteration_quota * others) +
+                       opt_.dive_iteration_offset - dive_lp_iterations_;
+    return std::min(opt_.dive_iterations, quota);
+  }
   bool tryCandidate(const std::vector<double>& x, bool heuristic) {
     return offer(x, heuristic) == Candidate::Accepted;
   }
@@ -238,6 +246,7 @@ class BranchAndBound {
   double pump_seconds_ = 0.0;
   bool pump_done_ = false;
   std::int64_t root_iterations_ = 0;
+  std::int64_t dive_lp_iterations_ = 0;  ///< simplex iterations of all dives so far
   std::vector<double> pump_x_, pump_lo_, pump_up_;
   std::vector<int> changed_, seeds_;
   std::vector<char> mark_;
@@ -525,9 +534,12 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
         if (auto p = rounding_.round(r.x, opt_.integrality_tol)) tryCandidate(*p, true);
       }
       if (node.depth == 0 && cut_round > 0 && !has_inc_) tryRoundAndResolve(r);
-      if (opt_.diving && (node.depth == 0 || res_.nodes % opt_.dive_frequency == 0)) {
+      if (opt_.diving && (node.depth == 0 || res_.nodes % opt_.dive_frequency == 0) &&
+          diveAllowance() > 0) {
         DiveContext ctx{lp_, prop_, is_int_, sos_, opt_, sigma_, pruneThreshold(), timeLeft()};
-        if (auto p = fractionalDive(ctx, lo_, up_, r.x)) tryCandidate(*p, true);
+        const std::int64_t before = lp_.iterations;
+        if (auto p = fractionalDive(ctx, lo_, up_, r.x, diveAllowance())) tryCandidate(*p, true);
+        dive_lp_iterations_ += lp_.iterations - before;
         lp_.syncBounds(lo_, up_);
         lp_.setBasis(r.basis);
       }

@@ -44,7 +44,8 @@ std::optional<std::vector<double>> SimpleRounding::round(const std::vector<doubl
 }
 
 std::optional<std::vector<double>> fractionalDive(DiveContext& ctx, std::vector<double> lo,
-                                                  std::vector<double> up, std::vector<double> x) {
+                                                  std::vector<double> up, std::vector<double> x,
+                                                  std::int64_t iteration_limit) {
   const Options& opt = ctx.options;
   std::int64_t iterations = 0;
   std::vector<int> changed, seed(1);
@@ -103,7 +104,7 @@ std::optional<std::vector<double>> fractionalDive(DiveContext& ctx, std::vector<
       ctx.lp.syncBounds(lo, up);
       const std::int64_t before = ctx.lp.iterations;
       const lp::Result r = ctx.lp.solve(ctx.time_left, std::max<std::int64_t>(
-                                                           1, opt.dive_iterations - iterations));
+                                                           1, iteration_limit - iterations));
       iterations += ctx.lp.iterations - before;
       if (r.status != core::Status::Optimal) {
         if (r.status == core::Status::Infeasible) continue;
@@ -113,7 +114,7 @@ std::optional<std::vector<double>> fractionalDive(DiveContext& ctx, std::vector<
       x = r.x;
       solved = true;
     }
-    if (!solved || iterations >= opt.dive_iterations) return std::nullopt;
+    if (!solved || iterations >= iteration_limit) return std::nullopt;
   }
   return std::nullopt;
 }

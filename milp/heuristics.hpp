@@ -44,10 +44,11 @@ struct DiveContext {
   double time_left;
 };
 
-/// Dives from the node LP solution x (bounds lo, up are copied). Leaves the LP with changed
-/// bounds and basis: the caller restores both.
+/// Dives from the node LP solution x (bounds lo, up are copied), within iteration_limit
+/// simplex iterations. Leaves the LP with changed bounds and basis: the caller restores both.
 std::optional<std::vector<double>> fractionalDive(DiveContext& ctx, std::vector<double> lo,
                                                   std::vector<double> up,
-                                                  std::vector<double> x);
+                                                  std::vector<double> x,
+                                                  std::int64_t iteration_limit);
 
 }  // namespace discern::milp

@@ -143,6 +143,12 @@ struct Options {
   int dive_frequency = 20;
   int dive_max_depth = 100;   ///< bound changes per dive
   std::int64_t dive_iterations = 2000;  ///< simplex iterations per dive
+  /// All dives together may take dive_iteration_quota times the other LP iterations of the
+  /// solve, plus dive_iteration_offset (the LP iteration quota of SCIP's diving heuristics,
+  /// maxlpiterquot 0.05 and maxlpiterofs 1000; Achterberg 2007, Sec. 9.2): a dive is skipped
+  /// once they have, and takes at most what is left.
+  double dive_iteration_quota = 0.05;
+  std::int64_t dive_iteration_offset = 1000;
 
   // ---- LP engine ------------------------------------------------------------------------
   lp::Options lp;

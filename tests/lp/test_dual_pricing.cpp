@@ -58,3 +58,58 @@ TEST_CASE("DSE weights follow the exact row norms of B^{-1}", "[pricing]") {
     CHECK(worstWeightError(p, iterations) < 1e-8);
   }
 }
+
+// A basis exported with its weights (SimplexState::exportBasis(true), as lp::Result::basis) and
+// set into a fresh state must give every basic variable the weight of its own row of B^{-1}:
+// the positions are renumbered by setBasis, so a weight that followed its position rather
+// than its variable would miss the exact norms of the new factorization.
+TEST_CASE("Exported DSE weights follow their basic variables into a warm start", "[pricing]") {
+  const auto name = GENERATE(as<std::string>{}, "afiro", "sc50a", "adlittle", "share2b", "scagr7");
+  const lp::LpProblem p =
+      lp::LpProblem::fromModel(core::readMps(std::string(DISCERN_DATA_DIR) + "/netlib/" + name + ".mps.gz"));
+  lp::SimplexState state;
+  state.load(p);
+  lp::Options options;
+  options.perturb_costs = false;
+  options.refactor_interval = 1000;
+  lp::SolveBudget budget;
+  budget.time_limit = 60;
+  budget.iteration_limit = 20;
+  state.refactorize();
+  state.placeNonbasicAtBounds();
+  state.computeDuals();
+  lp::DualSimplex dual(state, options, budget);
+  if (state.maxDualInfeasibility(true) <= options.dual_feasibility_tol) dual.runPhase2();
+  else dual.runPhase1();
+  REQUIRE(budget.iterations > 0);
+
+  CHECK(state.exportBasis().dual_edge_weights.empty());  // only on request
+  const lp::Basis basis = state.exportBasis(true);
+  REQUIRE(static_cast<int>(basis.dual_edge_weights.size()) == state.m);
+
+  lp::SimplexState warm;
+  warm.load(p);
+  warm.setBasis(basis);
+  warm.refactorize();
+  REQUIRE(static_cast<int>(warm.dual_weights.size()) == warm.m);
+  // The positions really moved (else the check below would not tell variable from position).
+  CHECK(warm.basic != state.basic);
+  double worst = 0.0;
+  std::vector<double> row(warm.m);
+  for (int r = 0; r < warm.m; ++r) {
+    std::fill(row.begin(), row.end(), 0.0);
+    row[r] = 1.0;
+    warm.factor.btran(row);
+    double exact = 0.0;
+    for (double v : row) exact += v * v;
+    worst = std::max(worst, std::abs(warm.dual_weights[r] - exact) / (1.0 + exact));
+  }
+  INFO(name);
+  CHECK(worst < 1e-8);
+
+  // Weights of another size are not taken.
+  lp::Basis short_basis = basis;
+  short_basis.dual_edge_weights.pop_back();
+  warm.setBasis(short_basis);
+  CHECK(warm.dual_weights.empty());
+}
