@@ -15,6 +15,10 @@ constexpr double kMinWeight = 1e-12;
 /// Relative disagreement between alpha_rq from the row (BTRAN) and from the column (FTRAN)
 /// beyond which the factorization is considered inaccurate (HiGHS uses a similar test).
 constexpr double kPivotAgreement = 1e-7;
+/// Optimality is confirmed on values recomputed from the updated factors when their test
+/// solve (SimplexState::factorSolveError) is this accurate; on fresh factors otherwise (the
+/// "no unnecessary rebuild refactor" of HiGHS, its tolerance 1e-8).
+constexpr double kConfirmSolveError = 1e-8;
 /// A basis visited this often ends phase 2 as Cycling (lp/basis_cycle_detector.hpp).
 constexpr int kCycleRepeats = 4;
 }  // namespace
@@ -194,8 +198,9 @@ SimplexOutcome DualSimplex::runPhase2() {
 
     const int r = chooseRow();
     if (r < 0) {
-      if (!fresh) {  // confirm optimality on fresh values
-        refactorAndRecompute();
+      if (!fresh) {  // confirm optimality on fresh values, from fresh factors if need be
+        if (s_.factorSolveError() <= kConfirmSolveError) recompute();
+        else refactorAndRecompute();
         fresh = true;
         continue;
       }

@@ -147,6 +147,23 @@ Basis SimplexState::exportBasis(bool with_weights) const {
   return b;
 }
 
+double SimplexState::factorSolveError() const {
+  if (m == 0) return 0.0;
+  const int count = std::min(m, 50);
+  ScatteredVector b;
+  b.resize(m);
+  std::vector<double> known(m, 0.0);
+  for (int t = 0; t < count; ++t) {
+    const int k = static_cast<int>(static_cast<long>(t) * m / count);  // spread over the positions
+    known[k] = 1.0 + (t % 7) / 7.0;
+    addColumn(basic[k], known[k], b);
+  }
+  factor.ftran(b);
+  double error = 0.0;
+  for (int k = 0; k < m; ++k) error = std::max(error, std::abs(b.value[k] - known[k]));
+  return error;
+}
+
 int SimplexState::refactorize() {
   std::vector<int> before = basic;
   const int swaps = factor.factorize(basic);

@@ -108,6 +108,10 @@ class SimplexState {
   void addColumn(int v, double scale, std::vector<double>& out) const;
   /// The same for a scattered vector built by clear() and add() (lp/scattered_vector.hpp).
   void addColumn(int v, double scale, ScatteredVector& out) const;
+  /// A cheap test of the factors with their updates (HiGHS' factorSolveError): B x = b for a
+  /// known x with at most 50 nonzeros (b formed from the basic columns), solved by FTRAN;
+  /// returns max |x - x_solved|.
+  double factorSolveError() const;
   /// Entry of row i in the row computation: alpha_v = rho^T a_v for one variable.
   double columnDot(int v, const std::vector<double>& rho) const;
 

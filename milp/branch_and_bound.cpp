@@ -827,6 +827,7 @@ Result BranchAndBound::run() {
 
   res_.seconds = elapsed();
   res_.lp_iterations = lp_.iterations + pump_iterations_;
+  res_.dive_lp_iterations = dive_lp_iterations_;
   res_.time_in_lp = lp_.seconds + pump_seconds_;
   res_.strong_branch_lps = sb_stats_.lps;
   res_.coefficients_tightened = tightened_;

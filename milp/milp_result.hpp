@@ -32,6 +32,7 @@ struct Result {
   std::int64_t nodes = 0;          ///< nodes whose LP was solved (or pruned before it)
   std::int64_t open_nodes = 0;     ///< left in the queue at the end
   std::int64_t lp_iterations = 0;  ///< all simplex iterations (nodes, strong branching, dives)
+  std::int64_t dive_lp_iterations = 0;  ///< of those, the fractional dives' (Options::dive_iteration_quota)
   std::int64_t strong_branch_lps = 0;
   std::vector<Cut> root_cuts;      ///< with Options::keep_root_cuts: the cuts added at the root
   std::int64_t cuts_added = 0;     ///< root cuts (cover, Gomory, c-MIR) added to the LP

@@ -113,3 +113,39 @@ TEST_CASE("Exported DSE weights follow their basic variables into a warm start",
   warm.setBasis(short_basis);
   CHECK(warm.dual_weights.empty());
 }
+
+// The factor test behind the optimality confirmation without refactorization (HiGHS' "no
+// unnecessary rebuild refactor"): small on the updated factors of a real solve, large once B
+// no longer is what was factored.
+TEST_CASE("factorSolveError tells accurate updated factors from stale ones", "[pricing]") {
+  const auto name = GENERATE(as<std::string>{}, "afiro", "sc50a", "adlittle", "share2b", "scagr7");
+  const lp::LpProblem p =
+      lp::LpProblem::fromModel(core::readMps(std::string(DISCERN_DATA_DIR) + "/netlib/" + name + ".mps.gz"));
+  lp::SimplexState state;
+  state.load(p);
+  lp::Options options;
+  options.refactor_interval = 1000;  // the updates stay in the factors
+  lp::SolveBudget budget;
+  budget.time_limit = 60;
+  budget.iteration_limit = 30;
+  state.refactorize();
+  state.placeNonbasicAtBounds();
+  state.computeDuals();
+  lp::DualSimplex dual(state, options, budget);
+  if (state.maxDualInfeasibility(true) <= options.dual_feasibility_tol) dual.runPhase2();
+  else dual.runPhase1();
+  INFO(name << ": " << state.updates_since_refactor << " updates");
+  REQUIRE(state.updates_since_refactor > 0);
+  CHECK(state.factorSolveError() < 1e-9);
+  // B changes under the factors: a basic structural column among the tested positions (every
+  // (m / 50)-th) is scaled by 2.
+  int structural = -1;
+  const int count = std::min(state.m, 50);
+  for (int t = 0; t < count && structural < 0; ++t) {
+    const int v = state.basic[static_cast<int>(static_cast<long>(t) * state.m / count)];
+    if (v < state.n) structural = v;
+  }
+  REQUIRE(structural >= 0);
+  for (int t = state.a.start[structural]; t < state.a.start[structural + 1]; ++t) state.a.value[t] *= 2.0;
+  CHECK(state.factorSolveError() > 1e-3);
+}

@@ -56,3 +56,33 @@ TEST_CASE("MIPLIB 3 subset solved to the reference optimum", "[milp][miplib]") {
     REQUIRE(r.lp_iterations > 0);
   }
 }
+
+// The dives of lseu and stein27 (trees of over a thousand nodes, a dive every 20) stay within
+// Options::dive_iteration_quota of the other LP iterations; with a quota of 0 and an offset of
+// 50 they take at most 50 iterations in all, and the optimum is the same.
+TEST_CASE("MIPLIB 3 dives keep to their LP iteration quota", "[milp][miplib]") {
+  const std::string dir = std::string(DISCERN_DATA_DIR) + "/miplib3";
+  const auto optima = readOptima(dir + "/OPTIMA.txt");
+  for (const char* name : {"lseu", "stein27"}) {
+    INFO(name);
+    const core::Model m = core::readMps(dir + "/" + name + ".mps.gz");
+    for (const bool tight : {false, true}) {
+      milp::Options o;
+      o.time_limit = 30;
+      if (tight) {
+        o.dive_iteration_quota = 0.0;
+        o.dive_iteration_offset = 50;
+      }
+      const milp::Result r = milp::solve(m, o);
+      INFO("tight " << tight << ": dives " << r.dive_lp_iterations << " of " << r.lp_iterations
+                    << " iterations, " << r.nodes << " nodes");
+      REQUIRE(r.status == core::Status::Optimal);
+      CHECK(std::abs(r.objective - optima.at(name)) <= 1e-6 * std::max(1.0, std::abs(optima.at(name))));
+      CHECK(r.dive_lp_iterations > 0);
+      const auto others = static_cast<double>(r.lp_iterations - r.dive_lp_iterations);
+      CHECK(r.dive_lp_iterations <=
+            static_cast<std::int64_t>(o.dive_iteration_quota * others) + o.dive_iteration_offset);
+      if (tight) CHECK(r.dive_lp_iterations <= 50);
+    }
+  }
+}

@@ -99,6 +99,12 @@ TEST_CASE("random tiny MILPs agree with brute-force enumeration", "[milp][random
     o.sos_first = t % 6 != 1;
     o.sos_strong_candidates = t % 8 == 5 ? 0 : t % 8 == 6 ? 6 : 2;
     const milp::Result r = milp::solve(m, o);
+    // The dives stay within their quota of the other LP iterations (none when disabled).
+    CHECK(r.dive_lp_iterations <=
+          static_cast<std::int64_t>(o.dive_iteration_quota *
+                                    static_cast<double>(r.lp_iterations - r.dive_lp_iterations)) +
+              o.dive_iteration_offset);
+    if (!o.diving) CHECK(r.dive_lp_iterations == 0);
     INFO("instance " << t << ": " << m.numColumns() << " columns, " << m.numRows() << " rows, "
                      << m.sosSets().size() << " SOS; status " << core::toString(r.status));
     with_sos += !m.sosSets().empty();
