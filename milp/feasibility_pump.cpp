@@ -154,7 +154,9 @@ std::optional<std::vector<double>> Pump::solveFixed(const Rounding& r, std::int6
 lp::Result Pump::solveWithin(std::int64_t budget, PumpStats& st) {
   const double left = std::chrono::duration<double>(deadline_ - std::chrono::steady_clock::now()).count();
   lp_.options().time_limit = std::max(0.0, left);
-  lp_.options().iteration_limit = std::max<std::int64_t>(1, budget - st.iterations);
+  // A pass that has started is finished: an LP cut off at its iteration limit tells nothing,
+  // so each LP may take the whole budget (no new pass starts once the budget is used).
+  lp_.options().iteration_limit = std::max<std::int64_t>(1, budget);
   const lp::Result res = lp_.solve();
   st.iterations += res.iterations;
   return res;
