@@ -14,14 +14,19 @@ using namespace discern;
 
 namespace {
 
-/// Runs `iterations` dual simplex iterations on the slack basis and compares each DSE weight with
-/// the squared norm of the corresponding row of B^{-1}.
-double worstWeightError(const lp::LpProblem& problem, int iterations) {
-  lp::SimplexState state;
+lp::LpProblem netlib(const std::string& name) {
+  return lp::LpProblem::fromModel(
+      core::readMps(std::string(DISCERN_DATA_DIR) + "/netlib/" + name + ".mps.gz"));
+}
+
+/// Loads `problem` into `state` and runs `iterations` dual simplex iterations (phase 1 first if
+/// the slack basis is dual infeasible) without cost perturbation and without refactorization,
+/// so that the DSE weights and the factors carry their updates.
+void runDualIterations(const lp::LpProblem& problem, lp::SimplexState& state, int iterations) {
   state.load(problem);
   lp::Options options;
   options.perturb_costs = false;
-  options.refactor_interval = 1000;  // keep the updated weights (a refactorization keeps them too)
+  options.refactor_interval = 1000;
   lp::SolveBudget budget;
   budget.time_limit = 60;
   budget.iteration_limit = iterations;
@@ -29,10 +34,14 @@ double worstWeightError(const lp::LpProblem& problem, int iterations) {
   state.placeNonbasicAtBounds();
   state.computeDuals();
   lp::DualSimplex dual(state, options, budget);
-  const bool dual_feasible = state.maxDualInfeasibility(true) <= options.dual_feasibility_tol;
-  if (dual_feasible) dual.runPhase2();
+  if (state.maxDualInfeasibility(true) <= options.dual_feasibility_tol) dual.runPhase2();
   else dual.runPhase1();
   REQUIRE(budget.iterations > 0);
+}
+
+/// Largest relative difference between the state's DSE weights and the squared norms of the
+/// rows of B^{-1} (one fresh BTRAN per row).
+double worstWeightError(const lp::SimplexState& state) {
   REQUIRE(static_cast<int>(state.dual_weights.size()) == state.m);
   double worst = 0.0;
   std::vector<double> row(state.m);
@@ -51,11 +60,12 @@ double worstWeightError(const lp::LpProblem& problem, int iterations) {
 
 TEST_CASE("DSE weights follow the exact row norms of B^{-1}", "[pricing]") {
   const auto name = GENERATE(as<std::string>{}, "afiro", "sc50a", "adlittle", "share2b", "scagr7");
-  const lp::LpProblem p =
-      lp::LpProblem::fromModel(core::readMps(std::string(DISCERN_DATA_DIR) + "/netlib/" + name + ".mps.gz"));
+  const lp::LpProblem p = netlib(name);
   for (int iterations : {5, 20, 40}) {
     INFO(name << " after " << iterations << " iterations");
-    CHECK(worstWeightError(p, iterations) < 1e-8);
+    lp::SimplexState state;
+    runDualIterations(p, state, iterations);
+    CHECK(worstWeightError(state) < 1e-8);
   }
 }
 
@@ -65,23 +75,10 @@ TEST_CASE("DSE weights follow the exact row norms of B^{-1}", "[pricing]") {
 // than its variable would miss the exact norms of the new factorization.
 TEST_CASE("Exported DSE weights follow their basic variables into a warm start", "[pricing]") {
   const auto name = GENERATE(as<std::string>{}, "afiro", "sc50a", "adlittle", "share2b", "scagr7");
-  const lp::LpProblem p =
-      lp::LpProblem::fromModel(core::readMps(std::string(DISCERN_DATA_DIR) + "/netlib/" + name + ".mps.gz"));
+  INFO(name);
+  const lp::LpProblem p = netlib(name);
   lp::SimplexState state;
-  state.load(p);
-  lp::Options options;
-  options.perturb_costs = false;
-  options.refactor_interval = 1000;
-  lp::SolveBudget budget;
-  budget.time_limit = 60;
-  budget.iteration_limit = 20;
-  state.refactorize();
-  state.placeNonbasicAtBounds();
-  state.computeDuals();
-  lp::DualSimplex dual(state, options, budget);
-  if (state.maxDualInfeasibility(true) <= options.dual_feasibility_tol) dual.runPhase2();
-  else dual.runPhase1();
-  REQUIRE(budget.iterations > 0);
+  runDualIterations(p, state, 20);
 
   CHECK(state.exportBasis().dual_edge_weights.empty());  // only on request
   const lp::Basis basis = state.exportBasis(true);
@@ -91,21 +88,9 @@ TEST_CASE("Exported DSE weights follow their basic variables into a warm start",
   warm.load(p);
   warm.setBasis(basis);
   warm.refactorize();
-  REQUIRE(static_cast<int>(warm.dual_weights.size()) == warm.m);
   // The positions really moved (else the check below would not tell variable from position).
   CHECK(warm.basic != state.basic);
-  double worst = 0.0;
-  std::vector<double> row(warm.m);
-  for (int r = 0; r < warm.m; ++r) {
-    std::fill(row.begin(), row.end(), 0.0);
-    row[r] = 1.0;
-    warm.factor.btran(row);
-    double exact = 0.0;
-    for (double v : row) exact += v * v;
-    worst = std::max(worst, std::abs(warm.dual_weights[r] - exact) / (1.0 + exact));
-  }
-  INFO(name);
-  CHECK(worst < 1e-8);
+  CHECK(worstWeightError(warm) < 1e-8);
 
   // Weights of another size are not taken.
   lp::Basis short_basis = basis;
@@ -119,21 +104,8 @@ TEST_CASE("Exported DSE weights follow their basic variables into a warm start",
 // no longer is what was factored.
 TEST_CASE("factorSolveError tells accurate updated factors from stale ones", "[pricing]") {
   const auto name = GENERATE(as<std::string>{}, "afiro", "sc50a", "adlittle", "share2b", "scagr7");
-  const lp::LpProblem p =
-      lp::LpProblem::fromModel(core::readMps(std::string(DISCERN_DATA_DIR) + "/netlib/" + name + ".mps.gz"));
   lp::SimplexState state;
-  state.load(p);
-  lp::Options options;
-  options.refactor_interval = 1000;  // the updates stay in the factors
-  lp::SolveBudget budget;
-  budget.time_limit = 60;
-  budget.iteration_limit = 30;
-  state.refactorize();
-  state.placeNonbasicAtBounds();
-  state.computeDuals();
-  lp::DualSimplex dual(state, options, budget);
-  if (state.maxDualInfeasibility(true) <= options.dual_feasibility_tol) dual.runPhase2();
-  else dual.runPhase1();
+  runDualIterations(netlib(name), state, 30);
   INFO(name << ": " << state.updates_since_refactor << " updates");
   REQUIRE(state.updates_since_refactor > 0);
   CHECK(state.factorSolveError() < 1e-9);
