@@ -29,7 +29,8 @@ struct Basis {
   /// scaled LP), one per basic variable in increasing variable order (columns, then rows), or
   /// empty. They depend on the basis alone, not on the bounds, so a warm start from this basis
   /// (a branch-and-bound child, a strong-branching LP) prices with them instead of restarting
-  /// from unit weights. A basis of another size or origin ignores them.
+  /// from unit weights. A set of another size, or with a weight that is not a positive finite
+  /// number, is ignored; weights from another LP only make a worse start for the pricing.
   std::vector<double> dual_edge_weights;
   bool empty() const { return columns.empty() && rows.empty(); }
 };

@@ -102,9 +102,12 @@ void SimplexState::setBasis(const Basis& b) {
     else if (st == BasisStatus::AtUpper) st = BasisStatus::AtLower;
     place(n + i, st);
   }
-  // The weights follow the basic variables in the order just placed (increasing index).
-  const bool weights_fit = static_cast<int>(basic.size()) == m &&
-                           static_cast<int>(b.dual_edge_weights.size()) == m;
+  // The weights follow the basic variables in the order just placed (increasing index); a set
+  // of another size, or with a weight that is not a positive number, is not taken.
+  const bool weights_fit =
+      static_cast<int>(basic.size()) == m && static_cast<int>(b.dual_edge_weights.size()) == m &&
+      std::all_of(b.dual_edge_weights.begin(), b.dual_edge_weights.end(),
+                  [](double w) { return std::isfinite(w) && w > 0.0; });
   // Too few basic variables: fill with logicals of rows (the factorization repairs dependence).
   for (int i = 0; i < m && static_cast<int>(basic.size()) < m; ++i) {
     if (position[n + i] >= 0) continue;

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "core/mps.hpp"
@@ -92,11 +93,19 @@ TEST_CASE("Exported DSE weights follow their basic variables into a warm start",
   CHECK(warm.basic != state.basic);
   CHECK(worstWeightError(warm) < 1e-8);
 
-  // Weights of another size are not taken.
+  // Weights of another size, or not positive and finite, are not taken.
   lp::Basis short_basis = basis;
   short_basis.dual_edge_weights.pop_back();
   warm.setBasis(short_basis);
   CHECK(warm.dual_weights.empty());
+  for (const double bad : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    lp::Basis bad_basis = basis;
+    bad_basis.dual_edge_weights.back() = bad;
+    warm.setBasis(basis);
+    REQUIRE_FALSE(warm.dual_weights.empty());
+    warm.setBasis(bad_basis);
+    CHECK(warm.dual_weights.empty());
+  }
 }
 
 // The factor test behind the optimality confirmation without refactorization (HiGHS' "no
