@@ -142,17 +142,6 @@ ForrestTomlinLu::Extract ForrestTomlinLu::extract(void* symbolic_ptr, void* nume
   order_.resize(n);
   place_in_order_.resize(n);
   for (int k = 0; k < n; ++k) order_[k] = place_in_order_[k] = k;
-  spreading_places_.clear();
-  scale_only_.clear();
-  scale_only_pivot_.assign(n, 0);
-  for (int k = 0; k < n; ++k) {
-    if (u_col_len_[k] > 0) {
-      spreading_places_.push_back(k);
-    } else {
-      scale_only_.push_back(k);
-      scale_only_pivot_[k] = 1;
-    }
-  }
   eta_pivot_.clear();
   eta_start_.assign(1, 0);
   eta_index_.clear();
@@ -272,9 +261,6 @@ void ForrestTomlinLu::solveL(ScatteredVector& w, bool& listed, bool sparse) cons
 }
 
 // U w' = w, last pivot first: w_k /= u_kk, then column k spreads w_k to the rows above.
-// The plain loop visits only the places whose column spreads; a pivot with an empty column
-// (a slack's, typically most of them) takes nothing from the order, so its division is left
-// to one pass at the end.
 void ForrestTomlinLu::solveU(ScatteredVector& w, bool& listed, bool sparse) const {
   double* v = w.value.data();
   auto step = [&](int k) {
@@ -286,10 +272,8 @@ void ForrestTomlinLu::solveU(ScatteredVector& w, bool& listed, bool sparse) cons
   };
   stage(w, listed, sparse, uColumns(), static_cast<int>(kDenseReachFraction * n_), step,
         [&](auto& f) {
-          for (auto it = spreading_places_.rbegin(); it != spreading_places_.rend(); ++it)
-            if (const int k = order_[*it]; k >= 0) f(k);
-          for (int k : scale_only_)
-            if (scale_only_pivot_[k]) v[k] *= u_inverse_[k];
+          for (int place = static_cast<int>(order_.size()) - 1; place >= 0; --place)
+            if (order_[place] >= 0) f(order_[place]);
         });
 }
 
@@ -542,8 +526,6 @@ bool ForrestTomlinLu::update(int position, double alpha, double drop) {
   // Pivot p moves to the end of the order.
   order_[place_in_order_[p]] = -1;
   place_in_order_[p] = static_cast<int>(order_.size());
-  spreading_places_.push_back(place_in_order_[p]);  // whatever its column, by the generic step
-  scale_only_pivot_[p] = 0;
   order_.push_back(p);
   spike_.clear();
   spike_valid_ = false;

@@ -140,11 +140,6 @@ class ForrestTomlinLu {
   std::vector<double> u_diagonal_, u_inverse_;
   /// The pivot order of U (deleted places hold -1), and each pivot's place in it.
   std::vector<int> order_, place_in_order_;
-  /// For the plain U solve: the places (ascending) of pivots whose column spreads (nonempty at
-  /// extract(), and every place an update appended); the pivots with an empty column at
-  /// extract(), and a flag per pivot that it is still one of them (updates clear it).
-  std::vector<int> spreading_places_, scale_only_;
-  std::vector<char> scale_only_pivot_;
   // Row etas R_i = I - e_{p_i} r_i^T.
   std::vector<int> eta_pivot_, eta_start_{0}, eta_index_;
   std::vector<double> eta_value_;

@@ -60,7 +60,8 @@ class SimplexState {
   /// The slack basis: every logical basic, structurals at a finite bound (or 0 if free).
   void setSlackBasis();
   /// A basis given by statuses (sizes n and m); repaired to have exactly m basic variables.
-  /// Its dual edge weights are taken when it lists exactly m basic variables and m weights.
+  /// Its dual edge weights are taken when it lists exactly m basic variables and m weights,
+  /// all positive and finite.
   void setBasis(const Basis& basis);
   /// The statuses; with `with_weights` also the dual steepest edge weights, when current.
   Basis exportBasis(bool with_weights = false) const;

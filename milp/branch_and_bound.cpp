@@ -534,11 +534,12 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
         if (auto p = rounding_.round(r.x, opt_.integrality_tol)) tryCandidate(*p, true);
       }
       if (node.depth == 0 && cut_round > 0 && !has_inc_) tryRoundAndResolve(r);
+      const std::int64_t dive_limit = diveAllowance();
       if (opt_.diving && (node.depth == 0 || res_.nodes % opt_.dive_frequency == 0) &&
-          diveAllowance() > 0) {
+          dive_limit > 0) {
         DiveContext ctx{lp_, prop_, is_int_, sos_, opt_, sigma_, pruneThreshold(), timeLeft()};
         const std::int64_t before = lp_.iterations;
-        if (auto p = fractionalDive(ctx, lo_, up_, r.x, diveAllowance())) tryCandidate(*p, true);
+        if (auto p = fractionalDive(ctx, lo_, up_, r.x, dive_limit)) tryCandidate(*p, true);
         dive_lp_iterations_ += lp_.iterations - before;
         lp_.syncBounds(lo_, up_);
         lp_.setBasis(r.basis);
