@@ -206,14 +206,23 @@ class BranchAndBound {
   bool root_infeasible_ = false;  ///< probing at the root emptied it
   bool probing_progress_ = false; ///< the last root probing fixed or tightened a column
   int probing_only_rounds_ = 0;  ///< root rounds run on for probing's sake alone
-  /// Probing below the root stays on while it pays: while it has taken at most
-  /// opt_.probing_node_time_share of the time so far and, after opt_.probing_node_trial
-  /// rounds, at least opt_.probing_node_min_success of them gained something.
+  /// Probing below the root stays on while it pays: while its work is at most
+  /// opt_.probing_node_work_share of the work so far (its own plus the LP's, counted as in
+  /// milp_options.hpp, never timed) and, after opt_.probing_node_trial rounds, at least
+  /// opt_.probing_node_min_success of them gained something.
   bool nodeProbingPays() const {
-    return res_.time_in_node_probing <= opt_.probing_node_time_share * elapsed() &&
+    const double lp_work = lpIterationWork() * static_cast<double>(lp_.iterations + pump_iterations_);
+    const double probing_work = static_cast<double>(res_.node_probing_work);
+    return opt_.probing_node_work_share > 0.0 &&
+           probing_work <= opt_.probing_node_work_share * (lp_work + probing_work) &&
            (res_.node_probings < opt_.probing_node_trial ||
             res_.node_probing_gains >=
                 opt_.probing_node_min_success * static_cast<double>(res_.node_probings));
+  }
+  /// One simplex iteration in coefficient reads of propagation (milp_options.hpp).
+  double lpIterationWork() const {
+    return opt_.lp_iteration_work +
+           opt_.lp_iteration_nonzero_work * static_cast<double>(work_.matrix().nonzeros());
   }
   /// Below the root the binaries integral in the LP point are probed too while probing prunes
   /// nodes: after the trial, in at least opt_.probing_node_min_prunes of its rounds (where it
@@ -466,8 +475,10 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
       const std::vector<int> cols = prober_.binariesToProbe(
           r.x, lo_, up_, opt_.integrality_tol, opt_.probing_node_columns, probeIntegralAtNodes());
       const auto t0 = Clock::now();
+      const std::int64_t work0 = prop_.work();
       const ProbingOutcome o = prober_.probe(lo_, up_, cols, nullptr, 0.0, nullptr);
       res_.time_in_node_probing += std::chrono::duration<double>(Clock::now() - t0).count();
+      res_.node_probing_work += prop_.work() - work0;
       res_.probing_fixed += o.fixed;
       ++res_.node_probings;
       if (o.infeasible || o.fixed + o.tightened > 0) ++res_.node_probing_gains;

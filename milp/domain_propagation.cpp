@@ -91,6 +91,7 @@ bool DomainPropagator::tightenLower(int j, double v, std::vector<double>& lo,
 bool DomainPropagator::propagateRow(int i, std::vector<double>& lo, std::vector<double>& up,
                                     std::vector<int>& changed) {
   const int begin = rows_.start[i], end = rows_.start[i + 1];
+  work_ += end - begin;
   double minact = 0.0, maxact = 0.0;
   int mininf = 0, maxinf = 0;
   for (int k = begin; k < end; ++k) {
@@ -143,6 +144,7 @@ DomainPropagator::Outcome DomainPropagator::propagateSos(int s, std::vector<doub
                                                          std::vector<int>& changed) {
   const std::vector<int>& m = sos_members_[s];
   const int len = static_cast<int>(m.size());
+  work_ += len;
   int first = -1, last = -1, count = 0;
   for (int k = 0; k < len; ++k) {
     const int j = m[k];

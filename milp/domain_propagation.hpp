@@ -15,6 +15,7 @@
 ///     to it; two forced members of an SOS-1 (or non-adjacent ones of an SOS-2) empty the node.
 /// Tightenings feed back: a column whose bounds moved makes its rows (and sets) dirty again.
 /// Work arrays are sized once at construction.
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -34,6 +35,10 @@ class DomainPropagator {
   /// if `all` is set). Tightened columns are appended to `changed` (possibly repeated).
   Outcome propagate(std::vector<double>& lo, std::vector<double>& up, std::span<const int> seeds,
                     bool all, std::vector<int>& changed);
+
+  /// The work done so far, deterministic: the coefficients read by all row passes plus the
+  /// members read by all SOS passes. The search weighs node probing against the LP with it.
+  std::int64_t work() const { return work_; }
 
  private:
   bool propagateRow(int row, std::vector<double>& lo, std::vector<double>& up,
@@ -58,6 +63,7 @@ class DomainPropagator {
   std::vector<char> row_dirty_, sos_dirty_;
   std::vector<int> row_queue_, sos_queue_, row_work_, sos_work_;
   bool failed_ = false;
+  std::int64_t work_ = 0;
 };
 
 /// Reduced-cost tightening (Achterberg 2007, Sec. 7.7; Nemhauser & Wolsey): in minimisation form

@@ -56,6 +56,8 @@ class Pump {
   lp::Result solveWithin(std::int64_t budget, PumpStats& st);
   /// 1-cycle: moves the TT free columns farthest from x toward x; false if none differs.
   bool flip(Rounding& r, const std::vector<double>& x);
+  /// verbosity > 1: one line per pass (fractional columns, their summed distance to integrality).
+  void reportPass(int pass, const std::vector<double>& x, std::int64_t iterations) const;
   /// Longer cycle: random perturbation of the rounding.
   void perturb(Rounding& r, const std::vector<double>& x);
 
@@ -78,6 +80,17 @@ bool Pump::integral(const std::vector<double>& x) const {
   for (const SosSetView& s : ctx_.sos)
     if (sosViolated(s, x, ctx_.options.sos_zero_tol)) return false;
   return true;
+}
+
+void Pump::reportPass(int pass, const std::vector<double>& x, std::int64_t iterations) const {
+  int fractional = 0;
+  double sum = 0.0;
+  for (int j : free_) {
+    const double f = std::abs(x[j] - std::round(x[j]));
+    if (f > ctx_.options.integrality_tol) ++fractional, sum += f;
+  }
+  std::fprintf(stderr, "milp: pump pass %d: %d fractional (sum %.4g), %lld iterations\n", pass + 1,
+               fractional, sum, static_cast<long long>(iterations));
 }
 
 Rounding Pump::round(const std::vector<double>& x) const {
@@ -206,6 +219,7 @@ std::optional<std::vector<double>> Pump::run(std::vector<double> x, std::int64_t
     ++st.passes;
     if (res.status != core::Status::Optimal) break;
     x = res.x;
+    if (ctx_.options.verbosity > 1) reportPass(pass, x, res.iterations);
     if (integral(x)) {
       found = x;
       break;

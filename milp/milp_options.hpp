@@ -101,7 +101,16 @@ struct Options {
   double probing_node_min_prunes = 0.1;  ///< ... while this fraction of node probings prune
   int probing_node_trial = 100;     ///< node probings before its success rate is judged
   double probing_node_min_success = 0.05;  ///< fraction of node probings that must gain
-  double probing_node_time_share = 0.2;    ///< most share of the solve time it may take
+  /// Most share of the search's work node probing may take. The work is counted, not timed,
+  /// so a tree is the same on every run and machine: probing's is the coefficients its
+  /// propagation reads (DomainPropagator::work), the LP's is its simplex iterations, each
+  /// weighed as lp_iteration_work + lp_iteration_nonzero_work * nnz(A) coefficient reads.
+  double probing_node_work_share = 0.2;
+  /// Calibration (session 9, this machine): a coefficient read in propagation took 12-21 ns,
+  /// a node LP iteration 20-24 us on MIPLIB models with 400-2,000 nonzeros and 400 us on a
+  /// detection MILP with 108,460; 1,000 + nnz / 4 reads of 15 ns match these within 1.5x.
+  double lp_iteration_work = 1000.0;
+  double lp_iteration_nonzero_work = 0.25;
   bool gomory_cuts = true;          ///< Gomory mixed-integer cuts from the tableau (gomory_cuts.hpp)
   bool mir_cuts = true;             ///< c-MIR on aggregated rows (mir_cuts.hpp)
   bool sos_clique_cuts = true;      ///< SOS-1 conflict-graph clique cuts (sos_clique_cuts.hpp)

@@ -86,3 +86,46 @@ TEST_CASE("MIPLIB 3 dives keep to their LP iteration quota", "[milp][miplib]") {
     }
   }
 }
+
+// Node probing's budget is counted work (Options::probing_node_work_share), not time: the same
+// model solved twice takes the same tree (nodes, iterations, probing rounds and their work),
+// whatever else the machine runs. misc03 and p0201 probe below the root (hundreds of rounds);
+// a share of 0 switches node probing off, and a small share gives it less work than the default.
+TEST_CASE("MIPLIB 3 trees are repeatable: node probing's budget is counted work", "[milp][miplib]") {
+  const std::string dir = std::string(DISCERN_DATA_DIR) + "/miplib3";
+  const auto optima = readOptima(dir + "/OPTIMA.txt");
+  for (const char* name : {"misc03", "p0201"}) {
+    INFO(name);
+    const core::Model m = core::readMps(dir + "/" + name + ".mps.gz");
+    milp::Options o;
+    o.time_limit = 60;
+    const milp::Result a = milp::solve(m, o);
+    const milp::Result b = milp::solve(m, o);
+    INFO("nodes " << a.nodes << " / " << b.nodes << ", node probings " << a.node_probings
+                  << " / " << b.node_probings << ", work " << a.node_probing_work << " / "
+                  << b.node_probing_work);
+    REQUIRE(a.status == core::Status::Optimal);
+    REQUIRE(b.status == core::Status::Optimal);
+    CHECK(a.node_probings > 0);
+    CHECK(a.node_probing_work > 0);
+    CHECK(a.nodes == b.nodes);
+    CHECK(a.lp_iterations == b.lp_iterations);
+    CHECK(a.node_probings == b.node_probings);
+    CHECK(a.node_probing_work == b.node_probing_work);
+    CHECK(a.objective == b.objective);
+
+    o.probing_node_work_share = 0.0;
+    const milp::Result off = milp::solve(m, o);
+    REQUIRE(off.status == core::Status::Optimal);
+    CHECK(off.node_probings == 0);
+    CHECK(off.node_probing_work == 0);
+    CHECK(std::abs(off.objective - optima.at(name)) <= 1e-6 * std::max(1.0, std::abs(optima.at(name))));
+
+    o.probing_node_work_share = 0.01;
+    const milp::Result small = milp::solve(m, o);
+    REQUIRE(small.status == core::Status::Optimal);
+    INFO("share 0.01: node probings " << small.node_probings << ", work " << small.node_probing_work);
+    CHECK(small.node_probing_work < a.node_probing_work);
+    CHECK(std::abs(small.objective - optima.at(name)) <= 1e-6 * std::max(1.0, std::abs(optima.at(name))));
+  }
+}
