@@ -9,10 +9,17 @@
 /// the slope of the dual objective by |g_j| (u_j - l_j). The "long step" rule passes breakpoints
 /// while the slope stays positive (Fourer 1994; Maros 2003; Koberstein 2005, Alg. 3 and 4).
 /// Harris' two passes (Harris 1973) pick, among breakpoints within a relaxed bound, the one with
-/// the largest |g_j|, for numerical stability.
+/// the largest |g_j|, for numerical stability. A long step can still end in a group of tiny
+/// |g_j| only: then the step stops at the last earlier group whose largest |g_j| exceeds
+/// min(kLargeAlphaRelative max_j |g_j|, kLargeAlphaAbsolute) (HiGHS' chooseFinalLargeAlpha, there
+/// with 0.1 and 1; milder here, so that only pivots that would wreck the basis are avoided).
 #include <vector>
 
 namespace discern::lp {
+
+/// The large-alpha rule's threshold (see the file comment).
+inline constexpr double kLargeAlphaRelative = 1e-3;
+inline constexpr double kLargeAlphaAbsolute = 1e-2;
 
 struct RatioCandidate {
   int var;       ///< variable index

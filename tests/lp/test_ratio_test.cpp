@@ -57,17 +57,42 @@ TEST_CASE("all breakpoints passed with slope left means the dual is unbounded", 
   CHECK(r.entering == -1);
 }
 
+TEST_CASE("a last group of tiny pivots gives way to an earlier large one", "[ratio][bfrt]") {
+  // Var 1 (ratio 1, |g| 1, range 1) uses 1 of the slope 5; var 2 (ratio 2, |g| 1e-5, unbounded)
+  // ends the long step, but its pivot is below min(1e-3 * 1, 1e-2): var 1 enters at step 1
+  // instead and nothing flips (the large-alpha rule). Without var 1 the tiny pivot is all there is.
+  std::vector<RatioCandidate> c = {{2, 2e-5, 1e-5, kInf}, {1, 1.0, 1.0, 1.0}};
+  RatioTestResult r;
+  boundFlippingRatioTest(c, 5.0, 0.0, 0.0, r);
+  REQUIRE(r.entering >= 0);
+  CHECK(c[r.entering].var == 1);
+  CHECK(r.flips.empty());
+  CHECK(r.step == Approx(1.0));
+
+  std::vector<RatioCandidate> alone = {{2, 2e-5, 1e-5, kInf}};
+  boundFlippingRatioTest(alone, 5.0, 0.0, 0.0, r);
+  REQUIRE(r.entering == 0);
+  CHECK(r.step == Approx(2.0));
+}
+
 TEST_CASE("the long step maximizes the dual objective along the ray (random)", "[ratio][bfrt]") {
   // The dual objective along the step t is concave piecewise linear with slope
   //   slope(t) = slope0 - sum_{j: t_j < t} g_j range_j;
-  // the chosen step must be a breakpoint where the slope turns from positive to <= 0.
+  // the long step ends at the breakpoint where the slope turns from positive to <= 0. From
+  // there the large-alpha rule walks back to the last breakpoint whose |g| exceeds
+  // min(kLargeAlphaRelative max |g|, kLargeAlphaAbsolute) over the breakpoints up to the end:
+  // that one enters, the earlier flip. (A fifth of the |g| are drawn below 1e-4, so the rule
+  // moves the step in part of the trials.)
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(0.0, 1.0);
+  int moved = 0;  // trials in which the large-alpha rule took an earlier breakpoint
   for (int trial = 0; trial < 500; ++trial) {
     std::vector<RatioCandidate> c;
     const int k = 1 + trial % 12;
-    for (int j = 0; j < k; ++j)
-      c.push_back({j, u(rng) * 5, 0.1 + u(rng), u(rng) < 0.8 ? u(rng) * 3 : kInf});
+    for (int j = 0; j < k; ++j) {  // ratios dist/g in [0, 5], slope uses g * range in [0, 3]
+      const double g = u(rng) < 0.2 ? 1e-6 + 1e-4 * u(rng) : 0.1 + u(rng);
+      c.push_back({j, u(rng) * 5 * g, g, u(rng) < 0.8 ? u(rng) * 3 / g : kInf});
+    }
     const double slope0 = u(rng) * 6;
     const std::vector<RatioCandidate> original = c;
     RatioTestResult r;
@@ -76,13 +101,24 @@ TEST_CASE("the long step maximizes the dual objective along the ray (random)", "
     std::vector<RatioCandidate> s = original;
     std::sort(s.begin(), s.end(), [](auto& a, auto& b) { return a.dist / a.g < b.dist / b.g; });
     double slope = slope0;
-    int expected = -1;
-    for (const auto& cand : s) {
-      slope -= cand.g * cand.range;
+    int last = -1;
+    for (int q = 0; q < static_cast<int>(s.size()); ++q) {
+      slope -= s[q].g * s[q].range;
       if (!(slope > 0)) {
-        expected = cand.var;
+        last = q;
         break;
       }
+    }
+    int expected = -1;
+    if (last >= 0) {
+      double largest = 0.0;
+      for (int q = 0; q <= last; ++q) largest = std::max(largest, s[q].g);
+      const double threshold =
+          std::min(discern::lp::kLargeAlphaRelative * largest, discern::lp::kLargeAlphaAbsolute);
+      int q = last;
+      while (q > 0 && !(s[q].g > threshold)) --q;
+      expected = s[q].var;
+      if (q < last) ++moved;
     }
     INFO("trial " << trial);
     if (expected < 0) {
@@ -95,4 +131,5 @@ TEST_CASE("the long step maximizes the dual objective along the ray (random)", "
             static_cast<int>(std::find_if(s.begin(), s.end(), [&](auto& a) { return a.var == expected; }) - s.begin()));
     }
   }
+  CHECK(moved > 0);
 }
