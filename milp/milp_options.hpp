@@ -134,7 +134,10 @@ struct Options {
   bool rounding = true;       ///< simple (lock-based) rounding at every node
   /// Round-and-resolve (round_and_resolve.hpp) at the root until there is an incumbent.
   bool round_and_resolve = true;
-  double round_and_resolve_seconds = 5.0;  ///< time budget of its one-at-a-time roundings
+  /// Budget of its one-at-a-time roundings in propagation work (DomainPropagator::work,
+  /// coefficients read), so that it ends the same on every run: 3e8 reads are about 5 s here
+  /// (12-21 ns each).
+  double round_and_resolve_work = 3e8;
   /// Its LP may take this many times the root LP's iterations so far (at least dive_iterations):
   /// with every integer fixed it is a re-solve about as hard as the root's.
   double round_and_resolve_iteration_factor = 1.0;

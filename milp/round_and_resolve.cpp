@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
@@ -49,12 +50,15 @@ std::optional<std::vector<double>> roundAndResolve(DiveContext& ctx, std::vector
   std::sort(fractional.begin(), fractional.end());
 
   PropagatedRounding rounding(ctx.propagator, lo, up);
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration<double>(std::min(ctx.time_left,
-                                                               ctx.options.round_and_resolve_seconds));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(ctx.time_left);
+  const std::int64_t work_start = ctx.propagator.work();
+  auto overBudget = [&]() {
+    return static_cast<double>(ctx.propagator.work() - work_start) > ctx.options.round_and_resolve_work ||
+           std::chrono::steady_clock::now() > deadline;
+  };
   for (std::size_t step = 0; step < fractional.size(); ++step) {
     const int j = fractional[step].second;
-    if ((step & 63) == 63 && std::chrono::steady_clock::now() > deadline) return std::nullopt;
+    if ((step & 63) == 63 && overBudget()) return std::nullopt;
     if (lo[j] == up[j]) continue;  // fixed by the propagation of earlier roundings
     if (!rounding.fix(j, x[j])) {
       if (ctx.options.verbosity > 0)

@@ -20,7 +20,9 @@
 ///   SOS-1: all members but the largest |x_k| := 0;  SOS-2: all but the largest adjacent pair;
 ///   propagate; re-solve the LP with those bounds (warm, within iteration_limit).
 /// A step costs the bound changes it makes (a failed one is undone column by column), and the
-/// one-at-a-time roundings stop at Options::round_and_resolve_seconds.
+/// one-at-a-time roundings stop once their propagation has read Options::round_and_resolve_work
+/// coefficients (counted, so the outcome does not depend on the machine's speed or load), or
+/// at the time limit.
 /// Propagation is sound, so when the plain nearest rounding has a continuous completion, no
 /// step is ever undone and that rounding is what gets solved. The result is a candidate only:
 /// the caller verifies it (incumbent_check.hpp).

@@ -113,3 +113,44 @@ TEST_CASE("round and resolve: finds every feasible nearest rounding, and only fe
   CHECK(repaired > 0);
   CHECK(refused > 5);
 }
+
+// The one-at-a-time roundings stop at Options::round_and_resolve_work coefficients read by their
+// propagation (checked every 64 steps), not at a time: 200 binaries b_j, each tied to a
+// continuous c_j in [0, 1] by b_j - c_j = 0 and to its neighbour by b_j + b_{j+1} <= 1.5 (so
+// every rounding propagates), all at 0.5 in the given point. With the default budget a point
+// comes back (and passes the check); with a budget of 0 the roundings stop at step 64, and the
+// same call twice gives the same answer.
+TEST_CASE("round and resolve: the roundings' budget is counted propagation work", "[milp][heuristics]") {
+  core::Model m;
+  const int n = 200;
+  for (int j = 0; j < n; ++j) m.addColumn("b" + std::to_string(j), 0, 1, 0.0, core::VarType::Integer);
+  for (int j = 0; j < n; ++j) m.addColumn("c" + std::to_string(j), 0.0, 1.0, 0.0);
+  for (int j = 0; j < n; ++j) m.addRow("link" + std::to_string(j), 0, 0, {j, n + j}, {1.0, -1.0});
+  for (int j = 0; j + 1 < n; ++j) m.addRow("pair" + std::to_string(j), -kInf, 1.5, {j, j + 1}, {1.0, 1.0});
+  std::vector<double> x(2 * n, 0.5);
+  std::vector<char> is_int(2 * n, 0);
+  for (int j = 0; j < n; ++j) is_int[j] = 1;
+  const std::vector<milp::SosSetView> sos = milp::buildSosViews(m);
+  lp::Options lpo;
+  lpo.presolve = false;
+  for (const double budget : {3e8, 0.0}) {
+    INFO("budget " << budget);
+    milp::Options opt;
+    opt.round_and_resolve_work = budget;
+    milp::NodeLp node_lp(m, lpo);
+    REQUIRE(node_lp.solve(kInf, 100000).status == core::Status::Optimal);
+    milp::DomainPropagator propagator(m, opt);
+    milp::DiveContext ctx{node_lp, propagator, is_int, sos, opt, 1.0, kInf, 10.0};
+    const auto first = milp::roundAndResolve(ctx, m.colLower(), m.colUpper(), x, 100000);
+    const std::int64_t work = propagator.work();
+    const auto second = milp::roundAndResolve(ctx, m.colLower(), m.colUpper(), x, 100000);
+    CHECK(first.has_value() == second.has_value());
+    CHECK(propagator.work() == 2 * work);  // the same steps again
+    if (budget > 0.0) {
+      REQUIRE(first);
+      CHECK(milp::checkIncumbent(m, *first).ok);
+    } else {
+      CHECK_FALSE(first);
+    }
+  }
+}
