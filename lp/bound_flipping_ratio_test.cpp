@@ -23,13 +23,14 @@ void boundFlippingRatioTest(std::vector<RatioCandidate>& cand, double slope, dou
   result.entering = -1;
   result.flips.clear();
   result.step = 0.0;
-  // The groups of breakpoints the long step passes, in order: group k is
-  // cand[group_start[k], group_start[k + 1]). `cand[begin, end)` are those not yet grouped.
-  std::vector<std::size_t> group_start{0};
+  std::vector<std::size_t>& group_start = result.group_start;
+  group_start.assign(1, 0);
+  // `cand[begin, end)` are the breakpoints not yet grouped.
   std::size_t begin = 0;
   const std::size_t end = cand.size();
-  bool slope_used_up = false;
-  while (begin < end) {
+  while (true) {
+    // Every breakpoint passed with slope left: the dual is unbounded.
+    if (begin == end) return;
     // Harris pass 1: the largest step that keeps every remaining d_j within -dual_tol.
     double theta_max = std::numeric_limits<double>::infinity();
     for (std::size_t k = begin; k < end; ++k)
@@ -48,13 +49,9 @@ void boundFlippingRatioTest(std::vector<RatioCandidate>& cand, double slope, dou
     // Every variable of a group the slope outlasts flips and the step goes on past them. (A
     // slope that the flips use up to within the primal tolerance stops here: the leaving
     // variable reaches its bound.)
-    if (!(slope - reduction > primal_tol && std::isfinite(reduction))) {
-      slope_used_up = true;
-      break;
-    }
+    if (!(slope - reduction > primal_tol && std::isfinite(reduction))) break;
     slope -= reduction;
   }
-  if (!slope_used_up) return;  // every breakpoint passed with slope left: the dual is unbounded
   // Harris pass 2 with a large-alpha rule (HiGHS' HEkkDualRow::chooseFinalLargeAlpha): the last
   // group whose largest |g_j| exceeds min(kLargeAlphaRelative max_j |g_j|, kLargeAlphaAbsolute)
   // over all grouped breakpoints; its largest |g_j| enters and only the groups before it flip.
@@ -62,20 +59,16 @@ void boundFlippingRatioTest(std::vector<RatioCandidate>& cand, double slope, dou
   // hull detection LPs a last group of tiny |g_j| alone had driven basic values past 1e12
   // (4 regions, T = 25: 20,846 iterations before, 13,538 after). HiGHS' own threshold,
   // min(0.1 max, 1), shortened so many steps elsewhere that the detection trees grew (13%).
-  const std::size_t groups = group_start.size() - 1;
+  // The group holding the largest |g_j| always passes, so the walk back ends.
   double largest = 0.0;
-  for (std::size_t k = 0; k < group_start[groups]; ++k) largest = std::max(largest, cand[k].g);
+  for (std::size_t k = 0; k < begin; ++k) largest = std::max(largest, cand[k].g);
   const double threshold = std::min(kLargeAlphaRelative * largest, kLargeAlphaAbsolute);
-  std::size_t chosen_group = groups - 1, best = largestG(cand, group_start[groups - 1], group_start[groups]);
-  for (std::size_t gi = groups; gi-- > 0;) {
-    const std::size_t b = largestG(cand, group_start[gi], group_start[gi + 1]);
-    if (cand[b].g > threshold) {
-      chosen_group = gi;
-      best = b;
-      break;
-    }
-  }
-  for (std::size_t k = 0; k < group_start[chosen_group]; ++k) result.flips.push_back(static_cast<int>(k));
+  std::size_t group = group_start.size() - 1, best = 0;
+  do {
+    --group;
+    best = largestG(cand, group_start[group], group_start[group + 1]);
+  } while (!(cand[best].g > threshold) && group > 0);
+  for (std::size_t k = 0; k < group_start[group]; ++k) result.flips.push_back(static_cast<int>(k));
   result.entering = static_cast<int>(best);
   result.step = std::max(0.0, cand[best].dist / cand[best].g);
 }

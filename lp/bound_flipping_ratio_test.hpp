@@ -13,6 +13,7 @@
 /// |g_j| only: then the step stops at the last earlier group whose largest |g_j| exceeds
 /// min(kLargeAlphaRelative max_j |g_j|, kLargeAlphaAbsolute) (HiGHS' chooseFinalLargeAlpha, there
 /// with 0.1 and 1; milder here, so that only pivots that would wreck the basis are avoided).
+#include <cstddef>
 #include <vector>
 
 namespace discern::lp {
@@ -32,6 +33,9 @@ struct RatioTestResult {
   int entering = -1;      ///< candidate index of the entering variable; -1: the dual is unbounded
   std::vector<int> flips; ///< candidate indices of the variables that flip bounds
   double step = 0.0;      ///< the dual step t >= 0 at the entering breakpoint
+  /// The groups of breakpoints the long step reached: group k is candidates
+  /// [group_start[k], group_start[k + 1]). Kept here so repeated tests reuse its storage.
+  std::vector<std::size_t> group_start;
 };
 
 /// `slope` is the initial primal infeasibility |delta| of the leaving variable (> 0); the step

@@ -30,6 +30,11 @@ std::map<std::string, double> readOptima(const std::string& path) {
   return out;
 }
 
+/// |objective - reference| within 1e-6 relative (to max(1, |reference|)).
+bool atReference(double objective, double reference) {
+  return std::abs(objective - reference) <= 1e-6 * std::max(1.0, std::abs(reference));
+}
+
 }  // namespace
 
 TEST_CASE("MIPLIB 3 subset solved to the reference optimum", "[milp][miplib]") {
@@ -50,7 +55,7 @@ TEST_CASE("MIPLIB 3 subset solved to the reference optimum", "[milp][miplib]") {
     INFO(c.message);
     REQUIRE(c.ok);
     const double ref = optima.at(name);
-    REQUIRE(std::abs(r.objective - ref) <= 1e-6 * std::max(1.0, std::abs(ref)));
+    REQUIRE(atReference(r.objective, ref));
     REQUIRE(r.bound <= r.objective + 1e-6 * std::max(1.0, std::abs(ref)));
     REQUIRE(r.nodes >= 1);
     REQUIRE(r.lp_iterations > 0);
@@ -77,7 +82,7 @@ TEST_CASE("MIPLIB 3 dives keep to their LP iteration quota", "[milp][miplib]") {
       INFO("tight " << tight << ": dives " << r.dive_lp_iterations << " of " << r.lp_iterations
                     << " iterations, " << r.nodes << " nodes");
       REQUIRE(r.status == core::Status::Optimal);
-      CHECK(std::abs(r.objective - optima.at(name)) <= 1e-6 * std::max(1.0, std::abs(optima.at(name))));
+      CHECK(atReference(r.objective, optima.at(name)));
       CHECK(r.dive_lp_iterations > 0);
       const auto others = static_cast<double>(r.lp_iterations - r.dive_lp_iterations);
       CHECK(r.dive_lp_iterations <=
@@ -119,13 +124,13 @@ TEST_CASE("MIPLIB 3 trees are repeatable: node probing's budget is counted work"
     REQUIRE(off.status == core::Status::Optimal);
     CHECK(off.node_probings == 0);
     CHECK(off.node_probing_work == 0);
-    CHECK(std::abs(off.objective - optima.at(name)) <= 1e-6 * std::max(1.0, std::abs(optima.at(name))));
+    CHECK(atReference(off.objective, optima.at(name)));
 
     o.probing_node_work_share = 0.01;
     const milp::Result small = milp::solve(m, o);
     REQUIRE(small.status == core::Status::Optimal);
     INFO("share 0.01: node probings " << small.node_probings << ", work " << small.node_probing_work);
     CHECK(small.node_probing_work < a.node_probing_work);
-    CHECK(std::abs(small.objective - optima.at(name)) <= 1e-6 * std::max(1.0, std::abs(optima.at(name))));
+    CHECK(atReference(small.objective, optima.at(name)));
   }
 }
