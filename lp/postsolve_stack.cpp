@@ -45,6 +45,42 @@ void PostsolveStack::freeColumnSingleton(int row, int col, double coef, double d
   records_.push_back(r);
 }
 
+void PostsolveStack::parallelRow(int kept, int removed, double lambda, bool lower_from_removed,
+                                 bool upper_from_removed, bool fixed_after) {
+  Record r{Kind::ParallelRow, kept, removed, lambda};
+  r.lower_from_row = lower_from_removed;
+  r.upper_from_row = upper_from_removed;
+  r.fixed_after = fixed_after;
+  records_.push_back(r);
+}
+
+/// Parallel rows i (kept) and k = lambda * i (removed) (Andersen & Andersen 1995, sect. 3.5 and
+/// 4): the joined row's activity s = a_i x gives row k the activity lambda s. If the joined row
+/// is nonbasic at a bound that came from row k, row k is the active one: its logical turns
+/// nonbasic at its own matching bound (the same side for lambda > 0, the other for lambda < 0)
+/// and takes the price, y_k = y_i / lambda, y_i = 0, while row i's logical turns basic. Then
+/// a_k y_k = a_i y_i on every column that was present, so no reduced cost changes; the signs
+/// fit (y_i >= 0 at a lower bound becomes y_k >= 0 at k's lower bound for lambda > 0, y_k <= 0 at
+/// its upper bound for lambda < 0). Otherwise row k is inactive: y_k = 0, logical basic.
+/// For joined bounds that were equal, the sign of y_i says which side is active.
+void PostsolveStack::undoParallelRow(const Record& r, LpSolution& sol) const {
+  const int i = r.row, k = r.col;
+  sol.y[k] = 0.0;
+  sol.basis.rows[k] = BasisStatus::Basic;
+  BasisStatus& status_i = sol.basis.rows[i];
+  if (status_i == BasisStatus::Basic || status_i == BasisStatus::Free) return;
+  bool at_lower = status_i == BasisStatus::AtLower;
+  if (r.fixed_after) at_lower = sol.y[i] >= 0.0;
+  if (!(at_lower ? r.lower_from_row : r.upper_from_row)) {
+    status_i = at_lower ? BasisStatus::AtLower : BasisStatus::AtUpper;
+    return;
+  }
+  sol.basis.rows[k] = at_lower == (r.value > 0.0) ? BasisStatus::AtLower : BasisStatus::AtUpper;
+  sol.y[k] = sol.y[i] / r.value;
+  sol.y[i] = 0.0;
+  status_i = BasisStatus::Basic;
+}
+
 /// Free column singleton x_j in row i (Andersen & Andersen 1995, sect. 3.4):
 ///   x_j = (s - sum_k a_ik x_k) / a_ij,  y_i = c_j / a_ij,  d_j = 0,
 /// x_j basic and row i's logical nonbasic at the bound s. The other columns' d_k stay: their
@@ -121,6 +157,9 @@ void PostsolveStack::undo(const core::SparseMatrix& a, LpSolution& sol) const {
         break;
       case Kind::FreeColumnSingleton:
         undoFreeColumnSingleton(r, sol);
+        break;
+      case Kind::ParallelRow:
+        undoParallelRow(r, sol);
         break;
     }
   }

@@ -16,7 +16,10 @@
 ///
 /// Basis: every restored row brings exactly one basic variable: its own logical; or the column
 /// x_k it constrains (singleton row), which turns basic while the row's logical turns nonbasic;
-/// or the free column singleton x_j restored with it. Every other restored column is nonbasic.
+/// or the free column singleton x_j restored with it; or, for a parallel row k whose bound was
+/// the active one, the logical of the row i it was joined to (row k = lambda row i on the basic
+/// columns, so expanding B along the unit column of i's logical leaves the old B, row i's
+/// part scaled by lambda). Every other restored column is nonbasic.
 /// So the basis of the original has m basic variables, and the basis matrix stays nonsingular:
 /// it grows as [[B, 0], [r, 1]], [[B, b_k], [0, a_ik]] (the restored row has no other entry
 /// among the columns restored so far) or [[B, 0], [r, a_ij]] (x_j has no other entry there).
@@ -62,6 +65,13 @@ class PostsolveStack {
   void freeColumnSingleton(int row, int col, double coef, double dual, double s_value,
                            bool s_at_lower, const std::vector<std::pair<int, double>>& others);
 
+  /// Row `removed` was parallel to row `kept`, a_removed = lambda a_kept over the columns then
+  /// present, and its bounds divided by lambda joined kept's. lower_from_removed /
+  /// upper_from_removed: the joined lower / upper bound was the removed row's (strictly
+  /// tighter); fixed_after: the joined bounds were equal.
+  void parallelRow(int kept, int removed, double lambda, bool lower_from_removed,
+                   bool upper_from_removed, bool fixed_after);
+
   /// Undoes every reduction, last first, on `sol`, which is sized for the original problem and
   /// holds the reduced problem's values at the kept rows and columns (0 elsewhere).
   /// Leaves sol.row_activity alone (compute it as A x afterwards).
@@ -74,15 +84,23 @@ class PostsolveStack {
   }
 
  private:
-  enum class Kind { EmptyRow, FreeRow, FixedColumn, EmptyColumn, SingletonRow, FreeColumnSingleton };
+  enum class Kind {
+    EmptyRow,
+    FreeRow,
+    FixedColumn,
+    EmptyColumn,
+    SingletonRow,
+    FreeColumnSingleton,
+    ParallelRow
+  };
   struct Record {
     Kind kind;
     int row = -1;
-    int col = -1;
-    double value = 0.0;  ///< column value (fixed / empty column) or coefficient (the rows)
+    int col = -1;        ///< the column; for a parallel row: the removed row
+    double value = 0.0;  ///< column value (fixed / empty column), coefficient or lambda (rows)
     double cost = 0.0;   ///< fixed / empty column: its cost when it was removed
     BasisStatus status = BasisStatus::Basic;
-    bool lower_from_row = false;
+    bool lower_from_row = false;  ///< singleton row: x_k's lower bound; parallel: from removed
     bool upper_from_row = false;
     bool fixed_after = false;
     double dual = 0.0;    ///< free column singleton: y_i = c_j / coef
@@ -92,6 +110,7 @@ class PostsolveStack {
   };
   void undoSingletonRow(const Record& r, LpSolution& sol) const;
   void undoFreeColumnSingleton(const Record& r, LpSolution& sol) const;
+  void undoParallelRow(const Record& r, LpSolution& sol) const;
 
   std::vector<Record> records_;
   std::vector<std::pair<int, double>> others_;  ///< entry lists of the free column singletons

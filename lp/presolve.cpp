@@ -1,6 +1,9 @@
 #include "lp/presolve.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -11,6 +14,9 @@ namespace discern::lp {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+/// Largest relative difference |a_kj - lambda a_ij| / max(|a_kj|, |lambda a_ij|) of two rows
+/// taken as parallel.
+constexpr double kParallelTol = 1e-12;
 
 /// The LP while it is being reduced: the original matrix (by columns and by rows) with flags for
 /// what is still present, the current bounds, and how many present entries each line has.
@@ -85,6 +91,79 @@ struct Work {
     const double lo = a > 0.0 ? (rl[i] - rest_hi) / a : (ru[i] - rest_lo) / a;
     const double hi = a > 0.0 ? (ru[i] - rest_lo) / a : (rl[i] - rest_hi) / a;
     return lo >= cl[j] - tol && hi <= cu[j] + tol;
+  }
+
+  /// Row k parallel to row i: a_k = lambda a_i over the present columns.
+  struct ParallelPair {
+    int kept, removed;
+    double lambda;
+  };
+
+  /// The pairs (i, k), i < k, of present rows with two or more present entries and
+  /// a_k = lambda a_i (Andersen & Andersen 1995, sect. 3.5). Candidates are grouped by a hash
+  /// of the column pattern and the entries divided by the row's first entry, as Bixby & Wagner
+  /// (1987) do; a pair counts only if every entry agrees to kParallelTol (relative). Each
+  /// removed row is paired with the first row of its class.
+  std::vector<ParallelPair> parallelRows() const {
+    const int m = static_cast<int>(rl.size());
+    std::vector<std::pair<std::uint64_t, int>> keyed;
+    for (int i = 0; i < m; ++i) {
+      if (!row_alive[i] || row_count[i] < 2) continue;
+      std::uint64_t h = 1469598103934665603ull;  // FNV-1a over (column, entry / first entry)
+      auto mix = [&](std::uint64_t v) { h = (h ^ v) * 1099511628211ull; };
+      double first = 0.0;
+      for (int t = rows.start[i]; t < rows.start[i + 1]; ++t) {
+        if (!col_alive[rows.index[t]]) continue;
+        if (first == 0.0) first = rows.value[t];
+        mix(static_cast<std::uint64_t>(rows.index[t]));
+        // Rounded to float: rows equal up to a few ulps almost always hash alike; a pair split
+        // by a rounding boundary is only a missed reduction.
+        mix(std::bit_cast<std::uint32_t>(static_cast<float>(rows.value[t] / first)));
+      }
+      keyed.push_back({h, i});
+    }
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<ParallelPair> pairs;
+    std::vector<int> classes;  // first rows of the classes seen in the current hash group
+    for (std::size_t g = 0; g < keyed.size();) {
+      std::size_t end = g;
+      while (end < keyed.size() && keyed[end].first == keyed[g].first) ++end;
+      classes.clear();
+      for (std::size_t t = g; t < end; ++t) {
+        const int k = keyed[t].second;
+        bool matched = false;
+        for (int i : classes) {
+          if (const double lambda = parallelFactor(i, k); lambda != 0.0) {
+            pairs.push_back({i, k, lambda});
+            matched = true;
+            break;
+          }
+        }
+        if (!matched) classes.push_back(k);
+      }
+      g = end;
+    }
+    return pairs;
+  }
+
+  /// lambda with a_k = lambda a_i over the present columns (to kParallelTol), or 0.
+  double parallelFactor(int i, int k) const {
+    if (row_count[i] != row_count[k]) return 0.0;
+    int s = rows.start[i], t = rows.start[k];
+    const int s_end = rows.start[i + 1], t_end = rows.start[k + 1];
+    double lambda = 0.0;
+    while (true) {
+      while (s < s_end && !col_alive[rows.index[s]]) ++s;
+      while (t < t_end && !col_alive[rows.index[t]]) ++t;
+      if (s == s_end || t == t_end) return s == s_end && t == t_end ? lambda : 0.0;
+      if (rows.index[s] != rows.index[t]) return 0.0;
+      const double ai = rows.value[s], ak = rows.value[t];
+      if (ai == 0.0 || ak == 0.0) return 0.0;
+      if (lambda == 0.0) lambda = ak / ai;
+      else if (std::abs(ak - lambda * ai) > kParallelTol * std::max(std::abs(ak), std::abs(lambda * ai)))
+        return 0.0;
+      ++s, ++t;
+    }
   }
 
   /// The one present entry (column, value) of row i.
@@ -220,6 +299,24 @@ Presolve::Outcome Presolve::run(const LpProblem& original, double tol) {
         w.col_alive[j] = 0;
         w.removeRow(i);
         ++(is_free ? stats_.free_column_singletons : stats_.implied_free_column_singletons);
+        changed = true;
+      }
+    }
+    if (!changed) {
+      // Parallel rows, once the simple rules have run out: lo_k <= a_i x <= hi_k with
+      // [lo_k, hi_k] = [rl_k, ru_k] / lambda (ends swapped for lambda < 0) joins row i's bounds.
+      for (const auto& [i, k, lambda] : w.parallelRows()) {
+        const double lo_k = (lambda > 0.0 ? w.rl[k] : w.ru[k]) / lambda;
+        const double hi_k = (lambda > 0.0 ? w.ru[k] : w.rl[k]) / lambda;
+        const bool lower_from_k = lo_k > w.rl[i], upper_from_k = hi_k < w.ru[i];
+        double lower = std::max(w.rl[i], lo_k), upper = std::min(w.ru[i], hi_k);
+        if (lower > upper + tol) return Outcome::Infeasible;
+        if (lower > upper) lower = upper;  // crossed within tol: meet at the upper one
+        stack_.parallelRow(i, k, lambda, lower_from_k, upper_from_k, lower == upper);
+        w.rl[i] = lower;
+        w.ru[i] = upper;
+        w.removeRow(k);
+        ++stats_.parallel_rows;
         changed = true;
       }
     }

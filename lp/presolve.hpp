@@ -13,7 +13,9 @@
 ///   - singleton row rl <= a_ik x_k <= ru: tighten x_k's bounds, drop the row;
 ///   - free column singleton x_j free (or with bounds the row implies), only in row i: x_j and
 ///     row i go, the row's activity is set to the bound that c_j / a_ij prefers and the row's
-///     other costs shift by it.
+///     other costs shift by it;
+///   - parallel rows  a_k = lambda a_i over the present columns: row k's bounds divided by
+///     lambda join row i's, row k goes (sect. 3.5; found by hashing as Bixby & Wagner 1987).
 /// The postsolve rule of each is in lp/postsolve_stack.hpp.
 ///
 /// Used on cold solves only. Infeasible / Unbounded answers are not certified: the caller
@@ -48,6 +50,7 @@ class Presolve {
     int empty_columns = 0;
     int free_column_singletons = 0;
     int implied_free_column_singletons = 0;
+    int parallel_rows = 0;
   };
 
   /// Reduces `original` (copied). The reduced costs may differ from the original ones (free

@@ -235,6 +235,13 @@ bool Solver::Impl::solvePresolved(SolveBudget& budget, Result& result) {
   ScaledLp reduced;
   reduced.load(presolve.reduced(), options.scale);
   const SimplexRun run = reduced.run(options, budget);
+  if (run.outcome == SimplexOutcome::Infeasible) {
+    // The certificate must hold on the full LP. Its solve starts from the postsolved basis
+    // rather than from scratch: the reduced LP's last basis, with the removed rows' logicals
+    // (or the columns they fixed) added, usually needs only a few iterations to give the ray.
+    pending_basis = presolve.postsolve(reduced.solution()).basis;
+    return false;
+  }
   if (run.outcome != SimplexOutcome::Optimal) return false;
   const LpSolution full = presolve.postsolve(reduced.solution());
   if (!optimumHolds(problem, full)) return false;

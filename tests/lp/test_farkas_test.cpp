@@ -17,8 +17,10 @@ using namespace discern;
 namespace {
 
 /// A random LP that is infeasible by construction for a known y: rows a_i^T x >= b_i for
-/// i < m-1 and the last row -(sum of them) x >= -(sum of b) + gap with gap > 0.
-core::Model infeasibleModel(std::mt19937& rng, int m, int n, double gap) {
+/// i < m-1 and the last row -(sum of them) x >= -(sum of b) + gap with gap > 0. With
+/// `copies` > 0, the first `copies` rows are repeated as -2 a_i^T x <= -2 b_i + 1 (parallel rows,
+/// looser than the originals: presolve removes them).
+core::Model infeasibleModel(std::mt19937& rng, int m, int n, double gap, int copies = 0) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   core::Model model;
   for (int j = 0; j < n; ++j) model.addColumn("x" + std::to_string(j), -10.0, 10.0, u(rng));
@@ -32,6 +34,10 @@ core::Model infeasibleModel(std::mt19937& rng, int m, int n, double gap) {
     const double b = u(rng);
     bsum += b;
     model.addRow("r" + std::to_string(i), b, core::kInf, cols, a);
+    if (i < copies) {
+      for (double& v : a) v *= -2.0;
+      model.addRow("copy" + std::to_string(i), -core::kInf, -2.0 * b + 1.0, cols, a);
+    }
   }
   // sum_i a_i^T x >= bsum from the rows above; this row asks sum_i a_i^T x <= bsum - gap.
   model.addRow("last", -core::kInf, bsum - gap, cols, sum);
@@ -95,4 +101,27 @@ TEST_CASE("an LP with 1e-36 coefficients is solved, not declared infeasible", "[
   const lp::Scaling s = lp::Scaling::compute(lp::LpProblem::fromModel(model));
   for (double f : s.row) CHECK((f <= 1e6 && f >= 1e-6));
   for (double f : s.col) CHECK((f <= 1e6 && f >= 1e-6));
+}
+
+// A reduced LP that is infeasible hands its final basis, postsolved, to the full LP's solve,
+// which must build the certificate: from that basis it takes a few iterations, not a second
+// cold solve (before, every infeasible LP was solved twice).
+TEST_CASE("infeasibility found on the presolved LP is certified from its postsolved basis",
+          "[farkas][presolve]") {
+  std::mt19937 rng(29);
+  for (int trial = 0; trial < 20; ++trial) {
+    // Odd trials: parallel copies of 10 rows for presolve to remove.
+    const core::Model model = infeasibleModel(rng, 30, 25, 0.5, trial % 2 == 1 ? 10 : 0);
+    lp::Options off;
+    off.presolve = false;
+    const lp::Result plain = lp::solve(model, off);
+    const lp::Result pre = lp::solve(model);
+    INFO("trial " << trial << ": iterations " << plain.iterations << " without presolve, "
+                  << pre.iterations << " with");
+    REQUIRE(plain.status == core::Status::Infeasible);
+    REQUIRE(pre.status == core::Status::Infeasible);
+    CHECK(lp::checkResult(model, pre).ok);
+    CHECK(lp::checkResult(model, plain).ok);
+    if (trial % 2 == 0) CHECK(pre.iterations <= plain.iterations + 5);  // nothing to remove
+  }
 }

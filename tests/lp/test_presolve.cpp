@@ -213,6 +213,114 @@ TEST_CASE("presolve + postsolve on seeded random LPs with singletons, fixed and 
   CHECK(total.implied_free_column_singletons > 100);
 }
 
+/// p with 1-3 rows appended that are lambda times an existing row with 2+ entries (lambda in
+/// {-2, -0.5, 0.5, 1, 3}), their bounds lambda times the original's, each end moved in or out by
+/// 0-2 units (and sometimes made infinite or equal): the joined bounds are tighter, looser,
+/// an equality or crossed (infeasible) by turns.
+LpProblem withParallelRows(const LpProblem& p, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const discern::core::SparseMatrix rows = p.a.transposed();
+  std::vector<int> candidates;
+  for (int i = 0; i < p.numRows(); ++i)
+    if (rows.columnLength(i) >= 2) candidates.push_back(i);
+  if (candidates.empty()) return p;
+  std::vector<discern::core::Triplet> t;
+  for (int j = 0; j < p.numCols(); ++j)
+    for (int k = p.a.start[j]; k < p.a.start[j + 1]; ++k) t.push_back({p.a.index[k], j, p.a.value[k]});
+  LpProblem q = p;
+  const double lambdas[] = {-2.0, -0.5, 0.5, 1.0, 3.0};
+  const int extra = 1 + static_cast<int>(3 * u01(rng)) % 3;
+  int m = p.numRows();
+  for (int e = 0; e < extra; ++e, ++m) {
+    const int i = candidates[static_cast<int>(u01(rng) * candidates.size()) % candidates.size()];
+    const double lambda = lambdas[static_cast<int>(u01(rng) * 5) % 5];
+    for (int k = rows.start[i]; k < rows.start[i + 1]; ++k) t.push_back({m, rows.index[k], lambda * rows.value[k]});
+    // Bounds of a_i x first (finite stand-ins for infinite ones), moved, then times lambda.
+    double lo = std::isfinite(p.row_lower[i]) ? p.row_lower[i] : p.row_upper[i] - 3.0;
+    double hi = std::isfinite(p.row_upper[i]) ? p.row_upper[i] : p.row_lower[i] + 3.0;
+    if (!std::isfinite(lo) || !std::isfinite(hi)) lo = -2.0, hi = 2.0;  // a free row
+    lo += std::floor(5 * u01(rng)) - 2.0;
+    hi += std::floor(5 * u01(rng)) - 2.0;
+    const double kind = u01(rng);
+    if (kind < 0.2) lo = -kInf;
+    else if (kind < 0.4) hi = kInf;
+    else if (kind < 0.5) hi = lo;
+    const double a = lambda > 0 ? lambda * lo : lambda * hi, b = lambda > 0 ? lambda * hi : lambda * lo;
+    q.row_lower.push_back(std::isnan(a) ? -kInf : a);
+    q.row_upper.push_back(std::isnan(b) ? kInf : b);
+  }
+  q.a = discern::core::SparseMatrix::fromTriplets(m, p.numCols(), t);
+  return q;
+}
+
+TEST_CASE("presolve + postsolve with parallel rows on seeded random LPs", "[presolve]") {
+  std::mt19937 rng(1995);
+  int parallel = 0, optimal = 0, infeasible = 0, active_removed = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    const LpProblem base = structuredLp(rng);
+    const LpProblem p = withParallelRows(base, rng);
+    INFO("trial " << trial << ": " << p.numRows() << " rows, " << p.numCols() << " columns");
+    Presolve pre;
+    const Presolve::Outcome o = checkRoundTrip(p, pre);
+    infeasible += o == Presolve::Outcome::Infeasible;
+    if (o != Presolve::Outcome::Reduced) continue;
+    parallel += pre.statistics().parallel_rows;
+    const auto red = discern::test::bruteForceSolve(pre.reduced());
+    if (!red.optimal) continue;
+    ++optimal;
+    // Count the appended rows (a parallel one is always the removed row of its pair) that are
+    // active after postsolve: they exercise the move of the price onto the removed row.
+    if (pre.statistics().parallel_rows == 0) continue;
+    const Presolve::Solution s = pre.postsolve(asSolution(red));
+    for (int i = base.numRows(); i < p.numRows(); ++i)
+      if (s.basis.rows[i] != BasisStatus::Basic && std::abs(s.y[i]) > 1e-9) ++active_removed;
+  }
+  WARN("parallel rows " << parallel << ", optimal " << optimal << ", infeasible " << infeasible
+                        << ", removed rows active after postsolve " << active_removed);
+  CHECK(parallel > 300);
+  CHECK(optimal > 700);
+  CHECK(infeasible > 50);
+  CHECK(active_removed > 50);
+}
+
+TEST_CASE("parallel rows join their bounds; the active one gets the price", "[presolve]") {
+  // min x0 + x1  s.t.  row 0: x0 + 2 x1 <= 10,  row 1: -2 x0 - 4 x1 <= -4 (x0 + 2 x1 >= 2),
+  // row 2: 3 x0 + 6 x1 >= 4.5 (x0 + 2 x1 >= 1.5: looser than row 1);  x0, x1 in [0, 10].
+  // Rows 1 and 2 are parallel to row 0 (lambda -2 and 3): one row 2 <= x0 + 2 x1 <= 10 remains.
+  // The optimum x = (0, 1) has row 1 active: y1 = 1 / -4 (from d1 = 1 - 2 y = 0 -> y = 1/2 on the
+  // joined row, divided by lambda = -2), rows 0 and 2 basic.
+  const LpProblem p = makeLp(3, 2, {{0, 0, 1.0}, {0, 1, 2.0}, {1, 0, -2.0}, {1, 1, -4.0},
+                                    {2, 0, 3.0}, {2, 1, 6.0}},
+                             {1.0, 1.0}, {0.0, 0.0}, {10.0, 10.0}, {-kInf, -kInf, 4.5},
+                             {10.0, -4.0, kInf});
+  Presolve pre;
+  REQUIRE(checkRoundTrip(p, pre) == Presolve::Outcome::Reduced);
+  CHECK(pre.statistics().parallel_rows == 2);
+  REQUIRE(pre.reduced().numRows() == 1);
+  CHECK(pre.reduced().row_lower[0] == Approx(2.0));
+  CHECK(pre.reduced().row_upper[0] == Approx(10.0));
+  const auto red = discern::test::bruteForceSolve(pre.reduced());
+  REQUIRE(red.optimal);
+  const Presolve::Solution s = pre.postsolve(asSolution(red));
+  CHECK(s.x[0] == Approx(0.0).margin(1e-12));
+  CHECK(s.x[1] == Approx(1.0));
+  CHECK(s.y[0] == Approx(0.0).margin(1e-12));
+  CHECK(s.y[1] == Approx(-0.25));
+  CHECK(s.y[2] == Approx(0.0).margin(1e-12));
+  CHECK(s.basis.rows[1] == BasisStatus::AtUpper);  // -2 x0 - 4 x1 at its upper bound -4
+  CHECK(s.basis.rows[0] == BasisStatus::Basic);
+  CHECK(s.basis.rows[2] == BasisStatus::Basic);
+  // Crossed bounds: row 1 asks x0 + 2 x1 >= 12 while row 0 allows at most 10.
+  LpProblem q = p;
+  q.row_upper[1] = -24.0;
+  CHECK(pre.run(q, kPresolveTol) == Presolve::Outcome::Infeasible);
+  // Rows that differ in one entry beyond the tolerance are not parallel.
+  LpProblem r = p;
+  r.a.value[1] = -2.0 * (1.0 + 1e-9);  // row 1's x0 entry
+  REQUIRE(pre.run(r, kPresolveTol) == Presolve::Outcome::Reduced);
+  CHECK(pre.statistics().parallel_rows == 1);
+}
+
 TEST_CASE("an empty row whose bounds exclude 0 is infeasible", "[presolve]") {
   Presolve pre;
   const LpProblem p = makeLp(2, 1, {{0, 0, 1.0}}, {1.0}, {0.0}, {1.0}, {0.0, 1.0}, {1.0, 2.0});
