@@ -142,6 +142,15 @@ ForrestTomlinLu::Extract ForrestTomlinLu::extract(void* symbolic_ptr, void* nume
   order_.resize(n);
   place_in_order_.resize(n);
   for (int k = 0; k < n; ++k) order_[k] = place_in_order_[k] = k;
+  spreading_order_.clear();
+  place_in_spreading_.assign(n, -1);
+  u_inverse_if_empty_.resize(n);
+  for (int k = 0; k < n; ++k) {
+    u_inverse_if_empty_[k] = u_col_len_[k] == 0 ? u_inverse_[k] : 1.0;
+    if (u_col_len_[k] == 0) continue;
+    place_in_spreading_[k] = static_cast<int>(spreading_order_.size());
+    spreading_order_.push_back(k);
+  }
   eta_pivot_.clear();
   eta_start_.assign(1, 0);
   eta_index_.clear();
@@ -261,6 +270,8 @@ void ForrestTomlinLu::solveL(ScatteredVector& w, bool& listed, bool sparse) cons
 }
 
 // U w' = w, last pivot first: w_k /= u_kk, then column k spreads w_k to the rows above.
+// The plain loop runs the steps of the spreading pivots only (in pivot order, the others add
+// nothing to any row), then divides the others by their diagonal all at once.
 void ForrestTomlinLu::solveU(ScatteredVector& w, bool& listed, bool sparse) const {
   double* v = w.value.data();
   auto step = [&](int k) {
@@ -272,8 +283,10 @@ void ForrestTomlinLu::solveU(ScatteredVector& w, bool& listed, bool sparse) cons
   };
   stage(w, listed, sparse, uColumns(), static_cast<int>(kDenseReachFraction * n_), step,
         [&](auto& f) {
-          for (int place = static_cast<int>(order_.size()) - 1; place >= 0; --place)
-            if (order_[place] >= 0) f(order_[place]);
+          for (int place = static_cast<int>(spreading_order_.size()) - 1; place >= 0; --place)
+            if (spreading_order_[place] >= 0) f(spreading_order_[place]);
+          const double* scale = u_inverse_if_empty_.data();
+          for (int k = 0; k < n_; ++k) v[k] *= scale[k];
         });
 }
 
@@ -523,10 +536,18 @@ bool ForrestTomlinLu::update(int position, double alpha, double drop) {
   update_nonzeros_ += u_col_len_[p];
   u_diagonal_[p] = pivot;
   u_inverse_[p] = 1.0 / pivot;
-  // Pivot p moves to the end of the order.
+  // Pivot p moves to the end of the order (and of the spreading order if its column has
+  // entries).
   order_[place_in_order_[p]] = -1;
   place_in_order_[p] = static_cast<int>(order_.size());
   order_.push_back(p);
+  if (place_in_spreading_[p] >= 0) spreading_order_[place_in_spreading_[p]] = -1;
+  place_in_spreading_[p] = -1;
+  if (u_col_len_[p] > 0) {
+    place_in_spreading_[p] = static_cast<int>(spreading_order_.size());
+    spreading_order_.push_back(p);
+  }
+  u_inverse_if_empty_[p] = u_col_len_[p] == 0 ? u_inverse_[p] : 1.0;
   spike_.clear();
   spike_valid_ = false;
   return true;

@@ -140,6 +140,12 @@ class ForrestTomlinLu {
   std::vector<double> u_diagonal_, u_inverse_;
   /// The pivot order of U (deleted places hold -1), and each pivot's place in it.
   std::vector<int> order_, place_in_order_;
+  /// The pivots with off-diagonal entries in their U column, in pivot order (deleted places
+  /// hold -1), and each one's place there (-1 if none): the plain U solve spreads only these,
+  /// and divides the rest (a third of the pivots or fewer on staircase LPs) by their diagonal
+  /// in one pass by u_inverse_if_empty_ (u_kk^{-1} for an empty column, else 1).
+  std::vector<int> spreading_order_, place_in_spreading_;
+  std::vector<double> u_inverse_if_empty_;
   // Row etas R_i = I - e_{p_i} r_i^T.
   std::vector<int> eta_pivot_, eta_start_{0}, eta_index_;
   std::vector<double> eta_value_;
