@@ -165,4 +165,35 @@ void PostsolveStack::undo(const core::SparseMatrix& a, LpSolution& sol) const {
   }
 }
 
+void PostsolveStack::undoFarkas(const core::SparseMatrix& a, std::vector<double>& y) const {
+  for (auto it = records_.rbegin(); it != records_.rend(); ++it) {
+    const Record& r = *it;
+    switch (r.kind) {
+      case Kind::SingletonRow: {
+        y[r.row] = 0.0;
+        const double zk = a.columnDot(r.col, y);
+        if ((zk > 0.0 && r.upper_from_row) || (zk < 0.0 && r.lower_from_row)) y[r.row] = -zk / r.value;
+        break;
+      }
+      case Kind::ParallelRow: {
+        const int i = r.row, k = r.col;
+        y[k] = 0.0;
+        if ((y[i] > 0.0 && r.lower_from_row) || (y[i] < 0.0 && r.upper_from_row)) {
+          y[k] = y[i] / r.value;
+          y[i] = 0.0;
+        }
+        break;
+      }
+      case Kind::EmptyRow:
+      case Kind::FreeRow:
+      case Kind::FreeColumnSingleton:
+        y[r.row] = 0.0;
+        break;
+      case Kind::FixedColumn:
+      case Kind::EmptyColumn:
+        break;
+    }
+  }
+}
+
 }  // namespace discern::lp

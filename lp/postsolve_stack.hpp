@@ -77,6 +77,22 @@ class PostsolveStack {
   /// Leaves sol.row_activity alone (compute it as A x afterwards).
   void undo(const core::SparseMatrix& a, LpSolution& sol) const;
 
+  /// Undoes every reduction on a Farkas row `y` (sized for the original problem, the reduced
+  /// LP's multipliers at the kept rows, 0 elsewhere): a proof of infeasibility of the reduced
+  /// LP becomes one of the original (lp/farkas_test.hpp; the caller tests it there). With
+  /// z = A^T y over the rows restored so far, the reduced proof bounds z^T x by the reduced
+  /// column and row bounds; where one of those came from a removed row, that row takes the
+  /// multiplier that puts the bound back:
+  ///   - singleton row i on x_k whose bound z_k uses (upper for z_k > 0, lower for z_k < 0)
+  ///     came from the row: y_i = -z_k / a_ik, so that x_k's term leaves z and the row's
+  ///     bound rl_i or ru_i (by the sign of y_i) brings the same amount into the row side;
+  ///   - parallel row k whose bound the joined row's y_i uses (lower for y_i > 0): y_k =
+  ///     y_i / lambda, y_i = 0 (a_k y_k = a_i y_i, and k's bound divided by lambda is the one
+  ///     used);
+  ///   - every other removed row: y = 0 (fixed columns keep their exact value in the original,
+  ///     empty and free rows add nothing, a free column singleton's row is not needed).
+  void undoFarkas(const core::SparseMatrix& a, std::vector<double>& y) const;
+
   std::size_t size() const { return records_.size(); }
   void clear() {
     records_.clear();

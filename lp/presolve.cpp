@@ -392,4 +392,13 @@ Presolve::Solution Presolve::postsolve(const Solution& rs) const {
   return s;
 }
 
+std::vector<double> Presolve::postsolveFarkas(const std::vector<double>& reduced_farkas_row) const {
+  if (reduced_farkas_row.size() != row_map_.size())
+    throw std::invalid_argument("Presolve::postsolveFarkas: row not sized for reduced()");
+  std::vector<double> y(original_.numRows(), 0.0);
+  for (std::size_t i = 0; i < row_map_.size(); ++i) y[row_map_[i]] = reduced_farkas_row[i];
+  stack_.undoFarkas(original_.a, y);
+  return y;
+}
+
 }  // namespace discern::lp

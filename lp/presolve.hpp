@@ -18,8 +18,9 @@
 ///     lambda join row i's, row k goes (sect. 3.5; found by hashing as Bixby & Wagner 1987).
 /// The postsolve rule of each is in lp/postsolve_stack.hpp.
 ///
-/// Used on cold solves only. Infeasible / Unbounded answers are not certified: the caller
-/// solves the original again without presolve to get a certificate.
+/// Used on cold solves only. Infeasible / Unbounded answers of presolve itself are not
+/// certified: the caller solves the original again without presolve to get a certificate. A
+/// Farkas row of the reduced LP maps back to the original (postsolveFarkas).
 ///
 /// \code
 ///   discern::lp::Presolve pre;
@@ -69,6 +70,9 @@ class Presolve {
   /// -> one of the original: x, row_activity = A x, y, d = c - A^T y, and a basis with m basic
   /// variables. Optimal and basic in, optimal and basic out.
   Solution postsolve(const Solution& reduced_solution) const;
+  /// A Farkas row of the reduced LP (lp/farkas_test.hpp) -> one of the original, by
+  /// PostsolveStack::undoFarkas. Not guaranteed to prove anything (the caller tests it).
+  std::vector<double> postsolveFarkas(const std::vector<double>& reduced_farkas_row) const;
 
  private:
   LpProblem original_;

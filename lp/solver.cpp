@@ -226,21 +226,31 @@ Result Solver::Impl::finish(const LpSolution& s, SimplexOutcome outcome, SolveBu
   return r;
 }
 
-// Presolve -> scale -> simplex -> unscale -> postsolve. Returns false when the answer must come
-// from the full LP instead (presolve or the reduced LP says infeasible/unbounded: the
-// certificates are built on the full LP).
+// Presolve -> scale -> simplex -> unscale -> postsolve. An infeasible reduced LP answers for the
+// full LP when its postsolved Farkas row passes the test on the full LP. Returns false when the
+// answer must come from the full LP instead (presolve itself says infeasible/unbounded, the
+// reduced LP is unbounded or failed, or its proof does not carry over).
 bool Solver::Impl::solvePresolved(SolveBudget& budget, Result& result) {
   Presolve presolve;
   if (presolve.run(problem, options.primal_feasibility_tol) != Presolve::Outcome::Reduced) return false;
   ScaledLp reduced;
   reduced.load(presolve.reduced(), options.scale);
   const SimplexRun run = reduced.run(options, budget);
-  if (run.outcome == SimplexOutcome::Infeasible) {
-    // The certificate must hold on the full LP. Its solve starts from the postsolved basis
-    // rather than from scratch: the reduced LP's last basis, with the removed rows' logicals
-    // (or the columns they fixed) added, usually needs only a few iterations to give the ray.
-    pending_basis = presolve.postsolve(reduced.solution()).basis;
-    return false;
+  if (run.outcome == SimplexOutcome::Infeasible && !run.farkas_row.empty()) {
+    // The reduced LP's Farkas row, postsolved, is tested on the full LP; if it proves
+    // infeasibility there, the full LP needs no solve of its own. (Otherwise, or if the test
+    // fails, the full LP is solved from scratch.)
+    const std::vector<double> y = presolve.postsolveFarkas(reduced.unscaleFarkas(run.farkas_row));
+    CleanFarkasRow clean = cleanFarkasRow(problem, y, options.farkas_margin);
+    core::logf(core::LogLevel::Debug, "presolved LP infeasible: postsolved Farkas row %s (margin %g)",
+               clean.y.empty() ? "fails" : "holds", clean.margin);
+    if (clean.y.empty()) return false;
+    const LpSolution full = presolve.postsolve(reduced.solution());
+    result = finish(full, run.outcome, budget);
+    result.farkas_row = std::move(clean.y);
+    pending_basis = full.basis;
+    loaded = false;
+    return true;
   }
   if (run.outcome != SimplexOutcome::Optimal) return false;
   const LpSolution full = presolve.postsolve(reduced.solution());

@@ -103,10 +103,10 @@ TEST_CASE("an LP with 1e-36 coefficients is solved, not declared infeasible", "[
   for (double f : s.col) CHECK((f <= 1e6 && f >= 1e-6));
 }
 
-// A reduced LP that is infeasible hands its final basis, postsolved, to the full LP's solve,
-// which must build the certificate: from that basis it takes a few iterations, not a second
-// cold solve (before, every infeasible LP was solved twice).
-TEST_CASE("infeasibility found on the presolved LP is certified from its postsolved basis",
+// An infeasible reduced LP answers for the full one: its Farkas row, postsolved, is the full
+// LP's certificate, with no second solve (before, every infeasible LP was solved twice: 80
+// iterations instead of 40 here).
+TEST_CASE("infeasibility found on the presolved LP is certified by its postsolved Farkas row",
           "[farkas][presolve]") {
   std::mt19937 rng(29);
   for (int trial = 0; trial < 20; ++trial) {
@@ -122,6 +122,6 @@ TEST_CASE("infeasibility found on the presolved LP is certified from its postsol
     REQUIRE(pre.status == core::Status::Infeasible);
     CHECK(lp::checkResult(model, pre).ok);
     CHECK(lp::checkResult(model, plain).ok);
-    if (trial % 2 == 0) CHECK(pre.iterations <= plain.iterations + 5);  // nothing to remove
+    if (trial % 2 == 0) CHECK(pre.iterations == plain.iterations);  // nothing to remove
   }
 }

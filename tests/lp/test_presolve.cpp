@@ -5,12 +5,15 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <algorithm>
 #include <filesystem>
 #include <limits>
 #include <random>
 
 #include "brute_force_lp.hpp"
 #include "core/mps.hpp"
+#include "lp/farkas_test.hpp"
+#include "lp/solver.hpp"
 
 using discern::lp::BasisStatus;
 using discern::lp::LpProblem;
@@ -281,6 +284,53 @@ TEST_CASE("presolve + postsolve with parallel rows on seeded random LPs", "[pres
   CHECK(optimal > 700);
   CHECK(infeasible > 50);
   CHECK(active_removed > 50);
+}
+
+/// The LP as a model (for lp::solve).
+discern::core::Model asModel(const LpProblem& p) {
+  discern::core::Model m;
+  for (int j = 0; j < p.numCols(); ++j)
+    m.addColumn("x" + std::to_string(j), p.col_lower[j], p.col_upper[j], p.cost[j]);
+  const discern::core::SparseMatrix rows = p.a.transposed();
+  for (int i = 0; i < p.numRows(); ++i) {
+    std::vector<int> cols(rows.index.begin() + rows.start[i], rows.index.begin() + rows.start[i + 1]);
+    std::vector<double> vals(rows.value.begin() + rows.start[i], rows.value.begin() + rows.start[i + 1]);
+    m.addRow("r" + std::to_string(i), p.row_lower[i], p.row_upper[i], cols, vals);
+  }
+  return m;
+}
+
+TEST_CASE("a Farkas row of the reduced LP, postsolved, proves the original infeasible",
+          "[presolve][farkas]") {
+  // The reduced LPs that the simplex (without presolve) finds infeasible: their Farkas rows,
+  // mapped by postsolveFarkas, must pass the independent margin test on the original LP.
+  std::mt19937 rng(1972);
+  discern::lp::Options no_presolve;
+  no_presolve.presolve = false;
+  int proofs = 0, held = 0, moved = 0;
+  for (int trial = 0; trial < 10000; ++trial) {
+    const LpProblem p = withParallelRows(structuredLp(rng), rng);
+    Presolve pre;
+    if (pre.run(p, kPresolveTol) != Presolve::Outcome::Reduced) continue;
+    const discern::lp::Result r = discern::lp::solve(asModel(pre.reduced()), no_presolve);
+    if (r.status != discern::core::Status::Infeasible) continue;
+    INFO("trial " << trial);
+    REQUIRE(discern::lp::farkasMargin(pre.reduced(), r.farkas_row) > 0.0);
+    ++proofs;
+    const std::vector<double> y = pre.postsolveFarkas(r.farkas_row);
+    REQUIRE(static_cast<int>(y.size()) == p.numRows());
+    held += discern::lp::farkasMargin(p, y) > 0.0;
+    for (int i = 0; i < p.numRows(); ++i)  // a removed row took a multiplier
+      if (y[i] != 0.0 && std::find(pre.rowMap().begin(), pre.rowMap().end(), i) == pre.rowMap().end()) {
+        ++moved;
+        break;
+      }
+  }
+  WARN("reduced LPs proven infeasible " << proofs << ", postsolved proofs holding " << held
+                                        << ", with a removed row's multiplier " << moved);
+  CHECK(proofs > 100);
+  CHECK(held == proofs);
+  CHECK(moved > 50);
 }
 
 TEST_CASE("parallel rows join their bounds; the active one gets the price", "[presolve]") {
