@@ -255,3 +255,41 @@ TEST_CASE("restoring a saved basis resumes where it was", "[simplex][warm]") {
   INFO(rep.summary());
   CHECK(rep.ok);
 }
+
+// The cost perturbation scales with the largest cost (HiGHS' rule): a feasibility LP, all costs
+// zero, is solved unperturbed (every basis is dual feasible; the ratio test breaks its ties by
+// pivot size), so switching the perturbation off changes nothing there, while on LPs with costs
+// it does change the path.
+TEST_CASE("a zero-cost LP is not perturbed, an LP with costs is", "[simplex][perturbation]") {
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int changed_with_costs = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    // Two random chains x_{t+1} - a x_t in [lo, lo + 0.5], y likewise, and |x_t - y_t| <= 0.3:
+    // a staircase like the detection LPs, with many bases and many ties.
+    const int steps = 100, n = 2 * steps;
+    std::vector<double> cost(n);
+    for (double& c : cost) c = u(rng) > 0.6 ? 1.0 : 0.0;  // dual degenerate: ties to break
+    std::vector<double> a(2 * steps), lo(2 * steps);
+    for (int k = 0; k < 2 * steps; ++k) a[k] = 0.9 + 0.2 * u(rng), lo[k] = -0.5 + 0.5 * u(rng);
+    for (bool zero_cost : {true, false}) {
+      core::Model m;
+      for (int j = 0; j < n; ++j) m.addColumn("", -5.0, 5.0, zero_cost ? 0.0 : cost[j]);
+      for (int c = 0; c < 2; ++c)
+        for (int t = 0; t + 1 < steps; ++t) {
+          const int k = c * steps + t;
+          m.addRow("", lo[k], lo[k] + 0.5, {k + 1, k}, {1.0, -a[k]});
+        }
+      for (int t = 0; t < steps; ++t) m.addRow("", -0.3, 0.3, {t, steps + t}, {1.0, -1.0});
+      lp::Options on, off;
+      on.presolve = off.presolve = false;
+      off.perturb_costs = false;
+      const lp::Result with = solveChecked(m, on), without = solveChecked(m, off);
+      REQUIRE(with.status == without.status);
+      const bool same = with.iterations == without.iterations && with.x == without.x;
+      if (zero_cost) CHECK(same);
+      else changed_with_costs += !same;
+    }
+  }
+  CHECK(changed_with_costs > 0);
+}
