@@ -23,13 +23,18 @@ void PostsolveStack::emptyColumn(int col, double value, BasisStatus status, doub
   records_.push_back(r);
 }
 
-void PostsolveStack::singletonRow(int row, int col, double coef, bool lower_from_row,
-                                  bool upper_from_row, bool fixed_after) {
-  Record r{Kind::SingletonRow, row, col, coef};
+void PostsolveStack::pushBoundRecord(Kind kind, int row, int col, double value,
+                                     bool lower_from_row, bool upper_from_row, bool fixed_after) {
+  Record r{kind, row, col, value};
   r.lower_from_row = lower_from_row;
   r.upper_from_row = upper_from_row;
   r.fixed_after = fixed_after;
   records_.push_back(r);
+}
+
+void PostsolveStack::singletonRow(int row, int col, double coef, bool lower_from_row,
+                                  bool upper_from_row, bool fixed_after) {
+  pushBoundRecord(Kind::SingletonRow, row, col, coef, lower_from_row, upper_from_row, fixed_after);
 }
 
 void PostsolveStack::freeColumnSingleton(int row, int col, double coef, double dual,
@@ -47,11 +52,8 @@ void PostsolveStack::freeColumnSingleton(int row, int col, double coef, double d
 
 void PostsolveStack::parallelRow(int kept, int removed, double lambda, bool lower_from_removed,
                                  bool upper_from_removed, bool fixed_after) {
-  Record r{Kind::ParallelRow, kept, removed, lambda};
-  r.lower_from_row = lower_from_removed;
-  r.upper_from_row = upper_from_removed;
-  r.fixed_after = fixed_after;
-  records_.push_back(r);
+  pushBoundRecord(Kind::ParallelRow, kept, removed, lambda, lower_from_removed, upper_from_removed,
+                  fixed_after);
 }
 
 /// Parallel rows i (kept) and k = lambda * i (removed) (Andersen & Andersen 1995, sect. 3.5 and

@@ -124,6 +124,9 @@ class PostsolveStack {
     bool s_at_lower = false;  ///< free column singleton: s_value is the row's lower bound
     int first = 0, last = 0;  ///< free column singleton: its row's other entries in others_
   };
+  /// A record of a row that gave bounds (singleton row: x_k's; parallel row: the joined row's).
+  void pushBoundRecord(Kind kind, int row, int col, double value, bool lower_from_row,
+                       bool upper_from_row, bool fixed_after);
   void undoSingletonRow(const Record& r, LpSolution& sol) const;
   void undoFreeColumnSingleton(const Record& r, LpSolution& sol) const;
   void undoParallelRow(const Record& r, LpSolution& sol) const;
