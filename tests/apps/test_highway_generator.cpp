@@ -2,28 +2,24 @@
 // (Euler-consistent positions and velocities within the noise bounds, speeds, lane changes of
 // the planned sides and durations) checked on the read-back tracks; seeded reproducibility.
 #include <string>
-#include <unistd.h>  // getpid: per-process temporary names (parallel test runs)
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 #include "apps/intent/highd_reader.hpp"
 #include "apps/intent/highway_generator.hpp"
 #include "apps/intent/intent_windows.hpp"
+#include "../temp_dir.hpp"
 
 using namespace discern::apps::intent;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string tempDir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / (std::to_string(::getpid()) + "_" + "discern_test_highway_" + name);
-  fs::remove_all(p);
-  return p.string();
-}
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
@@ -43,7 +39,7 @@ HighwayOptions small() {
 
 TEST_CASE("generator: the three files read back, one track per vehicle", "[highway]") {
   const HighwayOptions o = small();
-  const std::string dir = tempDir("roundtrip");
+  const discern::test::TempDir dir("highway_roundtrip");
   CHECK(writeHighway(dir, o) == 3);
   const HighdData d = readHighd({dir});
   REQUIRE(d.tracks.size() == static_cast<std::size_t>(o.vehicles));
@@ -62,7 +58,7 @@ TEST_CASE("generator: the three files read back, one track per vehicle", "[highw
 
 TEST_CASE("generator: positions follow the velocities (Euler at the frame rate) within the noise", "[highway]") {
   const HighwayOptions o = small();
-  const std::string dir = tempDir("physics");
+  const discern::test::TempDir dir("highway_physics");
   writeHighway(dir, o);
   const HighdData d = readHighd({dir});
   const double dt = 1.0 / o.frame_rate;
@@ -86,7 +82,7 @@ TEST_CASE("generator: positions follow the velocities (Euler at the frame rate) 
 TEST_CASE("generator: lane changes to both sides, lane keeping, realistic durations", "[highway]") {
   HighwayOptions o = small();
   o.vehicles = 30;
-  const std::string dir = tempDir("lanes");
+  const discern::test::TempDir dir("highway_lanes");
   writeHighway(dir, o);
   const HighdData d = readHighd({dir});
   WindowOptions w;
@@ -115,12 +111,12 @@ TEST_CASE("generator: lane changes to both sides, lane keeping, realistic durati
 
 TEST_CASE("generator: seeded and reproducible", "[highway]") {
   HighwayOptions o = small();
-  const std::string a = tempDir("seed_a"), b = tempDir("seed_b"), c = tempDir("seed_c");
+  const discern::test::TempDir a("highway_seed_a"), b("highway_seed_b"), c("highway_seed_c");
   writeHighway(a, o);
   writeHighway(b, o);
   o.seed = 8;
   writeHighway(c, o);
-  CHECK(slurp(a + "/01_tracks.csv") == slurp(b + "/01_tracks.csv"));
-  CHECK(slurp(a + "/01_tracksMeta.csv") == slurp(b + "/01_tracksMeta.csv"));
-  CHECK(slurp(a + "/01_tracks.csv") != slurp(c + "/01_tracks.csv"));
+  CHECK(slurp(a.path() + "/01_tracks.csv") == slurp(b.path() + "/01_tracks.csv"));
+  CHECK(slurp(a.path() + "/01_tracksMeta.csv") == slurp(b.path() + "/01_tracksMeta.csv"));
+  CHECK(slurp(a.path() + "/01_tracks.csv") != slurp(c.path() + "/01_tracks.csv"));
 }

@@ -3,7 +3,6 @@
 // (checkSoundness, largest violation <= 1e-9), cross-checked at every training point with a
 // brute-force evaluation of Prop. 1; the scaled input noise is the hand-computed norm.
 #include <string>
-#include <unistd.h>  // getpid: per-process temporary names (parallel test runs)
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -15,6 +14,7 @@
 #include "apps/intent/intent_abstraction.hpp"
 #include "apps/intent/intent_samples.hpp"
 #include "apps/intent/intent_windows.hpp"
+#include "../temp_dir.hpp"
 
 using namespace discern::apps::intent;
 namespace fs = std::filesystem;
@@ -25,8 +25,7 @@ std::vector<IntentWindow> vehicleWindows() {
   HighwayOptions h;
   h.vehicles = 45;
   h.seed = 3;
-  const std::string dir = (fs::temp_directory_path() / ("discern_test_intent_abstraction_" + std::to_string(::getpid()))).string();
-  fs::remove_all(dir);
+  const discern::test::TempDir dir("intent_abstraction");
   writeHighway(dir, h);
   return extractWindows(readHighd({dir}).tracks, WindowOptions{});
 }

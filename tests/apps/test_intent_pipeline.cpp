@@ -3,21 +3,21 @@
 // agree: the online flags of Alg. 4 with all data (runOnline) at the last step and Thm 2 on the
 // whole trajectory (findModels); the detection searches are consistent with their tries.
 #include <string>
-#include <unistd.h>  // getpid: per-process temporary names (parallel test runs)
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <filesystem>
 
 #include "apps/intent/intent_pipeline.hpp"
+#include "../temp_dir.hpp"
 
 using namespace discern::apps::intent;
 namespace dd = discern::discrimination;
 
 TEST_CASE("intent pipeline: sound identification, online flags agree with Thm 2 on the whole trajectory", "[intent]") {
+  const discern::test::TempDir out("intent_pipeline");
   IntentOptions o;
-  o.out = (std::filesystem::temp_directory_path() / ("discern_test_intent_pipeline_" + std::to_string(::getpid()))).string();
-  std::filesystem::remove_all(o.out);
+  o.out = out;
   o.highway.vehicles = 36;
   o.seed = 5;
   o.regions = {2};

@@ -3,7 +3,6 @@
 // Prop. 1 bounds give at that point (scaled by hand), the sandwich holds on it, and the files
 // parse back to the same numbers; with gnuplot installed, the pictures are real PNG/SVG files.
 #include <string>
-#include <unistd.h>  // getpid: per-process temporary names (parallel test runs)
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -17,6 +16,7 @@
 #include "abstraction/partition.hpp"
 #include "apps/gnuplot.hpp"
 #include "apps/intent/abstraction_slice.hpp"
+#include "../temp_dir.hpp"
 
 using namespace discern::abstraction;
 using namespace discern::apps;
@@ -105,8 +105,8 @@ TEST_CASE("slice figure: data files on disk match, pictures drawn when gnuplot i
   const Fixture fx;
   const SliceCurve c = evaluateSlice(fx.pwa, *fx.bounds, 1, medianInputs(fx.raw), 10, 20, 50);
   const GnuplotFigure f = sliceFigure("slice_b", "f along b", "b", "f", c, fx.raw);
-  const std::string dir = (fs::temp_directory_path() / ("discern_test_slice_" + std::to_string(::getpid()))).string();
-  fs::remove_all(dir);
+  const discern::test::TempDir dir_holder("slice");
+  const std::string& dir = dir_holder.path();
   std::vector<std::string> pictures;
   try {
     pictures = renderFigure(f, dir);
