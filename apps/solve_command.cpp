@@ -123,6 +123,14 @@ lp::BasisUpdate lpBasisUpdate(std::string name) {
   return name == "product-form" ? lp::BasisUpdate::ProductForm : lp::BasisUpdate::ForrestTomlin;
 }
 
+lp::DualPricing lpPricing(std::string name) {
+  for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (name == "steepest-edge") return lp::DualPricing::SteepestEdge;
+  if (name == "devex") return lp::DualPricing::Devex;
+  if (name == "dantzig") return lp::DualPricing::Dantzig;
+  return lp::DualPricing::Auto;
+}
+
 bool isLpFormat(const std::string& path) { return endsWith(path, ".lp") || endsWith(path, ".lp.gz"); }
 
 /// MPS (free or fixed, plain or gzip'd); CPLEX LP format for names ending in .lp / .lp.gz.
@@ -359,6 +367,7 @@ int runMilp(const SolveSettings& s, const core::Model& model, Clock::time_point 
   options.lp.scale = !s.no_scale;
   options.lp.algorithm = lpAlgorithm(s.algorithm);
   options.lp.basis_update = lpBasisUpdate(s.basis_update);
+  options.lp.pricing = lpPricing(s.pricing);
   // milp prints a progress line every few seconds (nodes, open nodes, incumbent, bound, time)
   // and each new incumbent on stderr; off with --log-level quiet or error.
   options.verbosity = core::logEnabled(core::LogLevel::Warning) ? 1 : 0;
@@ -500,6 +509,12 @@ CLI::App* SolveCommand::attach(CLI::App& app) {
                   "(U changed in place plus a row eta) or product-form (an eta column per pivot)")
       ->check(CLI::IsMember({"forrest-tomlin", "product-form"}, CLI::ignore_case))
       ->capture_default_str();
+  sub->add_option("--pricing", settings_.pricing,
+                  "Dual simplex pricing (CHUZR): steepest-edge, devex, dantzig, or auto (steepest "
+                  "edge; devex for an LP whose costs are all zero; a MILP's node LPs keep "
+                  "steepest edge)")
+      ->check(CLI::IsMember({"auto", "steepest-edge", "devex", "dantzig"}, CLI::ignore_case))
+      ->capture_default_str();
   sub->footer(std::string(kExitCodeHelp));
   return sub;
 }
@@ -525,6 +540,7 @@ int SolveCommand::run() const {
     options.scale = !s.no_scale;
     options.algorithm = lpAlgorithm(s.algorithm);
     options.basis_update = lpBasisUpdate(s.basis_update);
+    options.pricing = lpPricing(s.pricing);
     options.interrupt = &g_interrupted;
 
     const auto t1 = Clock::now();

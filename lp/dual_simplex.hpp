@@ -3,7 +3,7 @@
 /// The bounded dual simplex method (phase 2), and its phase 1 by the auxiliary problem.
 ///
 /// One iteration (Koberstein 2005, Alg. 7; HiGHS HEkkDual):
-///   CHUZR  pick a primal infeasible basic variable r by dual steepest edge pricing;
+///   CHUZR  pick a primal infeasible basic variable r by dual steepest edge (or Devex) pricing;
 ///   BTRAN  rho_r = B^{-T} e_r;
 ///   PRICE  alpha_r = rho_r^T [A I] over the nonbasic variables;
 ///   CHUZC  bound flipping ratio test with Harris' tolerance picks the entering q;
@@ -59,6 +59,10 @@ struct SolveBudget {
   }
 };
 
+/// The pricing `pricing` stands for on an LP with these costs: Auto becomes Devex when every
+/// cost is zero and SteepestEdge otherwise (lp_options.hpp); the others stand for themselves.
+DualPricing resolvePricing(DualPricing pricing, const std::vector<double>& cost);
+
 class DualSimplex {
  public:
   DualSimplex(SimplexState& state, const Options& options, SolveBudget& budget);
@@ -104,6 +108,7 @@ class DualSimplex {
   SimplexState& s_;
   const Options& opt_;
   SolveBudget& budget_;
+  const DualPricing pricing_;  ///< opt_.pricing resolved (never Auto)
 
   std::vector<double>& weights_;  ///< DSE weights ||e_r^T B^{-1}||^2 per basis position (in the state)
   /// Squared primal infeasibility of the basic variable at each position (0 when feasible

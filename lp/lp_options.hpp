@@ -7,11 +7,23 @@
 
 namespace discern::lp {
 
-enum class DualPricing { SteepestEdge, Devex, Dantzig };
+/// How the dual simplex picks the leaving row (CHUZR, lp/dual_simplex.hpp): the largest
+/// infeasibility^2 / w_r, with
+///   SteepestEdge: w_r = ||e_r^T B^{-1}||^2 exactly, updated with tau = B^{-1} rho_r, one more
+///                 FTRAN per iteration (Forrest & Goldfarb 1992, dual algorithm II);
+///   Devex:        w_r approximated by the growth term of the same update, no extra FTRAN
+///                 (reference weights 1 at the start; Forrest & Goldfarb 1992, Sec. 5);
+///   Dantzig:      w_r = 1;
+///   Auto:         SteepestEdge, except Devex for a feasibility LP (every cost zero). There
+///                 every dual step is degenerate (theta_d = d_q / alpha_rq = 0) and the dual
+///                 objective stays 0: the steepest edge has no objective to be steep in, and its
+///                 FTRAN is a fifth of the iteration. On the detection LPs of discrimination/
+///                 both take the same iterations within 5% and Devex is 10-30% faster.
+enum class DualPricing { Auto, SteepestEdge, Devex, Dantzig };
 
 /// The simplex method of a cold start (from the slack basis). Warm starts (a basis from an
 /// earlier solve, changed bounds) always continue with the dual simplex.
-///   Dual:   dual phase 1 if needed, dual phase 2 with steepest edge, primal clean-up.
+///   Dual:   dual phase 1 if needed, dual phase 2 (pricing: DualPricing), primal clean-up.
 ///   Primal: primal phase 1 (sum of infeasibilities, lp/primal_phase1.hpp), then primal phase 2
 ///           (lp/primal_simplex.hpp). Its iterations need no dual steepest edge FTRAN, which on
 ///           large staircase LPs (the detection LPs of discrimination/ at hundreds of steps)
@@ -53,7 +65,7 @@ struct Options {
   const std::atomic<bool>* interrupt = nullptr;
 
   // Algorithmic choices.
-  DualPricing pricing = DualPricing::SteepestEdge;
+  DualPricing pricing = DualPricing::Auto;
   bool scale = true;          ///< geometric-mean scaling then equilibration
   bool presolve = true;       ///< removes singletons, empty and fixed parts (not used for warm starts)
   bool perturb_costs = true;  ///< cost perturbation against dual degeneracy, removed at the end

@@ -53,8 +53,11 @@ class SimplexState {
   /// The factorization represents the current basis (false after load/setBasis): a warm start
   /// after bound or cost changes reuses it instead of refactorizing.
   bool factor_valid = false;
-  /// Dual steepest edge weights per basis position; kept across warm starts (empty: unknown).
+  /// Dual edge weights per basis position (steepest edge or Devex); kept across warm starts
+  /// (empty: unknown).
   std::vector<double> dual_weights;
+  /// The pricing the weights belong to (the dual simplex starts afresh on a change).
+  DualPricing dual_weights_pricing = DualPricing::SteepestEdge;
 
   // ---- basis set-up ---------------------------------------------------------------------
   /// The slack basis: every logical basic, structurals at a finite bound (or 0 if free).

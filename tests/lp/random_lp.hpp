@@ -54,4 +54,25 @@ struct OutcomeTally {
   }
 };
 
+/// Two random chains x_{t+1} - a x_t in [lo, lo + 0.5], y likewise, and |x_t - y_t| <= 0.3: a
+/// staircase like the detection LPs, with many bases and many ties. Costs 1 on about 40% of
+/// the columns (dual degenerate: ties to break), or none when zero_cost.
+inline core::Model twoChainStaircase(std::mt19937& rng, int steps, bool zero_cost) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int n = 2 * steps;
+  std::vector<double> cost(n);
+  for (double& c : cost) c = u(rng) > 0.6 ? 1.0 : 0.0;
+  std::vector<double> a(n), lo(n);
+  for (int k = 0; k < n; ++k) a[k] = 0.9 + 0.2 * u(rng), lo[k] = -0.5 + 0.5 * u(rng);
+  core::Model m;
+  for (int j = 0; j < n; ++j) m.addColumn("", -5.0, 5.0, zero_cost ? 0.0 : cost[j]);
+  for (int c = 0; c < 2; ++c)
+    for (int t = 0; t + 1 < steps; ++t) {
+      const int k = c * steps + t;
+      m.addRow("", lo[k], lo[k] + 0.5, {k + 1, k}, {1.0, -a[k]});
+    }
+  for (int t = 0; t < steps; ++t) m.addRow("", -0.3, 0.3, {t, steps + t}, {1.0, -1.0});
+  return m;
+}
+
 }  // namespace discern::test

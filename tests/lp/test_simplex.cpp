@@ -38,6 +38,11 @@ std::vector<lp::Options> optionVariants() {
   return v;
 }
 
+/// The same path: iterations and point.
+bool samePath(const lp::Result& a, const lp::Result& b) {
+  return a.iterations == b.iterations && a.x == b.x;
+}
+
 }  // namespace
 
 TEST_CASE("a 2-variable LP with a known optimum", "[simplex]") {
@@ -261,35 +266,79 @@ TEST_CASE("restoring a saved basis resumes where it was", "[simplex][warm]") {
 // pivot size), so switching the perturbation off changes nothing there, while on LPs with costs
 // it does change the path.
 TEST_CASE("a zero-cost LP is not perturbed, an LP with costs is", "[simplex][perturbation]") {
-  std::mt19937 rng(77);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
   int changed_with_costs = 0;
   for (int trial = 0; trial < 10; ++trial) {
-    // Two random chains x_{t+1} - a x_t in [lo, lo + 0.5], y likewise, and |x_t - y_t| <= 0.3:
-    // a staircase like the detection LPs, with many bases and many ties.
-    const int steps = 100, n = 2 * steps;
-    std::vector<double> cost(n);
-    for (double& c : cost) c = u(rng) > 0.6 ? 1.0 : 0.0;  // dual degenerate: ties to break
-    std::vector<double> a(2 * steps), lo(2 * steps);
-    for (int k = 0; k < 2 * steps; ++k) a[k] = 0.9 + 0.2 * u(rng), lo[k] = -0.5 + 0.5 * u(rng);
     for (bool zero_cost : {true, false}) {
-      core::Model m;
-      for (int j = 0; j < n; ++j) m.addColumn("", -5.0, 5.0, zero_cost ? 0.0 : cost[j]);
-      for (int c = 0; c < 2; ++c)
-        for (int t = 0; t + 1 < steps; ++t) {
-          const int k = c * steps + t;
-          m.addRow("", lo[k], lo[k] + 0.5, {k + 1, k}, {1.0, -a[k]});
-        }
-      for (int t = 0; t < steps; ++t) m.addRow("", -0.3, 0.3, {t, steps + t}, {1.0, -1.0});
+      std::mt19937 rng(77 + trial);  // the same chains with and without costs
+      const core::Model m = test::twoChainStaircase(rng, 100, zero_cost);
       lp::Options on, off;
       on.presolve = off.presolve = false;
       off.perturb_costs = false;
       const lp::Result with = solveChecked(m, on), without = solveChecked(m, off);
       REQUIRE(with.status == without.status);
-      const bool same = with.iterations == without.iterations && with.x == without.x;
-      if (zero_cost) CHECK(same);
-      else changed_with_costs += !same;
+      if (zero_cost) CHECK(samePath(with, without));
+      else changed_with_costs += !samePath(with, without);
     }
   }
   CHECK(changed_with_costs > 0);
+}
+
+// Pricing Auto (the default) is Devex on a feasibility LP and dual steepest edge otherwise
+// (lp_options.hpp): its path is the one of the explicit rule, and the two rules' paths differ
+// on these staircases, so a wrong resolution would show.
+TEST_CASE("auto pricing: Devex when every cost is zero, steepest edge otherwise", "[simplex][pricing]") {
+  int zero_differs = 0, costs_differ = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    for (bool zero_cost : {true, false}) {
+      std::mt19937 rng(500 + trial);
+      const core::Model m = test::twoChainStaircase(rng, 100, zero_cost);
+      lp::Options automatic, devex, dse;
+      automatic.presolve = devex.presolve = dse.presolve = false;
+      devex.pricing = lp::DualPricing::Devex;
+      dse.pricing = lp::DualPricing::SteepestEdge;
+      const lp::Result ra = solveChecked(m, automatic), rd = solveChecked(m, devex),
+                       rs = solveChecked(m, dse);
+      REQUIRE(ra.status == rs.status);
+      REQUIRE(rd.status == rs.status);
+      if (zero_cost) {
+        CHECK(samePath(ra, rd));
+        zero_differs += !samePath(rd, rs);
+      } else {
+        CHECK(samePath(ra, rs));
+        costs_differ += !samePath(rd, rs);
+      }
+    }
+  }
+  CHECK(zero_differs > 0);
+  CHECK(costs_differ > 0);
+}
+
+// A warm start that gives a feasibility LP its costs changes the pricing Auto stands for; the
+// edge weights start afresh and the answer matches a cold solve.
+TEST_CASE("auto pricing: a warm start from zero costs to costs matches a cold solve", "[simplex][pricing][warm]") {
+  int feasible = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    std::mt19937 rng(900 + trial);
+    core::Model m = test::twoChainStaircase(rng, 60, true);
+    lp::Solver solver;
+    solver.load(m);
+    const lp::Result feasibility = solver.solve();
+    CHECK(lp::checkResult(m, feasibility).ok);
+    if (feasibility.status != Status::Optimal) continue;  // an infeasible chain: no costs to add
+    ++feasible;
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int j = 0; j < m.numColumns(); j += 3) {
+      const double c = u(rng);
+      m.setCost(j, c);
+      solver.setCost(j, c);
+    }
+    const lp::Result warm = solver.solve();
+    const lp::Result cold = solveChecked(m);
+    const lp::CheckReport rep = lp::checkResult(m, warm);
+    INFO(rep.summary());
+    CHECK(rep.ok);
+    REQUIRE(warm.status == cold.status);
+    CHECK(warm.objective == Approx(cold.objective).epsilon(1e-9));
+  }
+  CHECK(feasible >= 3);
 }
