@@ -112,6 +112,13 @@ if(TARGET discern)
     EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON" JSON_NEAR "objective=27")
   discern_cli_test(bad_basis_update "solve|${_demo}|--basis-update|bartels-golub" EXPECT_RC 2
     STDERR_REGEX "basis-update")
+  # Every dual pricing rule: the same verified optimum.
+  foreach(_pricing steepest-edge devex dantzig)
+    discern_cli_test(demo_pricing_${_pricing} "solve|${_demo}|--pricing|${_pricing}|--verify|--json"
+      EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON" JSON_NEAR "objective=27")
+  endforeach()
+  discern_cli_test(bad_pricing "solve|${_demo}|--pricing|greatest-change" EXPECT_RC 2
+    STDERR_REGEX "pricing")
   if(EXISTS ${PROJECT_SOURCE_DIR}/core/lp_format_reader.hpp)
     discern_cli_test(demo_lp_format "solve|${CMAKE_CURRENT_SOURCE_DIR}/cli/demo.lp|--verify|--json"
       EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON|rows=5" JSON_NEAR "objective=27")

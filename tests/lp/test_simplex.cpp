@@ -38,6 +38,18 @@ std::vector<lp::Options> optionVariants() {
   return v;
 }
 
+/// The warm solve of `solver` (whose LP has been changed into m) passes the certificate checker
+/// and agrees with a cold solve of m.
+void warmMatchesCold(lp::Solver& solver, const core::Model& m) {
+  const lp::Result warm = solver.solve();
+  const lp::Result cold = solveChecked(m);
+  const lp::CheckReport rep = lp::checkResult(m, warm);
+  INFO(rep.summary());
+  CHECK(rep.ok);
+  REQUIRE(warm.status == cold.status);
+  if (cold.status == Status::Optimal) CHECK(warm.objective == Approx(cold.objective).epsilon(1e-9));
+}
+
 /// The same path: iterations and point.
 bool samePath(const lp::Result& a, const lp::Result& b) {
   return a.iterations == b.iterations && a.x == b.x;
@@ -187,13 +199,7 @@ TEST_CASE("warm start after bound and cost changes matches a cold solve", "[simp
       m.setCost((j + 5) % n, c);
       solver.setCost((j + 5) % n, c);
     }
-    const lp::Result warm = solver.solve();
-    const lp::Result cold = solveChecked(m);
-    const lp::CheckReport rep = lp::checkResult(m, warm);
-    INFO(rep.summary());
-    CHECK(rep.ok);
-    REQUIRE(warm.status == cold.status);
-    if (cold.status == Status::Optimal) CHECK(warm.objective == Approx(cold.objective).epsilon(1e-9));
+    warmMatchesCold(solver, m);
   }
 }
 
@@ -332,13 +338,7 @@ TEST_CASE("auto pricing: a warm start from zero costs to costs matches a cold so
       m.setCost(j, c);
       solver.setCost(j, c);
     }
-    const lp::Result warm = solver.solve();
-    const lp::Result cold = solveChecked(m);
-    const lp::CheckReport rep = lp::checkResult(m, warm);
-    INFO(rep.summary());
-    CHECK(rep.ok);
-    REQUIRE(warm.status == cold.status);
-    CHECK(warm.objective == Approx(cold.objective).epsilon(1e-9));
+    warmMatchesCold(solver, m);
   }
   CHECK(feasible >= 3);
 }
