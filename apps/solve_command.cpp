@@ -125,10 +125,9 @@ lp::BasisUpdate lpBasisUpdate(std::string name) {
 
 lp::DualPricing lpPricing(std::string name) {
   for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (name == "steepest-edge") return lp::DualPricing::SteepestEdge;
   if (name == "devex") return lp::DualPricing::Devex;
   if (name == "dantzig") return lp::DualPricing::Dantzig;
-  return lp::DualPricing::Auto;
+  return lp::DualPricing::SteepestEdge;
 }
 
 bool isLpFormat(const std::string& path) { return endsWith(path, ".lp") || endsWith(path, ".lp.gz"); }
@@ -510,10 +509,10 @@ CLI::App* SolveCommand::attach(CLI::App& app) {
       ->check(CLI::IsMember({"forrest-tomlin", "product-form"}, CLI::ignore_case))
       ->capture_default_str();
   sub->add_option("--pricing", settings_.pricing,
-                  "Dual simplex pricing (CHUZR): steepest-edge, devex, dantzig, or auto (steepest "
-                  "edge; devex for an LP whose costs are all zero; a MILP's node LPs keep "
-                  "steepest edge)")
-      ->check(CLI::IsMember({"auto", "steepest-edge", "devex", "dantzig"}, CLI::ignore_case))
+                  "Dual simplex pricing (CHUZR) of the LP and of a MILP's node LPs: steepest-edge "
+                  "(exact weights, one more FTRAN per iteration), devex (approximate weights) or "
+                  "dantzig")
+      ->check(CLI::IsMember({"steepest-edge", "devex", "dantzig"}, CLI::ignore_case))
       ->capture_default_str();
   sub->footer(std::string(kExitCodeHelp));
   return sub;

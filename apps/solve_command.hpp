@@ -31,8 +31,8 @@ struct SolveSettings {
   std::string algorithm = "dual";  ///< of cold-start LPs: dual or primal (lp::Algorithm)
   /// How the LU follows basis changes: forrest-tomlin or product-form (lp::BasisUpdate).
   std::string basis_update = "forrest-tomlin";
-  /// Dual pricing (CHUZR): auto, steepest-edge, devex or dantzig (lp::DualPricing).
-  std::string pricing = "auto";
+  /// Dual pricing (CHUZR): steepest-edge, devex or dantzig (lp::DualPricing).
+  std::string pricing = "steepest-edge";
   // ---- MILP only ----
   bool feasibility = false;     ///< stop at the first verified feasible point
   std::int64_t node_limit = -1; ///< negative: none

@@ -23,21 +23,13 @@ constexpr double kConfirmSolveError = 1e-8;
 constexpr int kCycleRepeats = 4;
 }  // namespace
 
-DualPricing resolvePricing(DualPricing pricing, const std::vector<double>& cost) {
-  if (pricing != DualPricing::Auto) return pricing;
-  for (double c : cost)
-    if (c != 0.0) return DualPricing::SteepestEdge;
-  return DualPricing::Devex;
-}
-
 DualSimplex::DualSimplex(SimplexState& state, const Options& options, SolveBudget& budget)
-    : s_(state), opt_(options), budget_(budget),
-      pricing_(resolvePricing(options.pricing, state.original_cost)),
-      weights_(state.dual_weights), cycle_(kCycleRepeats) {
-  // Weights of the other kind (a warm start after the costs changed) start afresh.
-  if (s_.dual_weights_pricing != pricing_) {
+    : s_(state), opt_(options), budget_(budget), weights_(state.dual_weights),
+      cycle_(kCycleRepeats) {
+  // Weights of another pricing rule (a warm start after the option changed) start afresh.
+  if (s_.dual_weights_pricing != opt_.pricing) {
     s_.dual_weights.clear();
-    s_.dual_weights_pricing = pricing_;
+    s_.dual_weights_pricing = opt_.pricing;
   }
 }
 
@@ -48,7 +40,7 @@ DualSimplex::DualSimplex(SimplexState& state, const Options& options, SolveBudge
 // computation; the feasible ones leave the list here). Ties go to the lowest position, as a
 // scan of all m rows would find them.
 int DualSimplex::chooseRow() {
-  const bool dantzig = pricing_ == DualPricing::Dantzig;
+  const bool dantzig = opt_.pricing == DualPricing::Dantzig;
   const double* e = infeasibility_.data();
   const double* w = weights_.data();
   int best = -1;
@@ -130,9 +122,9 @@ void DualSimplex::applyFlips() {
 //   w_r' = w_r / alpha_rq^2,
 //   w_i' = w_i - 2 (alpha_iq / alpha_rq) tau_i + (alpha_iq / alpha_rq)^2 w_r,  tau = B^{-1} rho_r.
 void DualSimplex::updateWeights(int r, double alpha_rq) {
-  if (pricing_ == DualPricing::Dantzig) return;
+  if (opt_.pricing == DualPricing::Dantzig) return;
   const double w_r = weights_[r];
-  if (pricing_ == DualPricing::SteepestEdge) {
+  if (opt_.pricing == DualPricing::SteepestEdge) {
     // tau_ = B^{-1} rho_r came with the FTRAN of the entering column.
     // Lower bound from the leaving column a_l: row i of the new B^{-1} has inner product
     // -alpha_iq / alpha_rq with a_l, so its squared norm is at least ratio^2 / ||a_l||^2.
@@ -225,7 +217,7 @@ SimplexOutcome DualSimplex::runPhase2() {
     const double delta = x_r < s_.lower[leaving] ? x_r - s_.lower[leaving] : x_r - s_.upper[leaving];
 
     s_.pivotRow(r, rho_, alpha_row_, opt_.zero_tol);
-    if (pricing_ == DualPricing::SteepestEdge) {
+    if (opt_.pricing == DualPricing::SteepestEdge) {
       double norm2 = 0.0;
       for (int i : rho_.index) norm2 += rho_.value[i] * rho_.value[i];
       weights_[r] = norm2;  // the exact weight comes for free with rho_r
@@ -251,7 +243,7 @@ SimplexOutcome DualSimplex::runPhase2() {
     // FTRAN of the entering column and a numerical check against the pivot row.
     column_.clear();
     s_.addColumn(q, 1.0, column_);
-    if (pricing_ == DualPricing::SteepestEdge) {
+    if (opt_.pricing == DualPricing::SteepestEdge) {
       tau_.copyFrom(rho_);
       s_.factor.ftranForUpdateWith(column_, tau_);
     } else {

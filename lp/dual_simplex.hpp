@@ -59,10 +59,6 @@ struct SolveBudget {
   }
 };
 
-/// The pricing `pricing` stands for on an LP with these costs: Auto becomes Devex when every
-/// cost is zero and SteepestEdge otherwise (lp_options.hpp); the others stand for themselves.
-DualPricing resolvePricing(DualPricing pricing, const std::vector<double>& cost);
-
 class DualSimplex {
  public:
   DualSimplex(SimplexState& state, const Options& options, SolveBudget& budget);
@@ -108,7 +104,6 @@ class DualSimplex {
   SimplexState& s_;
   const Options& opt_;
   SolveBudget& budget_;
-  const DualPricing pricing_;  ///< opt_.pricing resolved (never Auto)
 
   std::vector<double>& weights_;  ///< DSE weights ||e_r^T B^{-1}||^2 per basis position (in the state)
   /// Squared primal infeasibility of the basic variable at each position (0 when feasible

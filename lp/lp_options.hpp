@@ -13,13 +13,12 @@ namespace discern::lp {
 ///                 FTRAN per iteration (Forrest & Goldfarb 1992, dual algorithm II);
 ///   Devex:        w_r approximated by the growth term of the same update, no extra FTRAN
 ///                 (reference weights 1 at the start; Forrest & Goldfarb 1992, Sec. 5);
-///   Dantzig:      w_r = 1;
-///   Auto:         SteepestEdge, except Devex for a feasibility LP (every cost zero). There
-///                 every dual step is degenerate (theta_d = d_q / alpha_rq = 0) and the dual
-///                 objective stays 0: the steepest edge has no objective to be steep in, and its
-///                 FTRAN is a fifth of the iteration. On the detection LPs of discrimination/
-///                 both take the same iterations within 5% and Devex is 10-30% faster.
-enum class DualPricing { Auto, SteepestEdge, Devex, Dantzig };
+///   Dantzig:      w_r = 1.
+/// Devex saves the FTRAN, a fifth of an iteration on the one-region detection LPs (same
+/// iterations within 5%, 10-30% faster there), but on Netlib, and on Netlib with every cost set
+/// to zero, it takes up to 5 times the iterations (pilot87, greenbea) or fails (pilot without
+/// costs: numerical trouble), so steepest edge is the default.
+enum class DualPricing { SteepestEdge, Devex, Dantzig };
 
 /// The simplex method of a cold start (from the slack basis). Warm starts (a basis from an
 /// earlier solve, changed bounds) always continue with the dual simplex.
@@ -65,7 +64,7 @@ struct Options {
   const std::atomic<bool>* interrupt = nullptr;
 
   // Algorithmic choices.
-  DualPricing pricing = DualPricing::Auto;
+  DualPricing pricing = DualPricing::SteepestEdge;
   bool scale = true;          ///< geometric-mean scaling then equilibration
   bool presolve = true;       ///< removes singletons, empty and fixed parts (not used for warm starts)
   bool perturb_costs = true;  ///< cost perturbation against dual degeneracy, removed at the end

@@ -38,14 +38,9 @@ using Clock = std::chrono::steady_clock;
 constexpr double kInf = core::kInf;
 constexpr int kSosBranch = -2;  ///< Node::branch_col of an SOS child
 
-/// The options of the node LPs. Pricing Auto would take Devex for a feasibility MILP (all
-/// costs zero; lp_options.hpp); the trees of the detection MILPs grew with it (4 regions, T = 400
-/// at length 1200: 9 nodes instead of 1, 4.5 s instead of 0.9 s), so with integers or SOS sets
-/// the node LPs keep dual steepest edge, whose weights also carry over between nodes.
-lp::Options nodeLpOptions(const Options& o, const core::Model& model) {
+lp::Options nodeLpOptions(const Options& o) {
   lp::Options l = o.lp;
   if (o.interrupt) l.interrupt = o.interrupt;
-  if (l.pricing == lp::DualPricing::Auto && model.isMip()) l.pricing = lp::DualPricing::SteepestEdge;
   return l;
 }
 
@@ -95,7 +90,7 @@ class BranchAndBound {
         covers_(work_),
         cliques_(work_, options.sos_clique_max_set),
         prober_(prop_, is_int_, options.min_continuous_tightening),
-        lp_(work_, nodeLpOptions(options, work_)),
+        lp_(work_, nodeLpOptions(options)),
         mark_(n_, 0),
         dmin_(n_, 0.0) {
     for (int j = 0; j < n_; ++j) is_int_[j] = model.types()[j] == core::VarType::Integer;
@@ -319,7 +314,7 @@ void BranchAndBound::tryRoundAndResolve(const lp::Result& r) {
 
 void BranchAndBound::tryFeasibilityPump() {
   pump_done_ = true;
-  const lp::Options lp_options = nodeLpOptions(opt_, work_);
+  const lp::Options lp_options = nodeLpOptions(opt_);
   const PumpContext ctx{work_, is_int_, sos_, opt_, lp_options, &prop_, sigma_, timeLeft()};
   const std::int64_t budget = rootHeuristicIterations(opt_.pump_iteration_factor, root_iterations_);
   PumpStats stats;

@@ -289,56 +289,55 @@ TEST_CASE("a zero-cost LP is not perturbed, an LP with costs is", "[simplex][per
   CHECK(changed_with_costs > 0);
 }
 
-// Pricing Auto (the default) is Devex on a feasibility LP and dual steepest edge otherwise
-// (lp_options.hpp): its path is the one of the explicit rule, and the two rules' paths differ
-// on these staircases, so a wrong resolution would show.
-TEST_CASE("auto pricing: Devex when every cost is zero, steepest edge otherwise", "[simplex][pricing]") {
-  int zero_differs = 0, costs_differ = 0;
+// Every pricing rule solves the zero-cost and the costed staircases (certificates checked,
+// statuses equal), and steepest edge and Devex take different paths there, so the option does
+// switch the rule.
+TEST_CASE("dual pricing rules: same answers, different paths", "[simplex][pricing]") {
+  int differs = 0;
   for (int trial = 0; trial < 10; ++trial) {
     for (bool zero_cost : {true, false}) {
       std::mt19937 rng(500 + trial);
       const core::Model m = test::twoChainStaircase(rng, 100, zero_cost);
-      lp::Options automatic, devex, dse;
-      automatic.presolve = devex.presolve = dse.presolve = false;
+      lp::Options dse, devex, dantzig;
+      dse.presolve = devex.presolve = dantzig.presolve = false;
       devex.pricing = lp::DualPricing::Devex;
-      dse.pricing = lp::DualPricing::SteepestEdge;
-      const lp::Result ra = solveChecked(m, automatic), rd = solveChecked(m, devex),
-                       rs = solveChecked(m, dse);
-      REQUIRE(ra.status == rs.status);
+      dantzig.pricing = lp::DualPricing::Dantzig;
+      const lp::Result rs = solveChecked(m, dse), rd = solveChecked(m, devex),
+                       rz = solveChecked(m, dantzig);
       REQUIRE(rd.status == rs.status);
-      if (zero_cost) {
-        CHECK(samePath(ra, rd));
-        zero_differs += !samePath(rd, rs);
-      } else {
-        CHECK(samePath(ra, rs));
-        costs_differ += !samePath(rd, rs);
+      REQUIRE(rz.status == rs.status);
+      if (rs.status == Status::Optimal) {
+        CHECK(rd.objective == Approx(rs.objective).margin(1e-9));
+        CHECK(rz.objective == Approx(rs.objective).margin(1e-9));
       }
+      differs += !samePath(rd, rs);
     }
   }
-  CHECK(zero_differs > 0);
-  CHECK(costs_differ > 0);
+  CHECK(differs > 0);
 }
 
-// A warm start that gives a feasibility LP its costs changes the pricing Auto stands for; the
-// edge weights start afresh and the answer matches a cold solve.
-TEST_CASE("auto pricing: a warm start from zero costs to costs matches a cold solve", "[simplex][pricing][warm]") {
-  int feasible = 0;
-  for (int trial = 0; trial < 12; ++trial) {
+// The edge weights belong to a pricing rule (SimplexState::dual_weights_pricing): a warm start
+// after the rule changed starts them afresh, and its answer matches a cold solve.
+TEST_CASE("dual pricing rules: warm starts across a change of rule match cold solves", "[simplex][pricing][warm]") {
+  const lp::DualPricing rules[] = {lp::DualPricing::Devex, lp::DualPricing::SteepestEdge,
+                                   lp::DualPricing::Dantzig, lp::DualPricing::SteepestEdge};
+  for (int trial = 0; trial < 6; ++trial) {
     std::mt19937 rng(900 + trial);
-    core::Model m = test::twoChainStaircase(rng, 60, true);
+    core::Model m = test::twoChainStaircase(rng, 60, trial % 2 == 0);
     lp::Solver solver;
     solver.load(m);
-    const lp::Result feasibility = solver.solve();
-    CHECK(lp::checkResult(m, feasibility).ok);
-    if (feasibility.status != Status::Optimal) continue;  // an infeasible chain: no costs to add
-    ++feasible;
+    const lp::Result first = solver.solve();
+    CHECK(lp::checkResult(m, first).ok);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (int j = 0; j < m.numColumns(); j += 3) {
-      const double c = u(rng);
-      m.setCost(j, c);
-      solver.setCost(j, c);
+    for (lp::DualPricing rule : rules) {
+      solver.options().pricing = rule;
+      const int j = static_cast<int>(std::abs(u(rng)) * (m.numColumns() - 1));
+      const double lo = -5.0 + std::abs(u(rng)), up = 5.0 - std::abs(u(rng));
+      m.setColumnBounds(j, lo, up);
+      solver.setColumnBounds(j, lo, up);
+      m.setCost(j, u(rng));
+      solver.setCost(j, m.cost()[j]);
+      warmMatchesCold(solver, m);
     }
-    warmMatchesCold(solver, m);
   }
-  CHECK(feasible >= 3);
 }

@@ -1,7 +1,7 @@
 // Small MILPs with known optima (knapsack, set cover, assignment, general integers), infeasible
 // MILPs with feasible relaxations, limits, cutoff and feasibility mode; every answer also
 // checked against enumeration or a hand-derived optimum, and every x against the model. Also
-// which dual pricing the node LPs take.
+// the dual pricing rule of the node LPs.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -294,44 +294,29 @@ TEST_CASE("a relative gap of 50% stops early with a valid bound", "[milp]") {
   REQUIRE(r.bound >= best - 1e-9);  // max: an upper bound
 }
 
-// Pricing Auto stands for Devex on a feasibility LP (lp_options.hpp), but the node LPs of a
-// MILP keep dual steepest edge (milp/branch_and_bound.cpp, nodeLpOptions): with binaries the
-// run is the one of explicit steepest edge, without them (a pure LP) the one of explicit Devex.
-// The two rules take different paths on these staircases, so a wrong choice would show.
-TEST_CASE("auto pricing: steepest edge in branch-and-bound, Devex for a zero-cost pure LP",
-          "[milp][pricing]") {
-  int mip_differs = 0, lp_differs = 0;
+// The node LPs take the pricing of milp::Options::lp: steepest edge and Devex give the same
+// verified answers on zero-cost staircase MILPs, by different LP paths.
+TEST_CASE("node LPs follow the LP pricing option", "[milp][pricing]") {
+  int differs = 0;
   for (int trial = 0; trial < 6; ++trial) {
     std::mt19937 rng(4000 + trial);
-    core::Model lp_model = test::twoChainStaircase(rng, 80, true);
-    core::Model mip = lp_model;
+    core::Model mip = test::twoChainStaircase(rng, 80, true);
     for (int t = 0; t < 10; ++t) {  // z_t = 0: x_t in [-4.5, 0.5]; z_t = 1: x_t in [-0.5, 4.5]
       const int z = mip.addColumn("z" + std::to_string(t), 0, 1, 0, VarType::Integer);
       mip.addRow("", -4.5, 0.5, {8 * t, z}, {1.0, -4.0});
     }
-    auto run = [](const core::Model& m, lp::DualPricing pricing) {
+    auto run = [&](lp::DualPricing pricing) {
       milp::Options o;
       o.lp.pricing = pricing;
-      const milp::Result r = milp::solve(m, o);
-      if (r.has_solution) requireVerified(m, r);
+      const milp::Result r = milp::solve(mip, o);
+      if (r.has_solution) requireVerified(mip, r);
       return r;
     };
-    auto same = [](const milp::Result& a, const milp::Result& b) {
-      return a.status == b.status && a.nodes == b.nodes && a.lp_iterations == b.lp_iterations &&
-             a.x == b.x;
-    };
-    for (const core::Model* m : {&mip, &lp_model}) {
-      const bool is_mip = m == &mip;
-      INFO("trial " << trial << (is_mip ? " MILP" : " LP"));
-      const milp::Result automatic = run(*m, lp::DualPricing::Auto),
-                         dse = run(*m, lp::DualPricing::SteepestEdge),
-                         devex = run(*m, lp::DualPricing::Devex);
-      REQUIRE(automatic.status == dse.status);
-      REQUIRE(devex.status == dse.status);
-      CHECK(same(automatic, is_mip ? dse : devex));
-      (is_mip ? mip_differs : lp_differs) += !same(dse, devex);
-    }
+    INFO("trial " << trial);
+    const milp::Result dse = run(lp::DualPricing::SteepestEdge), devex = run(lp::DualPricing::Devex);
+    REQUIRE((dse.status == Status::Optimal || dse.status == Status::Infeasible));
+    REQUIRE(devex.status == dse.status);
+    differs += dse.lp_iterations != devex.lp_iterations || dse.x != devex.x;
   }
-  CHECK(mip_differs > 0);
-  CHECK(lp_differs > 0);
+  CHECK(differs > 0);
 }
