@@ -21,6 +21,10 @@ constexpr double kPivotAgreement = 1e-7;
 constexpr double kConfirmSolveError = 1e-8;
 /// A basis visited this often ends phase 2 as Cycling (lp/basis_cycle_detector.hpp).
 constexpr int kCycleRepeats = 4;
+/// Most pivots refused per factorization (each costs a BTRAN and an FTRAN for nothing): on
+/// greenbea's phase 2, where small pivots are the rule, unlimited refusals outnumbered the
+/// iterations and took 51% more of them; the hull LPs need about 3.
+constexpr int kMaxRefusals = 10;
 }  // namespace
 
 DualSimplex::DualSimplex(SimplexState& state, const Options& options, SolveBudget& budget)
@@ -53,6 +57,7 @@ int DualSimplex::chooseRow() {
       continue;
     }
     infeasible_rows_[kept++] = r;
+    if (refused_[r]) continue;
     const double score = dantzig ? e[r] : e[r] / w[r];
     if (score > best_score || (score == best_score && r < best)) {
       best_score = score;
@@ -60,7 +65,28 @@ int DualSimplex::chooseRow() {
     }
   }
   infeasible_rows_.resize(kept);
+  if (best < 0 && !refused_rows_.empty()) {  // only set-aside rows are left: take them now
+    clearRefusals();
+    refusals_left_ = 0;
+    return chooseRow();
+  }
   return best;
+}
+
+bool DualSimplex::refusePivot(int r, double alpha_rq) {
+  if (refusals_left_ == 0) return false;
+  double column_max = 0.0;
+  for (int i : column_.index) column_max = std::max(column_max, std::abs(column_.value[i]));
+  if (std::abs(alpha_rq) >= opt_.relative_pivot_tol * column_max) return false;
+  refused_[r] = 1;
+  refused_rows_.push_back(r);
+  --refusals_left_;
+  return true;
+}
+
+void DualSimplex::clearRefusals() {
+  for (int r : refused_rows_) refused_[r] = 0;
+  refused_rows_.clear();
 }
 
 void DualSimplex::computeInfeasibilities() {
@@ -163,6 +189,8 @@ void DualSimplex::shiftCostsToDualFeasible() {
 }
 
 void DualSimplex::refactorAndRecompute() {
+  clearRefusals();
+  refusals_left_ = kMaxRefusals;
   if (s_.refactorize() > 0) {  // dependent columns were swapped for logicals
     weights_.assign(s_.m, 1.0);
     cycle_.set(BasisCycleDetector::hashOf(s_, false));
@@ -187,6 +215,9 @@ SimplexOutcome DualSimplex::runPhase2() {
   work_.resize(m);
   tau_.resize(m);
   alpha_row_.resize(nv);
+  refused_.assign(m, 0);
+  refused_rows_.clear();
+  refusals_left_ = kMaxRefusals;
   if (static_cast<int>(weights_.size()) != m) weights_.assign(m, 1.0);
 
   // A warm start keeps a valid factorization (only bounds or costs changed).
@@ -260,6 +291,10 @@ SimplexOutcome DualSimplex::runPhase2() {
       }
       if (std::abs(alpha_rq) < opt_.pivot_tol) return SimplexOutcome::NumericalTrouble;
     }
+    if (refusePivot(r, alpha_rq)) {
+      ++refused_pivots_;
+      continue;
+    }
 
     // Dual update: theta_d = d_q / alpha_rq; a d_q of the wrong sign (inside Harris' tolerance)
     // is shifted to zero first, so the dual objective never decreases.
@@ -308,8 +343,9 @@ SimplexOutcome DualSimplex::runPhase2() {
     if (core::logEnabled(core::LogLevel::Debug) && budget_.iterations % 1000 == 0) {
       double sum = 0.0;
       s_.maxPrimalInfeasibility(&sum);
-      core::logf(core::LogLevel::Debug, "dual it %lld  obj %.10e  sum pinf %.3e",
-                 static_cast<long long>(budget_.iterations), s_.objective(s_.cost), sum);
+      core::logf(core::LogLevel::Debug, "dual it %lld  obj %.10e  sum pinf %.3e  refused %lld",
+                 static_cast<long long>(budget_.iterations), s_.objective(s_.cost), sum,
+                 static_cast<long long>(refused_pivots_));
     }
   }
 }

@@ -11,6 +11,15 @@
 ///          for the flipped bounds);
 ///   update the duals, the primal values, the edge weights and the factorization.
 ///
+/// The ratio test picks alpha_rq by its size in row r; in its column it can still be tiny, and
+/// then the primal step delta / alpha_rq moves x_B by delta * alpha_iq / alpha_rq: on the hull
+/// detection LPs of discrimination/ (zero costs, every ratio tied at 0) a run of such pivots drove
+/// |x_B| past 1e7 and never finished. A pivot below Options::relative_pivot_tol times the
+/// column's largest entry is refused and its row set aside until the next factorization, as
+/// HiGHS sets aside the rows of bad basis changes (its "taboo" rows); at most 10 per
+/// factorization, and when every infeasible row has been set aside the pivots are taken as they
+/// come until then.
+///
 /// Phase 1 (Koberstein Sec. 4.4, after Fourer 1994): solve the auxiliary problem with the same
 /// phase 2, where every variable gets a small box (boxed and fixed: [0,0]; lower bound only:
 /// [0,1]; upper only: [-1,0]; free: [-1000,1000]). In it every basis is dual feasible after bound
@@ -74,11 +83,17 @@ class DualSimplex {
   /// lower(y) > upper(A^T y) (see lp_result.hpp).
   std::vector<double> farkasRow() const;
 
+  /// Pivots refused for their size in the entering column (refusePivot), over this object's life.
+  std::int64_t refusedPivots() const { return refused_pivots_; }
+
   /// Forget the edge weights (after a change of basis from outside).
   void resetWeights() { s_.dual_weights.clear(); }
 
  private:
   int chooseRow();                             // CHUZR
+  /// True (and row r set aside) when alpha_rq is below relative_pivot_tol of the column.
+  bool refusePivot(int r, double alpha_rq);
+  void clearRefusals();
   /// infeasibility_[r] from the value of the variable at basis position r; an infeasible row
   /// joins the candidate list.
   void updateInfeasibility(int r) {
@@ -126,6 +141,10 @@ class DualSimplex {
   RatioTestResult ratio_;
   std::vector<double> farkas_;
   BasisCycleDetector cycle_;  ///< bases visited by the current phase 2
+  std::vector<char> refused_;        ///< rows set aside by refusePivot (per position)
+  std::vector<int> refused_rows_;    ///< their list
+  int refusals_left_ = 0;  ///< until the next factorization (0 once every infeasible row was set aside)
+  std::int64_t refused_pivots_ = 0;
 };
 
 }  // namespace discern::lp

@@ -42,6 +42,10 @@ struct Options {
   double primal_feasibility_tol = 1e-7;  ///< |bound violation| allowed for a basic variable
   double dual_feasibility_tol = 1e-7;    ///< reduced-cost sign violation allowed
   double pivot_tol = 1e-7;               ///< smallest |alpha| accepted as a pivot
+  /// The dual simplex refuses a pivot |alpha_rq| below this times max_i |alpha_iq| (the entering
+  /// column's largest entry): such a basis change multiplies x_B's changes by the ratio, as a
+  /// small pivot does in an LU. Row r then waits until the next factorization (dual_simplex.hpp).
+  double relative_pivot_tol = 1e-5;
   double harris_relax = 0.5;             ///< Harris pass 1 bound relaxation, times the feasibility tol
   double zero_tol = 1e-12;               ///< entries below this are treated as zero in work vectors
   double gap_target = 1e-9;    ///< relative duality gap above which an optimum is polished

@@ -6,12 +6,14 @@
 #include <limits>
 #include <random>
 
+#include "core/model.hpp"
 #include "core/mps.hpp"
 #include "lp/dual_simplex.hpp"
 #include "lp/lp_problem.hpp"
 #include "lp/simplex_state.hpp"
 
 using namespace discern;
+using core::kInf;
 
 namespace {
 
@@ -129,4 +131,38 @@ TEST_CASE("factorSolveError tells accurate updated factors from stale ones", "[p
   REQUIRE(structural >= 0);
   for (int t = state.a.start[structural]; t < state.a.start[structural + 1]; ++t) state.a.value[t] *= 2.0;
   CHECK(state.factorSolveError() > 1e-3);
+}
+
+// The dual refuses a pivot that is small in its own column (Options::relative_pivot_tol): from
+// the slack basis alpha_q = a_q, so the LP below makes the first choice, row 0 with x0 entering
+// (alpha = 1e-3 against 1e3 in row 1, a ratio of 1e-6), such a pivot. Row 0 waits, row 2 goes
+// first, and row 0 is taken when it is the only one left. With the tolerance at 0 nothing is
+// refused; both runs end optimal at the same point.
+TEST_CASE("a pivot tiny in its column is refused and its row taken later", "[pricing][pivot]") {
+  core::Model m;
+  const int x0 = m.addColumn("x0", 0.0, 2000.0, 0.0);
+  const int x1 = m.addColumn("x1", 0.0, 10.0, 0.0);
+  m.addRow("r0", 1.0, kInf, {x0}, {1e-3});              // infeasible at the slack basis
+  m.addRow("r1", -kInf, 2e6, {x0, x1}, {1e3, 1.0});     // the column's large entry
+  m.addRow("r2", 1.0, kInf, {x1}, {1.0});               // infeasible, a sound pivot
+  for (const double tol : {1e-5, 0.0}) {
+    INFO("relative_pivot_tol " << tol);
+    lp::SimplexState state;
+    state.load(lp::LpProblem::fromModel(m));
+    lp::Options options;
+    options.perturb_costs = false;
+    options.relative_pivot_tol = tol;
+    lp::SolveBudget budget;
+    budget.time_limit = 60;
+    budget.iteration_limit = 100;
+    state.refactorize();
+    state.placeNonbasicAtBounds();
+    state.computeDuals();
+    lp::DualSimplex dual(state, options, budget);
+    REQUIRE(dual.runPhase2() == lp::SimplexOutcome::Optimal);
+    CHECK(dual.refusedPivots() == (tol > 0 ? 1 : 0));
+    CHECK(budget.iterations == 2);
+    CHECK(state.x[x0] == Approx(1000.0));
+    CHECK(state.x[x1] == Approx(1.0));
+  }
 }
