@@ -112,19 +112,25 @@ void checkInputPath(const std::string& path) {
     throw core::InputError(path, 0, {}, "cannot open file: is a directory");
 }
 
+/// The ASCII lower case of s (CLI11 matched the choices ignoring case).
+std::string lowercase(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
 /// "primal" (any case; CLI11 has checked it is dual or primal) or the dual simplex.
-lp::Algorithm lpAlgorithm(std::string name) {
-  for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+lp::Algorithm lpAlgorithm(const std::string& choice) {
+  const std::string name = lowercase(choice);
   return name == "primal" ? lp::Algorithm::Primal : lp::Algorithm::Dual;
 }
 
-lp::BasisUpdate lpBasisUpdate(std::string name) {
-  for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+lp::BasisUpdate lpBasisUpdate(const std::string& choice) {
+  const std::string name = lowercase(choice);
   return name == "product-form" ? lp::BasisUpdate::ProductForm : lp::BasisUpdate::ForrestTomlin;
 }
 
-lp::DualPricing lpPricing(std::string name) {
-  for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+lp::DualPricing lpPricing(const std::string& choice) {
+  const std::string name = lowercase(choice);
   if (name == "devex") return lp::DualPricing::Devex;
   if (name == "dantzig") return lp::DualPricing::Dantzig;
   return lp::DualPricing::SteepestEdge;
@@ -521,9 +527,7 @@ CLI::App* SolveCommand::attach(CLI::App& app) {
 int SolveCommand::run() const {
   const SolveSettings& s = settings_;
   try {
-    std::string level = s.log_level;
-    for (char& c : level) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    core::setLogLevel(logLevels().at(level));
+    core::setLogLevel(logLevels().at(lowercase(s.log_level)));
 
     const auto t0 = Clock::now();
     checkInputPath(s.file);

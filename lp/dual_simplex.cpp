@@ -81,6 +81,7 @@ bool DualSimplex::refusePivot(int r, double alpha_rq) {
   refused_[r] = 1;
   refused_rows_.push_back(r);
   --refusals_left_;
+  ++refused_pivots_;
   return true;
 }
 
@@ -215,8 +216,8 @@ SimplexOutcome DualSimplex::runPhase2() {
   work_.resize(m);
   tau_.resize(m);
   alpha_row_.resize(nv);
-  refused_.assign(m, 0);
-  refused_rows_.clear();
+  refused_.resize(m, 0);  // all 0 but the listed rows, which clearRefusals resets
+  clearRefusals();
   refusals_left_ = kMaxRefusals;
   if (static_cast<int>(weights_.size()) != m) weights_.assign(m, 1.0);
 
@@ -291,10 +292,7 @@ SimplexOutcome DualSimplex::runPhase2() {
       }
       if (std::abs(alpha_rq) < opt_.pivot_tol) return SimplexOutcome::NumericalTrouble;
     }
-    if (refusePivot(r, alpha_rq)) {
-      ++refused_pivots_;
-      continue;
-    }
+    if (refusePivot(r, alpha_rq)) continue;
 
     // Dual update: theta_d = d_q / alpha_rq; a d_q of the wrong sign (inside Harris' tolerance)
     // is shifted to zero first, so the dual objective never decreases.

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <system_error>
 
 #include "apps/intent/highd_reader.hpp"
 #include "apps/intent/highway_generator.hpp"
@@ -19,7 +18,6 @@ using namespace discern::apps::intent;
 namespace fs = std::filesystem;
 
 namespace {
-
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
