@@ -273,6 +273,14 @@ void markPropagationInfeasible(SolveRecord& record) {
   record.status = core::Status::Infeasible;
 }
 
+milp::Options horizonSolveOptions(const HorizonOptions& opt) {
+  milp::Options mo;
+  mo.feasibility_mode = true;
+  mo.time_limit = opt.time_limit;
+  mo.node_limit = opt.node_limit;
+  return mo;
+}
+
 void solveHorizon(const core::Model& model, const HorizonOptions& opt, const std::string& file_stem,
                   SolveRecord& record) {
   if (!opt.export_mps_dir.empty()) {
@@ -280,10 +288,7 @@ void solveHorizon(const core::Model& model, const HorizonOptions& opt, const std
     record.mps_file = (std::filesystem::path(opt.export_mps_dir) / (file_stem + ".mps")).string();
     core::writeMps(model, record.mps_file);
   }
-  milp::Options mo;
-  mo.feasibility_mode = true;
-  mo.time_limit = opt.time_limit;
-  mo.node_limit = opt.node_limit;
+  const milp::Options mo = horizonSolveOptions(opt);
   const auto start = std::chrono::steady_clock::now();
   const milp::Result r = milp::solve(model, mo);
   record.solve_seconds =

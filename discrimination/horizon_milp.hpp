@@ -30,6 +30,7 @@
 #include "core/status.hpp"
 #include "discrimination/bound_tightening.hpp"
 #include "discrimination/inclusion_model.hpp"
+#include "milp/milp_options.hpp"
 
 namespace discern::discrimination {
 
@@ -57,6 +58,11 @@ struct HorizonOptions {
   std::string export_mps_dir;         ///< "" = no export; else every MILP written there
   double redundancy_tol = 1e-9;       ///< a row with max over the box <= rhs + this is dropped
 };
+
+/// The MILP engine's options for one horizon MILP: feasibility mode (the first feasible point
+/// answers) and the limits of `opt`. benchmarks/discrimination solves the exported MPS files
+/// with these same options.
+milp::Options horizonSolveOptions(const HorizonOptions& opt);
 
 /// Everything measured about one solve (one T of a search, one window of invalidation).
 struct SolveRecord {

@@ -25,6 +25,10 @@ constexpr int kCycleRepeats = 4;
 /// greenbea's phase 2, where small pivots are the rule, unlimited refusals outnumbered the
 /// iterations and took 51% more of them; the hull LPs need about 3.
 constexpr int kMaxRefusals = 10;
+/// Devex: a pivot row whose updated weight is off its reference weight by more than this
+/// factor (either way, on squared norms: 3^2) starts a new reference framework (Forrest &
+/// Goldfarb 1992, Sec. 5; HiGHS HEkkDual::newDevexFramework uses the same 3).
+constexpr double kDevexWeightRatio = 9.0;
 }  // namespace
 
 DualSimplex::DualSimplex(SimplexState& state, const Options& options, SolveBudget& budget)
@@ -168,14 +172,40 @@ void DualSimplex::updateWeights(int r, double alpha_rq) {
       weights_[i] = std::max(weights_[i] - 2.0 * ratio * tau_.value[i] + ratio * ratio * w_r,
                              std::max(kMinWeight, ratio * ratio / leaving_norm2));
     }
-  } else {  // Devex-style approximation: only the growth term.
+    weights_[r] = std::max(w_r / (alpha_rq * alpha_rq), kMinWeight);
+  } else {  // Devex: w_i' = max(w_i, (alpha_iq / alpha_rq)^2 w_r), every weight at least 1.
+    const double w_q = std::max(w_r / (alpha_rq * alpha_rq), 1.0);
     for (int i : column_.index) {
       if (i == r || column_.value[i] == 0.0) continue;
-      const double ratio = column_.value[i] / alpha_rq;
-      weights_[i] = std::max(weights_[i], ratio * ratio * w_r);
+      const double a = column_.value[i];
+      weights_[i] = std::max(weights_[i], a * a * w_q);
     }
+    weights_[r] = w_q;
   }
-  weights_[r] = std::max(w_r / (alpha_rq * alpha_rq), kMinWeight);
+}
+
+// Devex (Forrest & Goldfarb 1992, Sec. 5, the dual form of Harris 1973): w_r approximates the
+// squared norm of row r of B^{-1} [A I] restricted to a reference set of variables, the basic
+// ones when the framework started (where every weight is then exactly 1).
+void DualSimplex::startDevexFramework() {
+  devex_reference_.assign(s_.n + s_.m, 0);
+  for (int v : s_.basic) devex_reference_[v] = 1;
+  weights_.assign(s_.m, 1.0);
+  new_devex_framework_ = false;
+}
+
+void DualSimplex::checkDevexWeight(int r) {
+  double exact = devex_reference_[s_.basic[r]] ? 1.0 : 0.0;
+  for (int v : alpha_row_.index) {
+    if (s_.position[v] >= 0 || !devex_reference_[v]) continue;
+    const double a = alpha_row_.value[v];
+    exact += a * a;
+  }
+  exact = std::max(exact, 1.0);
+  const double updated = weights_[r];
+  if (updated > kDevexWeightRatio * exact || exact > kDevexWeightRatio * updated)
+    new_devex_framework_ = true;
+  weights_[r] = exact;
 }
 
 void DualSimplex::shiftCostsToDualFeasible() {
@@ -194,6 +224,7 @@ void DualSimplex::refactorAndRecompute() {
   refusals_left_ = kMaxRefusals;
   if (s_.refactorize() > 0) {  // dependent columns were swapped for logicals
     weights_.assign(s_.m, 1.0);
+    if (opt_.pricing == DualPricing::Devex) startDevexFramework();
     cycle_.set(BasisCycleDetector::hashOf(s_, false));
   }
   recompute();
@@ -220,6 +251,7 @@ SimplexOutcome DualSimplex::runPhase2() {
   clearRefusals();
   refusals_left_ = kMaxRefusals;
   if (static_cast<int>(weights_.size()) != m) weights_.assign(m, 1.0);
+  if (opt_.pricing == DualPricing::Devex) startDevexFramework();
 
   // A warm start keeps a valid factorization (only bounds or costs changed).
   if (s_.factor_valid) recompute();
@@ -271,6 +303,8 @@ SimplexOutcome DualSimplex::runPhase2() {
         for (double& v : farkas_) v = -v;
       return SimplexOutcome::Infeasible;
     }
+
+    if (opt_.pricing == DualPricing::Devex) checkDevexWeight(r);
 
     // FTRAN of the entering column and a numerical check against the pivot row.
     column_.clear();
@@ -337,6 +371,7 @@ SimplexOutcome DualSimplex::runPhase2() {
     } else {
       ++s_.updates_since_refactor;
     }
+    if (new_devex_framework_) startDevexFramework();
     if (cycle_.visitAndCheck()) return SimplexOutcome::Cycling;
     if (core::logEnabled(core::LogLevel::Debug) && budget_.iterations % 1000 == 0) {
       double sum = 0.0;

@@ -112,6 +112,12 @@ class DualSimplex {
   int chooseColumn(int r, double delta);       // CHUZC (bound flipping ratio test)
   void applyFlips();                           // primal update of flipped bounds
   void updateWeights(int r, double alpha_rq);  // dual steepest edge (Forrest & Goldfarb 1992)
+  /// Devex: the reference framework becomes the current basic variables, every weight 1.
+  void startDevexFramework();
+  /// Devex: the reference weight of pivot row r, computed from the pivot row (its entries over
+  /// the nonbasic reference variables, and 1 for the leaving variable if it is one); it
+  /// replaces w_r, and a framework more than kDevexWeightRatio off asks for a new framework.
+  void checkDevexWeight(int r);
   void refactorAndRecompute();
   void recompute();  ///< duals, bound flips, cost shifts, primal values on the current factors
   void shiftCostsToDualFeasible();
@@ -145,6 +151,8 @@ class DualSimplex {
   std::vector<int> refused_rows_;    ///< their list
   int refusals_left_ = 0;  ///< until the next factorization (0 once every infeasible row was set aside)
   std::int64_t refused_pivots_ = 0;
+  std::vector<char> devex_reference_;  ///< Devex: variable in the reference framework
+  bool new_devex_framework_ = false;   ///< Devex: start a new framework after this iteration
 };
 
 }  // namespace discern::lp

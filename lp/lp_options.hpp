@@ -11,8 +11,10 @@ namespace discern::lp {
 /// infeasibility^2 / w_r, with
 ///   SteepestEdge: w_r = ||e_r^T B^{-1}||^2 exactly, updated with tau = B^{-1} rho_r, one more
 ///                 FTRAN per iteration (Forrest & Goldfarb 1992, dual algorithm II);
-///   Devex:        w_r approximated by the growth term of the same update, no extra FTRAN
-///                 (reference weights 1 at the start; Forrest & Goldfarb 1992, Sec. 5);
+///   Devex:        w_r approximates the norm of row r over a reference set of variables,
+///                 updated by the growth term of the same update, no extra FTRAN; the pivot
+///                 row gives the chosen row's weight exactly, and a weight 9 times off starts
+///                 a new reference framework (Forrest & Goldfarb 1992, Sec. 5);
 ///   Dantzig:      w_r = 1.
 /// Devex saves the FTRAN, a fifth of an iteration on the one-region detection LPs (same
 /// iterations within 5%, 10-30% faster there), but on Netlib, and on Netlib with every cost set

@@ -144,11 +144,14 @@ struct Options {
   /// Feasibility pump (feasibility_pump.hpp) from the root's LP point, once, when the tree
   /// below the root has taken pump_delay times the root's LP iterations without an incumbent.
   bool feasibility_pump = true;
-  double pump_delay = 3.0;
+  double pump_delay = 1.0;
   int pump_max_passes = 30;
   /// Simplex iterations of the pump: this many times the root's LP iterations (at least
-  /// dive_iterations).
-  double pump_iteration_factor = 1.0;
+  /// dive_iterations). Each pass re-solves an LP about as large as the root's, so a factor of
+  /// 1 allowed one pass: the 2-region T = 800 detection MILPs at length 1200 (seeds 1-3) stayed
+  /// without a point for 60 s; with 10 (and the delay 1 instead of 3) the pump finds one after
+  /// 5 passes and the solves end in 8.5-11.6 s (CBC: 86 s on seed 1; README, session 13).
+  double pump_iteration_factor = 10.0;
   /// Re-solve the final incumbent's continuous part exactly (final_lp_polish.hpp).
   bool final_lp_polish = true;
   bool diving = true;         ///< fractional diving at the root and every dive_frequency nodes

@@ -132,9 +132,9 @@ discern::bench::MipRun solveFileForked(const std::string& file, double time_limi
   const discern::bench::ProcessResult p = discern::bench::runForked(
       [&]() {
         const discern::core::Model m = discern::core::readMps(file);
-        discern::milp::Options mo;
-        mo.feasibility_mode = true;
-        mo.time_limit = time_limit;
+        dd::HorizonOptions h;
+        h.time_limit = time_limit;
+        discern::milp::Options mo = dd::horizonSolveOptions(h);  // as discern detect solves it
         mo.lp.basis_update = basis_update == "product-form"
                                  ? discern::lp::BasisUpdate::ProductForm
                                  : discern::lp::BasisUpdate::ForrestTomlin;
