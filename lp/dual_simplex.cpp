@@ -223,8 +223,8 @@ void DualSimplex::refactorAndRecompute() {
   clearRefusals();
   refusals_left_ = kMaxRefusals;
   if (s_.refactorize() > 0) {  // dependent columns were swapped for logicals
-    weights_.assign(s_.m, 1.0);
     if (opt_.pricing == DualPricing::Devex) startDevexFramework();
+    else weights_.assign(s_.m, 1.0);
     cycle_.set(BasisCycleDetector::hashOf(s_, false));
   }
   recompute();
@@ -250,8 +250,9 @@ SimplexOutcome DualSimplex::runPhase2() {
   refused_.resize(m, 0);  // all 0 but the listed rows, which clearRefusals resets
   clearRefusals();
   refusals_left_ = kMaxRefusals;
-  if (static_cast<int>(weights_.size()) != m) weights_.assign(m, 1.0);
+  // Steepest edge weights carry over a warm start; Devex starts a framework at every phase 2.
   if (opt_.pricing == DualPricing::Devex) startDevexFramework();
+  else if (static_cast<int>(weights_.size()) != m) weights_.assign(m, 1.0);
 
   // A warm start keeps a valid factorization (only bounds or costs changed).
   if (s_.factor_valid) recompute();

@@ -17,9 +17,10 @@ namespace discern::lp {
 ///                 a new reference framework (Forrest & Goldfarb 1992, Sec. 5);
 ///   Dantzig:      w_r = 1.
 /// Devex saves the FTRAN, a fifth of an iteration on the one-region detection LPs (same
-/// iterations within 5%, 10-30% faster there), but on Netlib, and on Netlib with every cost set
-/// to zero, it takes up to 5 times the iterations (pilot87, greenbea) or fails (pilot without
-/// costs: numerical trouble), so steepest edge is the default.
+/// iterations within 5%, 10-30% faster there), but on Netlib it takes more iterations (pilot87
+/// 14,551 against 9,978), with every cost set to zero up to 8 times as many (pilot87 30,236
+/// against 3,852), and leaves pilot without costs unsolved at 20 s (steepest edge: 4,698
+/// iterations), so steepest edge is the default.
 enum class DualPricing { SteepestEdge, Devex, Dantzig };
 
 /// The simplex method of a cold start (from the slack basis). Warm starts (a basis from an
