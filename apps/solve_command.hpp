@@ -28,6 +28,7 @@ struct SolveSettings {
   std::string log_level = "warning";
   bool no_presolve = false;
   bool no_scale = false;
+  bool no_superbasic_start = false;  ///< lp::Options::superbasic_start off
   std::string algorithm = "dual";  ///< of cold-start LPs: dual or primal (lp::Algorithm)
   /// How the LU follows basis changes: forrest-tomlin or product-form (lp::BasisUpdate).
   std::string basis_update = "forrest-tomlin";

@@ -115,7 +115,8 @@ int DualSimplex::chooseColumn(int /*r*/, double delta) {
     if (std::abs(alpha) < opt_.pivot_tol) continue;
     const double g = sign * alpha;
     double dist;
-    if (s_.isFree(v)) dist = std::abs(s_.d[v]);
+    const bool zero = s_.at[v] == NonbasicAt::Zero;  // free, or superbasic: moves either way
+    if (zero) dist = std::abs(s_.d[v]);
     else if (s_.at[v] == NonbasicAt::Lower) {
       if (g <= 0) continue;
       dist = s_.d[v];
@@ -123,7 +124,7 @@ int DualSimplex::chooseColumn(int /*r*/, double delta) {
       if (g >= 0) continue;
       dist = -s_.d[v];
     }
-    const double range = s_.isBoxed(v) ? s_.upper[v] - s_.lower[v] : kInf;
+    const double range = s_.isBoxed(v) && !zero ? s_.upper[v] - s_.lower[v] : kInf;
     candidates_.push_back({v, dist, std::abs(g), range});
   }
   boundFlippingRatioTest(candidates_, std::abs(delta), opt_.dual_feasibility_tol,
@@ -234,7 +235,7 @@ void DualSimplex::recompute() {
   s_.computeDuals();
   s_.flipBoxedToDualFeasible(opt_.dual_feasibility_tol);
   shiftCostsToDualFeasible();
-  s_.placeNonbasicAtBounds();
+  s_.placeNonbasicAtBounds(true);
   s_.computePrimal();
   computeInfeasibilities();
 }

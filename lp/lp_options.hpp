@@ -76,6 +76,9 @@ struct Options {
   bool presolve = true;       ///< removes singletons, empty and fixed parts (not used for warm starts)
   bool perturb_costs = true;  ///< cost perturbation against dual degeneracy, removed at the end
   Algorithm algorithm = Algorithm::Dual;  ///< of cold starts; see Algorithm
+  /// Cold starts of LPs without costs put the nonbasic structurals whose bounds hold 0 at 0
+  /// and push them to a vertex at the end (lp/superbasic_push.hpp).
+  bool superbasic_start = true;
   BasisUpdate basis_update = BasisUpdate::ForrestTomlin;
   int refactor_interval = 100;  ///< most basis updates between fresh factorizations
   /// refactorize once the updates' entries (eta file, or row etas and new U columns) outgrow

@@ -6,6 +6,7 @@
 #include "core/log.hpp"
 #include "lp/primal_phase1.hpp"
 #include "lp/primal_simplex.hpp"
+#include "lp/superbasic_push.hpp"
 
 namespace discern::lp {
 
@@ -80,11 +81,22 @@ void perturbCosts(SimplexState& s, const Options& opt) {
 }
 
 namespace {
-// Algorithm::Primal applies to cold starts: the slack basis.
-bool wantsPrimal(const SimplexState& s, const Options& opt) {
-  if (opt.algorithm != Algorithm::Primal) return false;
+bool isSlackBasis(const SimplexState& s) {
   for (int v : s.basic)
     if (v < s.n) return false;
+  return true;
+}
+
+// Algorithm::Primal applies to cold starts: the slack basis.
+bool wantsPrimal(const SimplexState& s, const Options& opt) {
+  return opt.algorithm == Algorithm::Primal && isSlackBasis(s);
+}
+
+// The zero-cost start of lp/superbasic_push.hpp applies to cold starts of feasibility LPs.
+bool wantsSuperbasicStart(const SimplexState& s, const Options& opt) {
+  if (!opt.superbasic_start || !isSlackBasis(s)) return false;
+  for (double c : s.original_cost)
+    if (c != 0.0) return false;
   return true;
 }
 
@@ -131,6 +143,7 @@ SimplexRun runSimplex(SimplexState& s, const Options& opt, SolveBudget& budget) 
   }
   if (!s.factor_valid) s.refactorize();
   s.placeNonbasicAtBounds();
+  const bool superbasic = wantsSuperbasicStart(s, opt) && startSuperbasic(s, opt.primal_feasibility_tol) > 0;
   s.computeDuals();
   if (s.maxDualInfeasibility(true) > opt.dual_feasibility_tol) {
     // A primal feasible basis (a warm start after an objective change) goes to the primal
@@ -174,6 +187,11 @@ SimplexRun runSimplex(SimplexState& s, const Options& opt, SolveBudget& budget) 
     if (o != SimplexOutcome::Optimal) {
       run.outcome = o;
       return run;
+    }
+    if (superbasic) {
+      const int pivots = pushSuperbasics(s, opt);
+      core::logf(core::LogLevel::Debug, "superbasic push: %d pivots after %lld iterations", pivots,
+                 static_cast<long long>(budget.iterations));
     }
     // Clean-up: the primal simplex from this primal feasible basis.
     run = runPrimal(s, opt, budget);

@@ -187,20 +187,29 @@ int SimplexState::refactorize() {
   return swaps;
 }
 
-void SimplexState::placeNonbasicAtBounds() {
+void SimplexState::placeNonbasicAtBounds(bool keep_superbasic) {
   for (int v = 0; v < n + m; ++v) {
     if (position[v] >= 0) continue;
     // A bound may have become infinite (bound changes between solves): fall back.
     if (at[v] == NonbasicAt::Lower && !std::isfinite(lower[v])) at[v] = naturalBound(lower[v], upper[v]);
     if (at[v] == NonbasicAt::Upper && !std::isfinite(upper[v])) at[v] = naturalBound(lower[v], upper[v]);
-    if (at[v] == NonbasicAt::Zero && !isFree(v)) at[v] = naturalBound(lower[v], upper[v]);
+    if (at[v] == NonbasicAt::Zero && !isFree(v) &&
+        !(keep_superbasic && lower[v] < 0.0 && upper[v] > 0.0))
+      at[v] = naturalBound(lower[v], upper[v]);
     x[v] = boundValue(v);
   }
 }
 
 void SimplexState::flipBoxedToDualFeasible(double tol) {
   for (int v = 0; v < n + m; ++v) {
-    if (position[v] >= 0 || !isBoxed(v)) continue;
+    if (position[v] >= 0) continue;
+    if (at[v] == NonbasicAt::Zero && !isFree(v)) {  // superbasic: to the bound d asks for
+      if (d[v] > tol && std::isfinite(lower[v])) at[v] = NonbasicAt::Lower;
+      else if (d[v] < -tol && std::isfinite(upper[v])) at[v] = NonbasicAt::Upper;
+      x[v] = boundValue(v);
+      continue;
+    }
+    if (!isBoxed(v)) continue;
     if (at[v] == NonbasicAt::Lower && d[v] < -tol) at[v] = NonbasicAt::Upper;
     else if (at[v] == NonbasicAt::Upper && d[v] > tol) at[v] = NonbasicAt::Lower;
     x[v] = boundValue(v);

@@ -23,7 +23,9 @@
 namespace discern::lp {
 
 /// Where a nonbasic variable sits. Basic variables have position >= 0 in `SimplexState::position`.
-enum class NonbasicAt : std::int8_t { Lower, Upper, Zero /* free, at 0 */ };
+/// Zero: a free variable at 0, or a superbasic one: a nonbasic variable at the value 0 strictly
+/// inside its bounds (the zero-cost start of lp/superbasic_push.hpp; none outlives a solve).
+enum class NonbasicAt : std::int8_t { Lower, Upper, Zero };
 
 class SimplexState {
  public:
@@ -82,8 +84,11 @@ class SimplexState {
   int refactorize();
 
   // ---- values ---------------------------------------------------------------------------
-  /// Puts every nonbasic variable at the value of its bound (`at`).
-  void placeNonbasicAtBounds();
+  /// Puts every nonbasic variable at the value of its bound (`at`); a superbasic one keeps the
+  /// value 0 when `keep_superbasic` and 0 is still inside its bounds, else goes to a bound.
+  void placeNonbasicAtBounds(bool keep_superbasic = false);
+  /// Nonbasic at 0 strictly inside finite or infinite bounds that are not both infinite.
+  bool isSuperbasic(int v) const { return position[v] < 0 && at[v] == NonbasicAt::Zero && !isFree(v); }
   /// Chooses the bound of each boxed nonbasic variable that makes its reduced cost dual feasible.
   void flipBoxedToDualFeasible(double tol);
   /// x_B = -B^{-1} N x_N.

@@ -1,0 +1,172 @@
+NAME          noisy_chain
+ROWS
+ N  obj
+ E  R0
+ E  R1
+ E  R2
+ E  R3
+ E  R4
+ E  R5
+ E  R6
+ E  R7
+ E  R8
+ E  R9
+ E  R10
+ E  R11
+ E  R12
+ E  R13
+ E  R14
+ E  R15
+ E  R16
+ E  R17
+ E  R18
+ E  R19
+ E  R20
+ E  R21
+ E  R22
+COLUMNS
+    C0  R0  1
+    C0  R1  -0.95
+    C1  R1  -1
+    C2  R0  1
+    C3  R1  1
+    C3  R2  1
+    C3  R3  -0.95
+    C4  R3  -1
+    C5  R2  1
+    C6  R3  1
+    C6  R4  1
+    C6  R5  -0.95
+    C7  R5  -1
+    C8  R4  1
+    C9  R5  1
+    C9  R6  1
+    C9  R7  -0.95
+    C10  R7  -1
+    C11  R6  1
+    C12  R7  1
+    C12  R8  1
+    C12  R9  -0.95
+    C13  R9  -1
+    C14  R8  1
+    C15  R9  1
+    C15  R10  1
+    C15  R11  -0.95
+    C16  R11  -1
+    C17  R10  1
+    C18  R11  1
+    C18  R12  1
+    C18  R13  -0.95
+    C19  R13  -1
+    C20  R12  1
+    C21  R13  1
+    C21  R14  1
+    C21  R15  -0.95
+    C22  R15  -1
+    C23  R14  1
+    C24  R15  1
+    C24  R16  1
+    C24  R17  -0.95
+    C25  R17  -1
+    C26  R16  1
+    C27  R17  1
+    C27  R18  1
+    C27  R19  -0.95
+    C28  R19  -1
+    C29  R18  1
+    C30  R19  1
+    C30  R20  1
+    C30  R21  -0.95
+    C31  R21  -1
+    C32  R20  1
+    C33  R21  1
+    C33  R22  1
+    C34  obj  0
+    C35  R22  1
+RHS
+    RHS  R0  0.15551801207992233
+    RHS  R2  0.2426392575806981
+    RHS  R4  0.2983233926249674
+    RHS  R6  0.2871353503644334
+    RHS  R8  0.33304516169110043
+    RHS  R10  0.3463671402665822
+    RHS  R12  0.35299878968868015
+    RHS  R14  0.3737721086715281
+    RHS  R16  0.29478841632575714
+    RHS  R18  0.39418307961979043
+    RHS  R20  0.39383908244073657
+    RHS  R22  0.2143718275871989
+BOUNDS
+ LO BND  C0  -10
+ UP BND  C0  10
+ LO BND  C1  -0.1
+ UP BND  C1  0.1
+ LO BND  C2  -0.05
+ UP BND  C2  0.05
+ LO BND  C3  -10
+ UP BND  C3  10
+ LO BND  C4  -0.1
+ UP BND  C4  0.1
+ LO BND  C5  -0.05
+ UP BND  C5  0.05
+ LO BND  C6  -10
+ UP BND  C6  10
+ LO BND  C7  -0.1
+ UP BND  C7  0.1
+ LO BND  C8  -0.05
+ UP BND  C8  0.05
+ LO BND  C9  -10
+ UP BND  C9  10
+ LO BND  C10  -0.1
+ UP BND  C10  0.1
+ LO BND  C11  -0.05
+ UP BND  C11  0.05
+ LO BND  C12  -10
+ UP BND  C12  10
+ LO BND  C13  -0.1
+ UP BND  C13  0.1
+ LO BND  C14  -0.05
+ UP BND  C14  0.05
+ LO BND  C15  -10
+ UP BND  C15  10
+ LO BND  C16  -0.1
+ UP BND  C16  0.1
+ LO BND  C17  -0.05
+ UP BND  C17  0.05
+ LO BND  C18  -10
+ UP BND  C18  10
+ LO BND  C19  -0.1
+ UP BND  C19  0.1
+ LO BND  C20  -0.05
+ UP BND  C20  0.05
+ LO BND  C21  -10
+ UP BND  C21  10
+ LO BND  C22  -0.1
+ UP BND  C22  0.1
+ LO BND  C23  -0.05
+ UP BND  C23  0.05
+ LO BND  C24  -10
+ UP BND  C24  10
+ LO BND  C25  -0.1
+ UP BND  C25  0.1
+ LO BND  C26  -0.05
+ UP BND  C26  0.05
+ LO BND  C27  -10
+ UP BND  C27  10
+ LO BND  C28  -0.1
+ UP BND  C28  0.1
+ LO BND  C29  -0.05
+ UP BND  C29  0.05
+ LO BND  C30  -10
+ UP BND  C30  10
+ LO BND  C31  -0.1
+ UP BND  C31  0.1
+ LO BND  C32  -0.05
+ UP BND  C32  0.05
+ LO BND  C33  -10
+ UP BND  C33  10
+ LO BND  C34  -0.1
+ UP BND  C34  0.1
+ LO BND  C35  -0.05
+ UP BND  C35  0.05
+ENDATA
