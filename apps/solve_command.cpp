@@ -370,7 +370,7 @@ int runMilp(const SolveSettings& s, const core::Model& model, Clock::time_point 
   options.feasibility_mode = s.feasibility;
   options.lp.presolve = !s.no_presolve;
   options.lp.scale = !s.no_scale;
-  options.lp.superbasic_start = !s.no_superbasic_start;
+  if (s.no_superbasic_start) options.lp.superbasic_start = lp::SuperbasicStart::Off;
   options.lp.algorithm = lpAlgorithm(s.algorithm);
   options.lp.basis_update = lpBasisUpdate(s.basis_update);
   options.lp.pricing = lpPricing(s.pricing);
@@ -506,8 +506,8 @@ CLI::App* SolveCommand::attach(CLI::App& app) {
   sub->add_flag("--no-presolve", settings_.no_presolve, "Switch the presolve off");
   sub->add_flag("--no-scale", settings_.no_scale, "Switch the scaling off");
   sub->add_flag("--no-superbasic-start", settings_.no_superbasic_start,
-                "LPs without costs (and a MILP's root LP without costs): start the dual simplex "
-                "at the bounds only, not at 0 inside the bounds (lp/superbasic_push.hpp)");
+                "Cold starts of the dual simplex: the columns without cost start at a bound, "
+                "never at 0 inside their bounds (lp/superbasic_push.hpp)");
   sub->add_option("--algorithm", settings_.algorithm,
                   "Simplex method of the cold-start LP (for a MILP: its root LP): dual, or primal "
                   "(primal phase 1 on the sum of infeasibilities, then primal phase 2)")
@@ -545,7 +545,7 @@ int SolveCommand::run() const {
     if (s.time_limit >= 0) options.time_limit = s.time_limit;
     options.presolve = !s.no_presolve;
     options.scale = !s.no_scale;
-    options.superbasic_start = !s.no_superbasic_start;
+    if (s.no_superbasic_start) options.superbasic_start = lp::SuperbasicStart::Off;
     options.algorithm = lpAlgorithm(s.algorithm);
     options.basis_update = lpBasisUpdate(s.basis_update);
     options.pricing = lpPricing(s.pricing);

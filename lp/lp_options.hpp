@@ -31,6 +31,10 @@ enum class DualPricing { SteepestEdge, Devex, Dantzig };
 ///           large staircase LPs (the detection LPs of discrimination/ at hundreds of steps)
 ///           costs a third of a dual iteration; on most other LPs the dual is faster.
 enum class Algorithm { Dual, Primal };
+/// The start of a cold dual simplex (lp/superbasic_push.hpp): every column at a bound (Off), the
+/// columns without cost whose bounds hold 0 at 0 when that is far less infeasible (Auto), or
+/// always (Always).
+enum class SuperbasicStart { Off, Auto, Always };
 
 /// How the basis factorization follows the basis changes between refactorizations
 /// (lp/basis_factorization.hpp):
@@ -76,9 +80,9 @@ struct Options {
   bool presolve = true;       ///< removes singletons, empty and fixed parts (not used for warm starts)
   bool perturb_costs = true;  ///< cost perturbation against dual degeneracy, removed at the end
   Algorithm algorithm = Algorithm::Dual;  ///< of cold starts; see Algorithm
-  /// Cold starts of LPs without costs put the nonbasic structurals whose bounds hold 0 at 0
-  /// and push them to a vertex at the end (lp/superbasic_push.hpp).
-  bool superbasic_start = true;
+  /// Cold starts of the dual simplex may put the nonbasic structurals without cost whose bounds
+  /// hold 0 at 0, and push them to a vertex at the end (lp/superbasic_push.hpp).
+  SuperbasicStart superbasic_start = SuperbasicStart::Auto;
   BasisUpdate basis_update = BasisUpdate::ForrestTomlin;
   int refactor_interval = 100;  ///< most basis updates between fresh factorizations
   /// refactorize once the updates' entries (eta file, or row etas and new U columns) outgrow

@@ -69,7 +69,7 @@ void perturbCosts(SimplexState& s, const Options& opt) {
   if (max_cost == 0.0) return;
   const double base = kPerturbationBase * std::min(1.0, std::max(max_cost, 1e-3));
   for (int j = 0; j < s.n; ++j) {
-    if (s.isFixed(j) || s.isFree(j)) continue;
+    if (s.isFixed(j) || s.isFree(j) || s.isSuperbasic(j)) continue;  // d_j must stay 0
     const double amount = base * (1.0 + std::abs(s.cost[j])) * unit(rng);
     const bool lo = std::isfinite(s.lower[j]), up = std::isfinite(s.upper[j]);
     double sign;
@@ -92,12 +92,9 @@ bool wantsPrimal(const SimplexState& s, const Options& opt) {
   return opt.algorithm == Algorithm::Primal && isSlackBasis(s);
 }
 
-// The zero-cost start of lp/superbasic_push.hpp applies to cold starts of feasibility LPs.
+// The start of lp/superbasic_push.hpp applies to cold starts (the slack basis).
 bool wantsSuperbasicStart(const SimplexState& s, const Options& opt) {
-  if (!opt.superbasic_start || !isSlackBasis(s)) return false;
-  for (double c : s.original_cost)
-    if (c != 0.0) return false;
-  return true;
+  return opt.superbasic_start != SuperbasicStart::Off && isSlackBasis(s);
 }
 
 // Primal phase 1, then primal phase 2 on the true costs. Returns false (with the basis it
@@ -143,7 +140,6 @@ SimplexRun runSimplex(SimplexState& s, const Options& opt, SolveBudget& budget) 
   }
   if (!s.factor_valid) s.refactorize();
   s.placeNonbasicAtBounds();
-  const bool superbasic = wantsSuperbasicStart(s, opt) && startSuperbasic(s, opt.primal_feasibility_tol) > 0;
   s.computeDuals();
   if (s.maxDualInfeasibility(true) > opt.dual_feasibility_tol) {
     // A primal feasible basis (a warm start after an objective change) goes to the primal
@@ -164,6 +160,8 @@ SimplexRun runSimplex(SimplexState& s, const Options& opt, SolveBudget& budget) 
       return run;
     }
   }
+  // A dual feasible slack basis: the columns without cost whose bounds hold 0 may start at 0.
+  const bool superbasic = wantsSuperbasicStart(s, opt) && startSuperbasic(s, opt) > 0;
   for (int round = 0; round < kMaxRounds; ++round) {
     if (opt.perturb_costs && round == 0) perturbCosts(s, opt);
     SimplexOutcome o = dual.runPhase2();

@@ -9,11 +9,15 @@
 namespace discern::lp {
 
 namespace {
-/// The start at 0 is taken when it leaves fewer rows infeasible and a sum of infeasibilities
-/// at most this fraction of the bounds' sum. On Netlib with zero costs and every column
-/// shifted so that 0 is inside its box, the starts with fewer infeasible rows had sums within a
-/// factor 2 of the bounds' (boeing1 0.65, nesm 0.81, sctap1-3 1.7-2.1) and took 1.04-1.9 times
-/// the iterations; on the one-region detection LP (T = 800) the ratio is 4e-6.
+/// The start at 0 (Options::SuperbasicStart::Auto) is taken when it leaves fewer rows
+/// infeasible and a sum of infeasibilities at most this fraction of the bounds' sum. On Netlib
+/// with zero costs and every column shifted so that 0 is inside its box, the starts with fewer
+/// infeasible rows had sums within a factor 2 of the bounds' (boeing1 0.65, nesm 0.81, sctap1-3
+/// 1.7-2.1) and took 1.04-1.9 times the iterations; on the one-region detection LP (T = 800) the
+/// ratio is 4e-6. With the fraction 1 the root LPs of the 2-region detection MILPs take the
+/// start as well (sums within 0.3%), and their infeasibility proofs grew (lat 0.6, T = 50: 11
+/// nodes and 1.9 s instead of 5 and 0.46 s), though the feasible T = 800 ones were decided at
+/// their first node (see milp's zero_start_rounding, which rounds that point instead).
 constexpr double kInfeasibilityRatio = 0.1;
 
 /// The step of a push: x_j moves by `step` times `direction`; `leaving` is the basis position
@@ -54,45 +58,48 @@ PushStep ratioTest(const SimplexState& s, const ScatteredVector& column, double 
   }
   return best;
 }
-}  // namespace
 
-namespace {
-/// Rows of the slack basis whose logical s = -A x_N lies outside its bounds by more than tol,
-/// for the nonbasic values x.
-int infeasibleRows(const SimplexState& s, const std::vector<double>& x, double tol, double* sum = nullptr) {
+/// The rows of the slack basis whose logical s = -A x_N lies outside its bounds by more than
+/// tol, for the nonbasic values x; `sum` gets the sum of the violations.
+int infeasibleRows(const SimplexState& s, const std::vector<double>& x, double tol, double& sum) {
   std::vector<double> logical(s.m, 0.0);
   for (int j = 0; j < s.n; ++j) {
     if (x[j] == 0.0) continue;
     for (int k = s.a.start[j]; k < s.a.start[j + 1]; ++k) logical[s.a.index[k]] -= s.a.value[k] * x[j];
   }
   int count = 0;
-  double total = 0;
+  sum = 0.0;
   for (int i = 0; i < s.m; ++i) {
     const int v = s.n + i;
     count += logical[i] < s.lower[v] - tol || logical[i] > s.upper[v] + tol;
-    total += std::max(0.0, s.lower[v] - logical[i]) + std::max(0.0, logical[i] - s.upper[v]);
+    sum += std::max(0.0, s.lower[v] - logical[i]) + std::max(0.0, logical[i] - s.upper[v]);
   }
-  if (sum) *sum = total;
   return count;
 }
-}  // namespace
 
-namespace {
+/// A nonbasic structural whose bounds hold 0 strictly inside and whose reduced cost is 0.
 bool eligible(const SimplexState& s, int j) {
-  return s.position[j] < 0 && !s.isFree(j) && s.lower[j] < 0.0 && s.upper[j] > 0.0;
+  return s.position[j] < 0 && !s.isFree(j) && s.lower[j] < 0.0 && s.upper[j] > 0.0 && s.d[j] == 0.0;
 }
 }  // namespace
 
-bool superbasicStartPays(const SimplexState& s, double tol) {
-  const std::vector<double> at_bounds(s.x.begin(), s.x.begin() + s.n);
+bool superbasicStartPays(const SimplexState& s, const Options& opt) {
+  // The dual simplex's start: boxed columns on the bound their reduced cost asks for.
+  std::vector<double> at_bounds(s.x.begin(), s.x.begin() + s.n);
+  for (int j = 0; j < s.n; ++j) {
+    if (s.position[j] >= 0 || !s.isBoxed(j)) continue;
+    if (s.d[j] < -opt.dual_feasibility_tol) at_bounds[j] = s.upper[j];
+    else if (s.d[j] > opt.dual_feasibility_tol) at_bounds[j] = s.lower[j];
+  }
   std::vector<double> at_zero = at_bounds;
   int placed = 0;
   for (int j = 0; j < s.n; ++j)
     if (eligible(s, j)) at_zero[j] = 0.0, ++placed;
   if (placed == 0) return false;
   double sum_zero = 0.0, sum_bounds = 0.0;
-  const int rows_zero = infeasibleRows(s, at_zero, tol, &sum_zero);
-  const int rows_bounds = infeasibleRows(s, at_bounds, tol, &sum_bounds);
+  const double tol = opt.primal_feasibility_tol;
+  const int rows_zero = infeasibleRows(s, at_zero, tol, sum_zero);
+  const int rows_bounds = infeasibleRows(s, at_bounds, tol, sum_bounds);
   core::logf(core::LogLevel::Debug,
              "superbasic start: %d at 0; infeasible rows %d (sum %.3e) against %d (sum %.3e) at bounds",
              placed, rows_zero, sum_zero, rows_bounds, sum_bounds);
@@ -110,8 +117,10 @@ int placeSuperbasic(SimplexState& s) {
   return placed;
 }
 
-int startSuperbasic(SimplexState& s, double tol) {
-  return superbasicStartPays(s, tol) ? placeSuperbasic(s) : 0;
+int startSuperbasic(SimplexState& s, const Options& opt) {
+  if (opt.superbasic_start == SuperbasicStart::Off) return 0;
+  if (opt.superbasic_start == SuperbasicStart::Auto && !superbasicStartPays(s, opt)) return 0;
+  return placeSuperbasic(s);
 }
 
 int pushSuperbasics(SimplexState& s, const Options& opt) {
@@ -120,9 +129,11 @@ int pushSuperbasics(SimplexState& s, const Options& opt) {
   int pivots = 0;
   for (int j = 0; j < s.n + s.m; ++j) {
     if (!s.isSuperbasic(j)) continue;
-    // Toward the bound nearer to the value (a finite one: superbasic variables have one).
+    // Downhill if d_j is not 0 (rounding in the dual's updates), else toward the nearer bound
+    // (a finite one: superbasic variables have one).
     const double to_lower = s.x[j] - s.lower[j], to_upper = s.upper[j] - s.x[j];
-    const bool down = to_lower <= to_upper;
+    bool down = s.d[j] != 0.0 ? s.d[j] > 0.0 : to_lower <= to_upper;
+    if (!std::isfinite(down ? to_lower : to_upper)) down = !down;
     const double direction = down ? -1.0 : 1.0;
     const double own = down ? to_lower : to_upper;
     column.clear();
@@ -145,6 +156,8 @@ int pushSuperbasics(SimplexState& s, const Options& opt) {
     s.x[leaving] = at_upper ? s.upper[leaving] : s.lower[leaving];
     s.basic[r] = j;
     s.position[j] = r;
+    s.d[j] = 0.0;  // the dual step d_j / alpha_rj is 0 (or rounding): no other d_k moves
+    s.d[leaving] = 0.0;
     ++pivots;
     if (!s.factor.update(r) || s.refactorDue(opt.refactor_interval, opt.refactor_eta_ratio)) {
       s.refactorize();
@@ -154,6 +167,8 @@ int pushSuperbasics(SimplexState& s, const Options& opt) {
     }
   }
   // The dual edge weights belong to the basis the dual simplex ended on.
+  // The dual edge weights belong to the basis the dual simplex ended on (exact ones after the
+  // push, one BTRAN per row, did not change the detection MILPs' trees).
   if (pivots > 0) s.dual_weights.clear();
   return pivots;
 }

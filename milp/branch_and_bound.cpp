@@ -137,6 +137,9 @@ class BranchAndBound {
   void polishIncumbent();
   /// roundAndResolve (round_and_resolve.hpp) from the node LP point r; restores the LP after.
   void tryRoundAndResolve(const lp::Result& r);
+  /// roundAndResolve from the root LP solved with the start at 0 (Options::zero_start_rounding),
+  /// on an LP of its own.
+  void tryZeroStartRounding();
   /// The feasibility pump (feasibility_pump.hpp) starts from the root: its LP point, bounds
   /// and iteration count are kept when the root's heuristics are done.
   void rememberRootForPump(const lp::Result& r) {
@@ -251,7 +254,8 @@ class BranchAndBound {
   double inc_ = kInf;
   std::vector<double> inc_x_;
   double gap_pruned_min_ = kInf;
-  std::int64_t pump_iterations_ = 0;  ///< simplex iterations of the feasibility pump's own LP
+  /// simplex iterations of the LPs of their own: the feasibility pump's and the zero start's
+  std::int64_t pump_iterations_ = 0;
   double pump_seconds_ = 0.0;
   bool pump_done_ = false;
   std::int64_t root_iterations_ = 0;
@@ -310,6 +314,29 @@ void BranchAndBound::tryRoundAndResolve(const lp::Result& r) {
   if (auto p = roundAndResolve(ctx, lo_, up_, r.x, limit)) tryCandidate(*p, true);
   lp_.syncBounds(lo_, up_);
   lp_.setBasis(r.basis);
+}
+
+void BranchAndBound::tryZeroStartRounding() {
+  if (!opt_.zero_start_rounding || has_inc_) return;
+  const std::vector<double>& cost = work_.cost();
+  bool any = false;  // a column the start puts at 0
+  for (int j = 0; j < work_.numColumns() && !any; ++j)
+    any = cost[j] == 0.0 && lo_[j] < 0.0 && up_[j] > 0.0;
+  if (!any) return;
+  // An LP of its own (the model's rows at the node's bounds), so that the tree's LP keeps its
+  // basis, factors and edge weights: the rounding's re-solve runs there too.
+  lp::Options options = nodeLpOptions(opt_);
+  options.superbasic_start = lp::SuperbasicStart::Always;
+  NodeLp lp(work_, options);
+  lp.syncBounds(lo_, up_);
+  const std::int64_t limit =
+      rootHeuristicIterations(opt_.round_and_resolve_iteration_factor, lp_.iterations);
+  const lp::Result point = lp.solve(timeLeft(), limit);
+  if (point.status == core::Status::Optimal) {
+    DiveContext ctx{lp, prop_, is_int_, sos_, opt_, sigma_, pruneThreshold(), timeLeft()};
+    if (auto p = roundAndResolve(ctx, lo_, up_, point.x, limit)) tryCandidate(*p, true);
+  }
+  pump_iterations_ += lp.iterations;  // counted with the pump's: LPs of their own
 }
 
 void BranchAndBound::tryFeasibilityPump() {
@@ -510,6 +537,7 @@ void BranchAndBound::processNode(Node node, std::optional<Node>& next) {
     // two LP points round differently, and either may give the first incumbent.
     if (node.depth == 0 && cut_round == 0 && !has_inc_) {
       tryRoundAndResolve(r);
+      tryZeroStartRounding();
       if (opt_.feasibility_mode && has_inc_) {
         stop_ = true;
         return;

@@ -141,6 +141,12 @@ struct Options {
   /// Its LP may take this many times the root LP's iterations so far (at least dive_iterations):
   /// with every integer fixed it is a re-solve about as hard as the root's.
   double round_and_resolve_iteration_factor = 1.0;
+  /// Round-and-resolve once more at the root, from a second LP point: the root LP (the model's
+  /// rows, no cuts) solved cold with its columns without cost that may be 0 starting at 0
+  /// (lp::SuperbasicStart::Always; lp/superbasic_push.hpp), so that its vertex lies near 0 in
+  /// those columns, as the noise and state columns of the detection MILPs of discrimination/.
+  /// Runs when the first round-and-resolve found no point and the model has such columns.
+  bool zero_start_rounding = true;
   /// Feasibility pump (feasibility_pump.hpp) from the root's LP point, once, when the tree
   /// below the root has taken pump_delay times the root's LP iterations without an incumbent.
   bool feasibility_pump = true;

@@ -21,13 +21,13 @@ using core::Status;
 
 namespace {
 
-/// x_{t+1} = a x_t + w_t with |w_t| <= w_box, y_t = x_t + v_t with |v_t| <= v_box, the outputs
+/// x_{t+1} = a x_t + w_t (a = 0.95 unless given) with |w_t| <= w_box, y_t = x_t + v_t with |v_t| <= v_box, the outputs
 /// y_t of a simulated trajectory from x_0 = x0 (feasible, unless `shift` moves the second half
 /// of the outputs out of reach). States in [-10, 10]: every box holds 0, and 0 is close to
 /// feasible when x0 and the noise are small, as in the detection LPs of discrimination/.
-core::Model noisyChain(std::mt19937& rng, int steps, double x0, double shift) {
+core::Model noisyChain(std::mt19937& rng, int steps, double x0, double shift, double a = 0.95) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const double a = 0.95, w_box = 0.1, v_box = 0.05;
+  const double w_box = 0.1, v_box = 0.05;
   core::Model m;
   std::vector<int> x(steps), w(steps), v(steps);
   for (int t = 0; t < steps; ++t) {
@@ -46,8 +46,9 @@ core::Model noisyChain(std::mt19937& rng, int steps, double x0, double shift) {
 }
 
 /// The model with every column shifted (x = z + s_j) so that 0 lies strictly inside each box
-/// that is not fixed: its middle, or 1 inside a finite bound of a half-open one.
-core::Model shiftedIntoBoxes(core::Model m) {
+/// that is not fixed: its middle, or 1 inside a finite bound of a half-open one. Without
+/// `keep_costs` every cost becomes 0; with it, every other column's.
+core::Model shiftedIntoBoxes(core::Model m, bool keep_costs = false) {
   const int n = m.numColumns();
   std::vector<double> shift(n, 0.0);
   for (int j = 0; j < n; ++j) {
@@ -64,26 +65,32 @@ core::Model shiftedIntoBoxes(core::Model m) {
   for (int j = 0; j < n; ++j) m.setColumnBounds(j, m.colLower()[j] - shift[j], m.colUpper()[j] - shift[j]);
   for (int i = 0; i < m.numRows(); ++i)
     m.setRowBounds(i, m.rowLower()[i] - activity[i], m.rowUpper()[i] - activity[i]);
-  for (int j = 0; j < n; ++j) m.setCost(j, 0.0);
+  for (int j = 0; j < n; ++j)
+    if (!keep_costs || j % 2 == 0) m.setCost(j, 0.0);
   return m;
 }
 
-/// Dual phase 2 from the slack basis with the superbasic start placed unconditionally, then the
-/// push. Returns the dual's outcome; `placed` and `pivots` report the start and the push.
-lp::SimplexOutcome startDualPush(const core::Model& m, lp::SimplexState& s, int& placed, int& pivots) {
+/// Dual phase 2 from the slack basis, made dual feasible by bound flips (false if it is not),
+/// with the superbasic start placed unconditionally, then the push. `out` is the dual's outcome;
+/// `placed` and `pivots` report the start and the push.
+bool startDualPush(const core::Model& m, lp::SimplexState& s, lp::SimplexOutcome& out, int& placed,
+                   int& pivots) {
   s.load(lp::LpProblem::fromModel(m));
   lp::Options options;
+  options.perturb_costs = false;
   lp::SolveBudget budget;
   budget.time_limit = 60;
   budget.iteration_limit = 100000;
   s.refactorize();
   s.placeNonbasicAtBounds();
-  placed = lp::placeSuperbasic(s);
   s.computeDuals();
+  if (s.maxDualInfeasibility(true) > options.dual_feasibility_tol) return false;
+  s.flipBoxedToDualFeasible(options.dual_feasibility_tol);
+  placed = lp::placeSuperbasic(s);
   lp::DualSimplex dual(s, options, budget);
-  const lp::SimplexOutcome out = dual.runPhase2();
+  out = dual.runPhase2();
   pivots = out == lp::SimplexOutcome::Optimal ? lp::pushSuperbasics(s, options) : 0;
-  return out;
+  return true;
 }
 
 /// After the push: a vertex (every nonbasic variable at a bound, or a free one at 0), the basic
@@ -117,8 +124,10 @@ TEST_CASE("superbasic push: noisy chains end at a feasible vertex", "[superbasic
   for (int trial = 0; trial < 20; ++trial) {
     const core::Model m = noisyChain(rng, 20 + 5 * trial, 0.3, 0.0);
     lp::SimplexState s;
+    lp::SimplexOutcome out{};
     int placed = 0, pivots = 0;
-    REQUIRE(startDualPush(m, s, placed, pivots) == lp::SimplexOutcome::Optimal);
+    REQUIRE(startDualPush(m, s, out, placed, pivots));
+    REQUIRE(out == lp::SimplexOutcome::Optimal);
     CHECK(placed == m.numColumns());  // every box holds 0
     CHECK(pivots > 0);
     requireFeasibleVertex(s, 1e-7);
@@ -126,24 +135,30 @@ TEST_CASE("superbasic push: noisy chains end at a feasible vertex", "[superbasic
 }
 
 TEST_CASE("superbasic push: random LPs shifted so that 0 is in every box", "[superbasic][random]") {
-  // The push itself on LPs far from 0: placed unconditionally, the dual then the push; every
-  // feasible LP must end at a feasible vertex, and the status agrees with lp::solve without the
-  // start.
+  // The push itself on LPs far from 0: placed unconditionally, the dual then the push. Every
+  // feasible LP must end at a feasible vertex with the optimum of lp::solve without the start
+  // (half of the columns keep their costs: d_j = 0 must hold for the superbasic ones
+  // throughout), and the statuses agree.
   std::mt19937 rng(2026);
-  int feasible = 0, infeasible = 0;
-  for (int trial = 0; trial < 300; ++trial) {
-    const core::Model m = shiftedIntoBoxes(test::randomLp(rng, trial, true));
+  int feasible = 0, infeasible = 0, with_costs = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const bool keep_costs = trial % 2 == 1;
+    const core::Model m = shiftedIntoBoxes(test::randomLp(rng, trial, !keep_costs), keep_costs);
     lp::SimplexState s;
+    lp::SimplexOutcome out{};
     int placed = 0, pivots = 0;
-    const lp::SimplexOutcome out = startDualPush(m, s, placed, pivots);
+    if (!startDualPush(m, s, out, placed, pivots)) continue;  // needs dual phase 1
     lp::Options plain;
-    plain.superbasic_start = false;
+    plain.superbasic_start = lp::SuperbasicStart::Off;
     const lp::Result reference = lp::solve(m, plain);
     INFO("trial " << trial);
     if (out == lp::SimplexOutcome::Optimal) {
       ++feasible;
+      with_costs += keep_costs && placed > 0;
       REQUIRE(reference.status == Status::Optimal);
       requireFeasibleVertex(s, 1e-6);
+      CHECK(s.objective(s.original_cost) ==
+            Approx(reference.objective).epsilon(1e-7).margin(1e-7));
     } else {
       REQUIRE(out == lp::SimplexOutcome::Infeasible);
       REQUIRE(reference.status == Status::Infeasible);
@@ -152,6 +167,25 @@ TEST_CASE("superbasic push: random LPs shifted so that 0 is in every box", "[sup
   }
   CHECK(feasible > 50);
   CHECK(infeasible > 20);
+  CHECK(with_costs >= 15);
+}
+
+TEST_CASE("superbasic start: lp::solve with costs on some columns agrees without the start",
+          "[superbasic][random]") {
+  std::mt19937 rng(77);
+  for (int trial = 0; trial < 200; ++trial) {
+    const core::Model m = shiftedIntoBoxes(test::randomLp(rng, trial, false), true);
+    lp::Options plain;
+    plain.superbasic_start = lp::SuperbasicStart::Off;
+    const lp::Result with = lp::solve(m);
+    const lp::Result without = lp::solve(m, plain);
+    const lp::CheckReport rep = lp::checkResult(m, with);
+    INFO("trial " << trial << ": " << rep.summary());
+    REQUIRE(rep.ok);
+    REQUIRE(with.status == without.status);
+    if (with.status == Status::Optimal)
+      CHECK(with.objective == Approx(without.objective).epsilon(1e-7).margin(1e-7));
+  }
 }
 
 TEST_CASE("superbasic start: taken where 0 is nearly feasible, not where the bounds are closer",
@@ -161,12 +195,13 @@ TEST_CASE("superbasic start: taken where 0 is nearly feasible, not where the bou
   // Near 0: the outputs stay within 1 of 0, the states' bounds are 10 away.
   s.load(lp::LpProblem::fromModel(noisyChain(rng, 50, 0.5, 0.0)));
   s.placeNonbasicAtBounds();
-  CHECK(lp::superbasicStartPays(s, 1e-7));
-  // The same chain with its outputs near the states' lower bound -10.
-  core::Model far = noisyChain(rng, 50, -9.5, 0.0);
+  CHECK(lp::superbasicStartPays(s, lp::Options{}));
+  // A random walk (a = 1) that stays near the states' lower bound -10: at the bounds the rows
+  // miss by about 0.5 and 0.1, at 0 the output rows by about 9.5.
+  core::Model far = noisyChain(rng, 50, -9.5, 0.0, 1.0);
   s.load(lp::LpProblem::fromModel(far));
   s.placeNonbasicAtBounds();
-  CHECK_FALSE(lp::superbasicStartPays(s, 1e-7));
+  CHECK_FALSE(lp::superbasicStartPays(s, lp::Options{}));
 }
 
 TEST_CASE("superbasic start: lp::solve answers pass the checker and agree without the start",
@@ -177,7 +212,7 @@ TEST_CASE("superbasic start: lp::solve answers pass the checker and agree withou
     const double shift = trial % 3 == 0 ? 3.0 : 0.0;  // out of reach of the noise: infeasible
     const core::Model m = noisyChain(rng, 30 + 10 * trial, 0.2, shift);
     lp::Options plain;
-    plain.superbasic_start = false;
+    plain.superbasic_start = lp::SuperbasicStart::Off;
     const lp::Result with = lp::solve(m);
     const lp::Result without = lp::solve(m, plain);
     const lp::CheckReport rep = lp::checkResult(m, with);
