@@ -145,6 +145,7 @@ TEST_CASE("random small pure-integer MILPs with SOS sets need a tree and agree w
     // (SOS branching, strong branching on sets) is exercised (they are on in the test above).
     o.sos_clique_cuts = false;
     o.round_and_resolve = false;  // likewise: it often finds the optimum at the root
+    o.zero_start_rounding = false;  // (its second root point, too)
     o.probing = false;            // and probing often fixes the binaries that would branch
     const milp::Result r = milp::solve(m, o);
     INFO("instance " << t << ": " << m.numColumns() << " columns, " << m.numRows() << " rows, "
