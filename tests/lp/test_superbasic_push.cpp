@@ -117,6 +117,22 @@ void requireFeasibleVertex(lp::SimplexState& s, double tol) {
   }
 }
 
+/// lp::solve with the start (the default) and without it: the answer with it must pass the
+/// certificate checker, and both must agree on the status and the optimum. Returns the first.
+lp::Result solveWithAndWithout(const core::Model& m) {
+  lp::Options plain;
+  plain.superbasic_start = lp::SuperbasicStart::Off;
+  const lp::Result with = lp::solve(m);
+  const lp::Result without = lp::solve(m, plain);
+  const lp::CheckReport rep = lp::checkResult(m, with);
+  INFO(rep.summary());
+  REQUIRE(rep.ok);
+  REQUIRE(with.status == without.status);
+  if (with.status == Status::Optimal)
+    CHECK(with.objective == Approx(without.objective).epsilon(1e-7).margin(1e-7));
+  return with;
+}
+
 }  // namespace
 
 TEST_CASE("superbasic push: noisy chains end at a feasible vertex", "[superbasic]") {
@@ -174,17 +190,8 @@ TEST_CASE("superbasic start: lp::solve with costs on some columns agrees without
           "[superbasic][random]") {
   std::mt19937 rng(77);
   for (int trial = 0; trial < 200; ++trial) {
-    const core::Model m = shiftedIntoBoxes(test::randomLp(rng, trial, false), true);
-    lp::Options plain;
-    plain.superbasic_start = lp::SuperbasicStart::Off;
-    const lp::Result with = lp::solve(m);
-    const lp::Result without = lp::solve(m, plain);
-    const lp::CheckReport rep = lp::checkResult(m, with);
-    INFO("trial " << trial << ": " << rep.summary());
-    REQUIRE(rep.ok);
-    REQUIRE(with.status == without.status);
-    if (with.status == Status::Optimal)
-      CHECK(with.objective == Approx(without.objective).epsilon(1e-7).margin(1e-7));
+    INFO("trial " << trial);
+    solveWithAndWithout(shiftedIntoBoxes(test::randomLp(rng, trial, false), true));
   }
 }
 
@@ -211,14 +218,8 @@ TEST_CASE("superbasic start: lp::solve answers pass the checker and agree withou
   for (int trial = 0; trial < 30; ++trial) {
     const double shift = trial % 3 == 0 ? 3.0 : 0.0;  // out of reach of the noise: infeasible
     const core::Model m = noisyChain(rng, 30 + 10 * trial, 0.2, shift);
-    lp::Options plain;
-    plain.superbasic_start = lp::SuperbasicStart::Off;
-    const lp::Result with = lp::solve(m);
-    const lp::Result without = lp::solve(m, plain);
-    const lp::CheckReport rep = lp::checkResult(m, with);
-    INFO("trial " << trial << ": " << rep.summary());
-    REQUIRE(rep.ok);
-    REQUIRE(with.status == without.status);
+    INFO("trial " << trial);
+    const lp::Result with = solveWithAndWithout(m);
     if (with.status == Status::Infeasible) ++infeasible;
     // The answer is a vertex: as many basic variables as rows, no column left off its bounds.
     if (with.status == Status::Optimal) {
