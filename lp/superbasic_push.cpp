@@ -166,7 +166,6 @@ int pushSuperbasics(SimplexState& s, const Options& opt) {
       ++s.updates_since_refactor;
     }
   }
-  // The dual edge weights belong to the basis the dual simplex ended on.
   // The dual edge weights belong to the basis the dual simplex ended on (exact ones after the
   // push, one BTRAN per row, did not change the detection MILPs' trees).
   if (pivots > 0) s.dual_weights.clear();
