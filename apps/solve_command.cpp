@@ -370,7 +370,10 @@ int runMilp(const SolveSettings& s, const core::Model& model, Clock::time_point 
   options.feasibility_mode = s.feasibility;
   options.lp.presolve = !s.no_presolve;
   options.lp.scale = !s.no_scale;
-  if (s.no_superbasic_start) options.lp.superbasic_start = lp::SuperbasicStart::Off;
+  if (s.no_superbasic_start) {
+    options.lp.superbasic_start = lp::SuperbasicStart::Off;
+    options.zero_start_rounding = false;
+  }
   options.lp.algorithm = lpAlgorithm(s.algorithm);
   options.lp.basis_update = lpBasisUpdate(s.basis_update);
   options.lp.pricing = lpPricing(s.pricing);
@@ -507,7 +510,8 @@ CLI::App* SolveCommand::attach(CLI::App& app) {
   sub->add_flag("--no-scale", settings_.no_scale, "Switch the scaling off");
   sub->add_flag("--no-superbasic-start", settings_.no_superbasic_start,
                 "Cold starts of the dual simplex: the columns without cost start at a bound, "
-                "never at 0 inside their bounds (lp/superbasic_push.hpp)");
+                "never at 0 inside their bounds (lp/superbasic_push.hpp); for a MILP also "
+                "no zero-start rounding at the root");
   sub->add_option("--algorithm", settings_.algorithm,
                   "Simplex method of the cold-start LP (for a MILP: its root LP): dual, or primal "
                   "(primal phase 1 on the sum of infeasibilities, then primal phase 2)")

@@ -105,7 +105,8 @@ void DualSimplex::computeInfeasibilities() {
 // delta > 0: the leaving variable is above its upper bound and the dual step is theta = +t;
 // delta < 0: below its lower bound, theta = -t. With g_j = sign(delta) * alpha_rj, the reduced
 // costs move as d_j - t g_j; j at its lower bound (d_j >= 0) binds when g_j > 0, at its upper
-// bound (d_j <= 0) when g_j < 0, a free one whenever g_j != 0.
+// bound (d_j <= 0) when g_j < 0, a free one whenever g_j != 0, at t = d_j / g_j (negative when
+// d_j, inside the tolerance, has the sign opposite to g_j: a breakpoint already passed).
 int DualSimplex::chooseColumn(int /*r*/, double delta) {
   const double sign = delta > 0 ? 1.0 : -1.0;
   candidates_.clear();
@@ -116,7 +117,7 @@ int DualSimplex::chooseColumn(int /*r*/, double delta) {
     const double g = sign * alpha;
     double dist;
     const bool zero = s_.at[v] == NonbasicAt::Zero;  // free, or superbasic: moves either way
-    if (zero) dist = std::abs(s_.d[v]);
+    if (zero) dist = g > 0 ? s_.d[v] : -s_.d[v];
     else if (s_.at[v] == NonbasicAt::Lower) {
       if (g <= 0) continue;
       dist = s_.d[v];

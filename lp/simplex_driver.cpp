@@ -187,6 +187,7 @@ SimplexRun runSimplex(SimplexState& s, const Options& opt, SolveBudget& budget) 
       return run;
     }
     if (superbasic) {
+      s.computeDuals();  // of the true costs: the push goes downhill where d_j != 0
       const int pivots = pushSuperbasics(s, opt);
       core::logf(core::LogLevel::Debug, "superbasic push: %d pivots after %lld iterations", pivots,
                  static_cast<long long>(budget.iterations));

@@ -24,7 +24,9 @@ namespace discern::lp {
 
 /// Where a nonbasic variable sits. Basic variables have position >= 0 in `SimplexState::position`.
 /// Zero: a free variable at 0, or a superbasic one: a nonbasic variable at the value 0 strictly
-/// inside its bounds (the zero-cost start of lp/superbasic_push.hpp; none outlives a solve).
+/// inside its bounds (the zero-cost start of lp/superbasic_push.hpp). None outlives an optimal
+/// solve (the push and the primal clean-up put each at a bound or in the basis); a solve that
+/// stops before (a limit, infeasible) may export one as BasisStatus::Free.
 enum class NonbasicAt : std::int8_t { Lower, Upper, Zero };
 
 class SimplexState {

@@ -29,8 +29,10 @@ struct PushStep {
 
 /// Harris' two-pass ratio test on x_B(t) = x_B - t * direction * column (t >= 0), with the
 /// bound of x_j at distance `own`: pass 1 finds the largest t that keeps every basic variable
-/// within its bounds widened by tol; pass 2 takes, among the basic variables that meet their
-/// exact bound by then, the one with the largest |column_i| (the most stable pivot).
+/// within its bounds widened by tol (a basic variable already outside its bound by up to tol
+/// gets only what is left of the tolerance, never a whole tol more); pass 2 takes, among the
+/// basic variables that meet their exact bound by then, the one with the largest |column_i|
+/// (the most stable pivot).
 PushStep ratioTest(const SimplexState& s, const ScatteredVector& column, double direction,
                    double own, double tol, double pivot_tol) {
   double t_max = own;
@@ -39,7 +41,7 @@ PushStep ratioTest(const SimplexState& s, const ScatteredVector& column, double 
     if (std::abs(column.value[i]) < pivot_tol) continue;
     const int v = s.basic[i];
     const double room = rate < 0 ? s.x[v] - s.lower[v] : s.upper[v] - s.x[v];
-    if (std::isfinite(room)) t_max = std::min(t_max, (std::max(room, 0.0) + tol) / std::abs(rate));
+    if (std::isfinite(room)) t_max = std::min(t_max, std::max(0.0, (room + tol) / std::abs(rate)));
   }
   PushStep best{own, -1};
   if (own <= t_max) return best;

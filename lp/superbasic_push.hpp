@@ -7,9 +7,9 @@
 /// therefore start with the nonbasic structurals without cost whose bounds hold 0 at the value 0
 /// ("superbasic", as the values pass of CLP and the crossover of Bixby & Saltzman 1994 call
 /// nonbasic variables off their bounds). They are candidates of the ratio test either way, as
-/// free variables are, and do not flip; their d_j stays 0: a pivot row with alpha_rj != 0 for
-/// one of them has a breakpoint at step 0, so its dual step is 0, and a row with alpha_rj = 0
-/// leaves d_j alone. On LPs where 0 is nearly feasible (noise and state boxes around 0, as in
+/// free variables are, and do not flip; their d_j stays 0 up to the ratio test's tolerance: a
+/// pivot row with alpha_rj != 0 for one of them has a breakpoint at step 0 (Harris' pass lets
+/// the step be at most tol / |alpha_rj| past it), and a row with alpha_rj = 0 leaves d_j alone. On LPs where 0 is nearly feasible (noise and state boxes around 0, as in
 /// the detection LPs of discrimination/, whose costs are all zero) the start is far closer to a
 /// feasible point than the vertex of the slack basis.
 ///
@@ -19,7 +19,9 @@
 /// direction s toward the bound; the ratio test gives the largest t before a basic variable
 /// meets a bound. If the bound of x_j comes first, x_j becomes nonbasic there; otherwise the
 /// blocking basic variable leaves at its bound and x_j enters the basis. Either way one fewer
-/// variable is superbasic, and since d_j = 0 neither the objective nor any reduced cost moves.
+/// variable is superbasic, and where d_j = 0 neither the objective nor any reduced cost moves.
+/// The reduced costs are those of the true costs (the driver recomputes them after the dual's
+/// perturbation and shifts), so a d_j != 0 sends x_j downhill.
 ///
 /// \code
 ///   s.placeNonbasicAtBounds();  s.computeDuals();          // the slack basis, dual feasible
@@ -34,7 +36,8 @@ namespace discern::lp {
 /// nonbasic variables at their bounds: putting every nonbasic structural with d_j = 0 whose
 /// bounds hold 0 strictly inside at 0 leaves fewer rows infeasible (by more than the primal
 /// feasibility tolerance) than the dual's start at the bounds (boxed columns on the bound
-/// their d_j asks for), and a sum of infeasibilities no larger.
+/// their d_j asks for), and a sum of infeasibilities at most a tenth of the bounds' one
+/// (kInfeasibilityRatio in the .cpp).
 bool superbasicStartPays(const SimplexState& s, const Options& opt);
 /// Puts those structurals at 0 (NonbasicAt::Zero); returns how many.
 int placeSuperbasic(SimplexState& s);

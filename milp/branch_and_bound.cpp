@@ -319,14 +319,16 @@ void BranchAndBound::tryRoundAndResolve(const lp::Result& r) {
 void BranchAndBound::tryZeroStartRounding() {
   if (!opt_.zero_start_rounding || has_inc_) return;
   const std::vector<double>& cost = work_.cost();
-  bool any = false;  // a column the start puts at 0
+  bool any = false;  // a column the start puts at 0: no cost, 0 strictly inside, not free
   for (int j = 0; j < work_.numColumns() && !any; ++j)
-    any = cost[j] == 0.0 && lo_[j] < 0.0 && up_[j] > 0.0;
+    any = cost[j] == 0.0 && lo_[j] < 0.0 && up_[j] > 0.0 &&
+          (std::isfinite(lo_[j]) || std::isfinite(up_[j]));
   if (!any) return;
   // An LP of its own (the model's rows at the node's bounds), so that the tree's LP keeps its
   // basis, factors and edge weights: the rounding's re-solve runs there too.
   lp::Options options = nodeLpOptions(opt_);
   options.superbasic_start = lp::SuperbasicStart::Always;
+  options.algorithm = lp::Algorithm::Dual;  // the start is one of the dual simplex
   NodeLp lp(work_, options);
   lp.syncBounds(lo_, up_);
   const std::int64_t limit =

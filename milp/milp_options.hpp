@@ -145,7 +145,10 @@ struct Options {
   /// rows, no cuts) solved cold with its columns without cost that may be 0 starting at 0
   /// (lp::SuperbasicStart::Always; lp/superbasic_push.hpp), so that its vertex lies near 0 in
   /// those columns, as the noise and state columns of the detection MILPs of discrimination/.
-  /// Runs when the first round-and-resolve found no point and the model has such columns.
+  /// Runs when the root has no incumbent yet (the first round-and-resolve, if on, found no
+  /// point) and the model has such columns, whatever lp.superbasic_start says for the tree's
+  /// own LPs (`discern solve --no-superbasic-start` switches both off). The start is skipped (and the LP re-solved from the bounds) when the slack basis is not dual
+  /// feasible, as in a maximisation over x >= 0.
   bool zero_start_rounding = true;
   /// Feasibility pump (feasibility_pump.hpp) from the root's LP point, once, when the tree
   /// below the root has taken pump_delay times the root's LP iterations without an incumbent.

@@ -124,8 +124,10 @@ if(TARGET discern)
   set(_chain ${CMAKE_CURRENT_SOURCE_DIR}/cli/noisy_chain.mps)
   discern_cli_test(superbasic_start "solve|${_chain}|--verify|--log-level|debug"
     EXPECT_RC 0 STDERR_REGEX "superbasic push: [0-9]+ pivots" STDOUT_REGEX "status +optimal.*verified +yes")
-  discern_cli_test(no_superbasic_start "solve|${_chain}|--no-superbasic-start|--verify|--json"
-    EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON" JSON_NEAR "objective=0")
+  discern_cli_test(no_superbasic_start
+    "solve|${_chain}|--no-superbasic-start|--verify|--json|--log-level|debug"
+    EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON" JSON_NEAR "objective=0"
+    STDERR_NOT_REGEX "superbasic (start|push)")
   if(EXISTS ${PROJECT_SOURCE_DIR}/core/lp_format_reader.hpp)
     discern_cli_test(demo_lp_format "solve|${CMAKE_CURRENT_SOURCE_DIR}/cli/demo.lp|--verify|--json"
       EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON|rows=5" JSON_NEAR "objective=27")

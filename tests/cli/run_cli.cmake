@@ -5,6 +5,7 @@
 #   STDOUT_REGEX   regex stdout must match (optional)
 #   STDERR_REGEX   regex stderr must match (optional; the value FROM_FIXTURE reads the
 #                  "* expect-error:" line of the MPS file given as FIXTURE)
+#   STDERR_NOT_REGEX regex stderr must not match (optional)
 #   FIXTURE        an MPS fixture whose comment "* expect-error: REGEX" gives STDERR_REGEX
 #   JSON_KEYS      keys stdout (one JSON object) must have, separated by '|' (optional)
 #   JSON_EXPECT    key=value pairs (string compare of the JSON value; true/false read as
@@ -44,6 +45,9 @@ if(DEFINED STDOUT_REGEX AND NOT _out MATCHES "${STDOUT_REGEX}")
 endif()
 if(DEFINED STDERR_REGEX AND NOT _err MATCHES "${STDERR_REGEX}")
   string(APPEND _failures "stderr does not match '${STDERR_REGEX}'\n")
+endif()
+if(DEFINED STDERR_NOT_REGEX AND _err MATCHES "${STDERR_NOT_REGEX}")
+  string(APPEND _failures "stderr matches '${STDERR_NOT_REGEX}'\n")
 endif()
 if(_err MATCHES "terminate called|Segmentation|Aborted|core dumped")
   string(APPEND _failures "the program crashed\n")

@@ -117,19 +117,47 @@ void requireFeasibleVertex(lp::SimplexState& s, double tol) {
   }
 }
 
-/// lp::solve with the start (the default) and without it: the answer with it must pass the
-/// certificate checker, and both must agree on the status and the optimum. Returns the first.
+/// An optimal answer is a vertex: as many basic variables as rows, and every nonbasic column at
+/// the bound its status names (so none was left inside its box by the start); only a free
+/// column may be nonbasic at 0.
+void requireVertexAnswer(const core::Model& m, const lp::Result& r) {
+  int basic = 0;
+  for (lp::BasisStatus st : r.basis.rows) basic += st == lp::BasisStatus::Basic;
+  for (int j = 0; j < m.numColumns(); ++j) {
+    INFO("column " << j);
+    const lp::BasisStatus st = r.basis.columns[j];
+    basic += st == lp::BasisStatus::Basic;
+    if (st == lp::BasisStatus::Free) {
+      REQUIRE(std::isinf(m.colLower()[j]));
+      REQUIRE(std::isinf(m.colUpper()[j]));
+      REQUIRE(r.x[j] == 0.0);
+    }
+    if (st == lp::BasisStatus::AtLower) REQUIRE(r.x[j] == Approx(m.colLower()[j]).margin(1e-9));
+    if (st == lp::BasisStatus::AtUpper) REQUIRE(r.x[j] == Approx(m.colUpper()[j]).margin(1e-9));
+  }
+  REQUIRE(basic == m.numRows());
+}
+
+/// lp::solve with the start taken unconditionally (Always), as the default rule says (Auto), and
+/// without it (Off): every answer must pass the certificate checker, the optimal ones must be
+/// vertices, and all three must agree on the status and the optimum. Returns Auto's answer.
 lp::Result solveWithAndWithout(const core::Model& m) {
-  lp::Options plain;
+  lp::Options plain, always;
   plain.superbasic_start = lp::SuperbasicStart::Off;
-  const lp::Result with = lp::solve(m);
+  always.superbasic_start = lp::SuperbasicStart::Always;
   const lp::Result without = lp::solve(m, plain);
-  const lp::CheckReport rep = lp::checkResult(m, with);
-  INFO(rep.summary());
-  REQUIRE(rep.ok);
-  REQUIRE(with.status == without.status);
-  if (with.status == Status::Optimal)
-    CHECK(with.objective == Approx(without.objective).epsilon(1e-7).margin(1e-7));
+  lp::Result with;
+  for (const lp::Options& options : {always, lp::Options{}}) {
+    with = lp::solve(m, options);
+    const lp::CheckReport rep = lp::checkResult(m, with);
+    INFO("start " << static_cast<int>(options.superbasic_start) << ": " << rep.summary());
+    REQUIRE(rep.ok);
+    REQUIRE(with.status == without.status);
+    if (with.status == Status::Optimal) {
+      requireVertexAnswer(m, with);
+      CHECK(with.objective == Approx(without.objective).epsilon(1e-7).margin(1e-7));
+    }
+  }
   return with;
 }
 
@@ -221,14 +249,6 @@ TEST_CASE("superbasic start: lp::solve answers pass the checker and agree withou
     INFO("trial " << trial);
     const lp::Result with = solveWithAndWithout(m);
     if (with.status == Status::Infeasible) ++infeasible;
-    // The answer is a vertex: as many basic variables as rows, no column left off its bounds.
-    if (with.status == Status::Optimal) {
-      int basic = 0;
-      for (lp::BasisStatus st : with.basis.columns) basic += st == lp::BasisStatus::Basic;
-      for (lp::BasisStatus st : with.basis.rows) basic += st == lp::BasisStatus::Basic;
-      CHECK(basic == m.numRows());
-      for (lp::BasisStatus st : with.basis.columns) CHECK(st != lp::BasisStatus::Free);
-    }
   }
   CHECK(infeasible == 10);
 }
