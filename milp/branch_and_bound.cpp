@@ -320,9 +320,14 @@ void BranchAndBound::tryZeroStartRounding() {
   if (!opt_.zero_start_rounding || has_inc_) return;
   const std::vector<double>& cost = work_.cost();
   bool any = false;  // a column the start puts at 0: no cost, 0 strictly inside, not free
-  for (int j = 0; j < work_.numColumns() && !any; ++j)
-    any = cost[j] == 0.0 && lo_[j] < 0.0 && up_[j] > 0.0 &&
-          (std::isfinite(lo_[j]) || std::isfinite(up_[j]));
+  for (int j = 0; j < work_.numColumns(); ++j) {
+    any = any || (cost[j] == 0.0 && lo_[j] < 0.0 && up_[j] > 0.0 &&
+                  (std::isfinite(lo_[j]) || std::isfinite(up_[j])));
+    // The start is one of a dual feasible slack basis (d = sigma c there): a cost that asks
+    // for a missing bound sends the LP to dual phase 1, and the start would not be taken.
+    const double d = sigma_ * cost[j];
+    if ((d > 0.0 && std::isinf(lo_[j])) || (d < 0.0 && std::isinf(up_[j]))) return;
+  }
   if (!any) return;
   // An LP of its own (the model's rows at the node's bounds), so that the tree's LP keeps its
   // basis, factors and edge weights: the rounding's re-solve runs there too.

@@ -147,8 +147,9 @@ struct Options {
   /// those columns, as the noise and state columns of the detection MILPs of discrimination/.
   /// Runs when the root has no incumbent yet (the first round-and-resolve, if on, found no
   /// point) and the model has such columns, whatever lp.superbasic_start says for the tree's
-  /// own LPs (`discern solve --no-superbasic-start` switches both off). The start is skipped (and the LP re-solved from the bounds) when the slack basis is not dual
-  /// feasible, as in a maximisation over x >= 0.
+  /// own LPs (`discern solve --no-superbasic-start` switches both off). Skipped when a cost
+  /// asks for a bound the column lacks (min c x with c_j > 0 and no lower bound, say): the
+  /// slack basis is then not dual feasible, and the start is one of a dual feasible slack basis.
   bool zero_start_rounding = true;
   /// Feasibility pump (feasibility_pump.hpp) from the root's LP point, once, when the tree
   /// below the root has taken pump_delay times the root's LP iterations without an incumbent.

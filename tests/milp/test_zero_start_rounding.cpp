@@ -107,3 +107,37 @@ TEST_CASE("zero-start rounding: finds first-node points on switched chains, chan
   INFO("first-node points: " << found_with << " with, " << found_without << " without");
   CHECK(found_with > found_without);
 }
+
+TEST_CASE("zero-start rounding: skipped when the slack basis is not dual feasible",
+          "[milp][heuristic]") {
+  // Two more columns: z with cost 1 and no lower bound, held up by z >= |u| - 3 with u free
+  // (two rows that interval propagation cannot turn into a bound on z): the slack basis
+  // (d = c) is not dual feasible, the LP would need dual phase 1 and the start would not be
+  // taken, so the heuristic must not solve its LP. Without z it does (more iterations).
+  std::mt19937 rng(7);
+  milp::Options on;
+  on.node_limit = 1;
+  on.feasibility_pump = false;
+  on.diving = false;
+  on.rounding = false;
+  on.round_and_resolve = false;
+  on.lp.superbasic_start = lp::SuperbasicStart::Off;
+  milp::Options off = on;
+  off.zero_start_rounding = false;
+  int skipped = 0, run = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    core::Model m = switchedChain(rng, 20 + trial);
+    const milp::Result a = milp::solve(m, on), b = milp::solve(m, off);
+    run += a.lp_iterations > b.lp_iterations;
+    const int z = m.addColumn("z", -core::kInf, core::kInf, 1.0);
+    const int u = m.addColumn("u", -core::kInf, core::kInf, 0.0);
+    m.addRow("zu", -3.0, core::kInf, {z, u}, {1.0, -1.0});
+    m.addRow("zv", -3.0, core::kInf, {z, u}, {1.0, 1.0});
+    const milp::Result c = milp::solve(m, on), d = milp::solve(m, off);
+    INFO("trial " << trial);
+    skipped += c.lp_iterations == d.lp_iterations;
+    REQUIRE(c.status == d.status);
+  }
+  CHECK(run >= 5);  // where the root LP alone gives no point
+  CHECK(skipped == 10);
+}
