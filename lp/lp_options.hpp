@@ -35,6 +35,12 @@ enum class Algorithm { Dual, Primal };
 /// columns without cost whose bounds hold 0 at 0 when that is far less infeasible (Auto), or
 /// always (Always).
 enum class SuperbasicStart { Off, Auto, Always };
+/// Whether that start may put a column without cost with these bounds at 0: 0 strictly inside
+/// its box, and not a free column (those start at 0 anyway).
+inline bool boundsHoldZeroInside(double lower, double upper) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  return lower < 0.0 && upper > 0.0 && (lower > -inf || upper < inf);
+}
 
 /// How the basis factorization follows the basis changes between refactorizations
 /// (lp/basis_factorization.hpp):

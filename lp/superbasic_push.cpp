@@ -81,7 +81,7 @@ int infeasibleRows(const SimplexState& s, const std::vector<double>& x, double t
 
 /// A nonbasic structural whose bounds hold 0 strictly inside and whose reduced cost is 0.
 bool eligible(const SimplexState& s, int j) {
-  return s.position[j] < 0 && !s.isFree(j) && s.lower[j] < 0.0 && s.upper[j] > 0.0 && s.d[j] == 0.0;
+  return s.position[j] < 0 && s.d[j] == 0.0 && boundsHoldZeroInside(s.lower[j], s.upper[j]);
 }
 }  // namespace
 

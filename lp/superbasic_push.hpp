@@ -9,9 +9,10 @@
 /// nonbasic variables off their bounds). They are candidates of the ratio test either way, as
 /// free variables are, and do not flip; their d_j stays 0 up to the ratio test's tolerance: a
 /// pivot row with alpha_rj != 0 for one of them has a breakpoint at step 0 (Harris' pass lets
-/// the step be at most tol / |alpha_rj| past it), and a row with alpha_rj = 0 leaves d_j alone. On LPs where 0 is nearly feasible (noise and state boxes around 0, as in
-/// the detection LPs of discrimination/, whose costs are all zero) the start is far closer to a
-/// feasible point than the vertex of the slack basis.
+/// the step be at most tol / |alpha_rj| past it), and a row with alpha_rj = 0 leaves d_j alone.
+/// On LPs where 0 is nearly feasible (noise and state boxes around 0, as in the detection LPs
+/// of discrimination/, whose costs are all zero) the start is far closer to a feasible point
+/// than the vertex of the slack basis.
 ///
 /// The dual ends at an optimal point that need not be a vertex. The push (the primal push of a
 /// crossover; Bixby & Saltzman 1994, Sec. 3) then moves each superbasic variable x_j to one of

@@ -319,10 +319,9 @@ void BranchAndBound::tryRoundAndResolve(const lp::Result& r) {
 void BranchAndBound::tryZeroStartRounding() {
   if (!opt_.zero_start_rounding || has_inc_) return;
   const std::vector<double>& cost = work_.cost();
-  bool any = false;  // a column the start puts at 0: no cost, 0 strictly inside, not free
+  bool any = false;  // a column the start puts at 0
   for (int j = 0; j < work_.numColumns(); ++j) {
-    any = any || (cost[j] == 0.0 && lo_[j] < 0.0 && up_[j] > 0.0 &&
-                  (std::isfinite(lo_[j]) || std::isfinite(up_[j])));
+    any = any || (cost[j] == 0.0 && lp::boundsHoldZeroInside(lo_[j], up_[j]));
     // The start is one of a dual feasible slack basis (d = sigma c there): a cost that asks
     // for a missing bound sends the LP to dual phase 1, and the start would not be taken.
     const double d = sigma_ * cost[j];

@@ -67,6 +67,21 @@ double worstViolation(const core::Model& m, const std::vector<double>& p) {
   return worst;
 }
 
+/// The first node alone in feasibility mode, with the other first-node heuristics off and the
+/// root LP started at the bounds: only the LP itself (if integral) or the zero start can give
+/// the point.
+milp::Options firstNodeOptions() {
+  milp::Options o;
+  o.node_limit = 1;
+  o.feasibility_mode = true;
+  o.feasibility_pump = false;
+  o.diving = false;
+  o.rounding = false;
+  o.round_and_resolve = false;
+  o.lp.superbasic_start = lp::SuperbasicStart::Off;
+  return o;
+}
+
 }  // namespace
 
 TEST_CASE("zero-start rounding: finds first-node points on switched chains, changes no answer",
@@ -75,16 +90,7 @@ TEST_CASE("zero-start rounding: finds first-node points on switched chains, chan
   int found_with = 0, found_without = 0;
   for (int trial = 0; trial < 40; ++trial) {
     const core::Model m = switchedChain(rng, 10 + trial);
-    milp::Options first_node;
-    first_node.node_limit = 1;
-    first_node.feasibility_mode = true;
-    // The other first-node heuristics off: only the LP itself (if integral) or the zero start
-    // can give the point.
-    first_node.feasibility_pump = false;
-    first_node.diving = false;
-    first_node.rounding = false;
-    first_node.round_and_resolve = false;
-    first_node.lp.superbasic_start = lp::SuperbasicStart::Off;  // the root LP at the bounds
+    const milp::Options first_node = firstNodeOptions();
     milp::Options without = first_node;
     without.zero_start_rounding = false;
     const milp::Result with_it = milp::solve(m, first_node);
@@ -115,13 +121,8 @@ TEST_CASE("zero-start rounding: skipped when the slack basis is not dual feasibl
   // (d = c) is not dual feasible, the LP would need dual phase 1 and the start would not be
   // taken, so the heuristic must not solve its LP. Without z it does (more iterations).
   std::mt19937 rng(7);
-  milp::Options on;
-  on.node_limit = 1;
-  on.feasibility_pump = false;
-  on.diving = false;
-  on.rounding = false;
-  on.round_and_resolve = false;
-  on.lp.superbasic_start = lp::SuperbasicStart::Off;
+  milp::Options on = firstNodeOptions();
+  on.feasibility_mode = false;  // z's cost counts
   milp::Options off = on;
   off.zero_start_rounding = false;
   int skipped = 0, run = 0;
