@@ -1,6 +1,8 @@
 #include "apps/detect_command.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,6 +13,7 @@
 
 #include "apps/cli_options.hpp"
 #include "apps/exit_codes.hpp"
+#include "apps/exported_answers.hpp"
 #include "apps/inclusion_model_json.hpp"
 #include "core/error.hpp"
 #include "discrimination/detectability.hpp"
@@ -50,6 +53,39 @@ int exitCodeOf(const std::vector<dd::PairResult>& results) {
   return rc;
 }
 
+/// The domain transit time of each model of the pairs (each model once) and of each pair.
+struct PairDomain {
+  dd::TransitResult a, b, pair;
+  bool vacuous = false;  ///< dd::vacuousDetection
+};
+
+std::vector<PairDomain> pairDomains(const std::vector<dd::InclusionModel>& models,
+                                    const std::vector<dd::PairResult>& results, dd::DetectOptions opt) {
+  opt.horizon.export_mps_dir.clear();
+  opt.progress = nullptr;
+  opt.search = dd::Search::Bisect;  // monotone in T (docs/paper-notes.md, Theorem 1); --search is for T
+  std::vector<std::optional<dd::TransitResult>> transit(models.size());
+  std::vector<PairDomain> out;
+  for (const dd::PairResult& p : results) {
+    for (int k : {p.a, p.b})
+      if (!transit[k]) transit[k] = dd::domainTransitTime(models[k], opt);
+    PairDomain d{*transit[p.a], *transit[p.b], {}, false};
+    d.pair = dd::shorterTransit(d.a, d.b);
+    d.vacuous = dd::vacuousDetection(p, d.pair);
+    out.push_back(d);
+  }
+  return out;
+}
+
+std::string transitText(const dd::TransitResult& t) {
+  if (!t.bounded) return fmt::format(">= {}", t.T);
+  return t.exact ? std::to_string(t.T) : fmt::format("<= {}", t.T);
+}
+
+nlohmann::json transitJson(const dd::TransitResult& t) {
+  return nlohmann::json{{"steps", t.T}, {"bounded", t.bounded}, {"exact", t.exact}, {"seconds", t.seconds}};
+}
+
 nlohmann::json recordJson(const dd::SolveRecord& r) {
   return nlohmann::json{{"T", r.T},
                         {"answer", dd::toString(r.answer)},
@@ -66,13 +102,23 @@ nlohmann::json recordJson(const dd::SolveRecord& r) {
                         {"mps_file", r.mps_file}};
 }
 
-void printText(const std::vector<dd::PairResult>& results) {
-  for (const dd::PairResult& p : results) {
+void printText(const std::vector<dd::PairResult>& results, const std::vector<PairDomain>& domains) {
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    const dd::PairResult& p = results[k];
     if (p.detected)
-      fmt::print("pair {} / {}: T = {}{}\n", p.name_a, p.name_b, p.T,
-                 p.minimal ? "" : " (an upper bound: some smaller T was unknown)");
+      fmt::print("pair {} / {}: T = {}{}{}\n", p.name_a, p.name_b, p.T,
+                 p.minimal ? "" : " (an upper bound: some smaller T was unknown)",
+                 !domains.empty() && domains[k].vacuous ? " (vacuous: domain exhausted)" : "");
     else
       fmt::print("pair {} / {}: not distinguishable up to T_max = {}\n", p.name_a, p.name_b, p.t_max);
+    if (!domains.empty()) {
+      const PairDomain& d = domains[k];
+      fmt::print("  domain transit time (longest behaviour inside the domain): {} {} steps, {} {} steps{}\n",
+                 p.name_a, transitText(d.a), p.name_b, transitText(d.b),
+                 d.vacuous ? fmt::format("; T = {} exceeds {}: one model has no behaviour of length T at all", p.T,
+                                         d.pair.T)
+                           : "");
+    }
     fmt::print("  {:>5} {:>10} {:>18} {:>8} {:>8} {:>8} {:>8} {:>9} {:>9} {:>9}\n", "T", "answer",
                "status", "rows", "cols", "bin", "fixed", "nodes", "build s", "solve s");
     for (const dd::SolveRecord& r : p.tries)
@@ -103,6 +149,8 @@ CLI::App* DetectCommand::attach(CLI::App& app) {
   addTimeLimitOption(*sub, s.time_limit, "seconds per MILP (a hit makes the answer unknown; default: none)");
   sub->add_flag("--json", s.json, "print one JSON object");
   sub->add_option("--export-mps", s.export_mps, "write every MILP as MPS into DIR");
+  sub->add_flag("--no-transit", s.no_transit,
+                "skip the domain transit times (the check that T is not vacuous)");
   sub->add_flag("--quiet", s.quiet, "no progress on stderr");
   sub->footer(std::string(kExitCodeHelp));
   return sub;
@@ -127,21 +175,37 @@ int DetectCommand::run() const {
   else
     results = dd::detectAllPairs(models, opt);
   const int rc = exitCodeOf(results);
+  const std::vector<PairDomain> domains = s.no_transit ? std::vector<PairDomain>{} : pairDomains(models, results, opt);
+  if (!s.export_mps.empty()) {
+    std::vector<ExportedAnswer> rows;
+    for (const dd::PairResult& p : results)
+      for (const dd::SolveRecord& r : p.tries)
+        rows.push_back({r, p.name_a + "/" + p.name_b, dd::detectionTag(models[p.a], models[p.b], opt.horizon)});
+    writeExportedAnswers(s.export_mps, rows);
+  }
   if (s.json) {
     nlohmann::json pairs = nlohmann::json::array();
-    for (const dd::PairResult& p : results) {
+    for (std::size_t k = 0; k < results.size(); ++k) {
+      const dd::PairResult& p = results[k];
       nlohmann::json tries = nlohmann::json::array();
       for (const dd::SolveRecord& r : p.tries) tries.push_back(recordJson(r));
-      pairs.push_back({{"a", p.a}, {"b", p.b}, {"name_a", p.name_a}, {"name_b", p.name_b},
-                       {"detected", p.detected}, {"T", p.detected ? nlohmann::json(p.T) : nlohmann::json()},
-                       {"minimal", p.minimal}, {"t_max", p.t_max}, {"seconds", p.seconds},
-                       {"tries", tries}});
+      nlohmann::json pair{{"a", p.a}, {"b", p.b}, {"name_a", p.name_a}, {"name_b", p.name_b},
+                          {"detected", p.detected}, {"T", p.detected ? nlohmann::json(p.T) : nlohmann::json()},
+                          {"minimal", p.minimal}, {"t_max", p.t_max}, {"seconds", p.seconds},
+                          {"tries", tries}};
+      if (!domains.empty()) {
+        pair["transit"] = {{"pair", transitJson(domains[k].pair)},
+                           {"a", transitJson(domains[k].a)},
+                           {"b", transitJson(domains[k].b)}};
+        pair["vacuous"] = domains[k].vacuous;
+      }
+      pairs.push_back(pair);
     }
     nlohmann::json out{{"file", s.models}, {"formulation", s.formulation}, {"search", s.search},
                        {"pairs", pairs}, {"exit_code", rc}};
     std::printf("%s\n", out.dump(2).c_str());
   } else {
-    printText(results);
+    printText(results, domains);
   }
   return rc;
 }

@@ -1,9 +1,11 @@
 #pragma once
 /// \file detect_command.hpp
 /// `discern detect MODELS.json [--pair I,J] [--formulation sos1|bigm|hull|auto] [--t-max N]
-///  [--search bisect|linear] [--threads K] [--time-limit S] [--json] [--export-mps DIR] [--quiet]`:
+///  [--search bisect|linear] [--threads K] [--time-limit S] [--json] [--export-mps DIR] [--no-transit] [--quiet]`:
 /// the smallest T of Theorem 1 for each pair of models (discrimination/detectability.hpp), with
-/// the table of every T tried. Progress (pair, T, answer, nodes, time) goes to stderr.
+/// the table of every T tried, and beside T the domain transit time of each model
+/// (detectability.hpp): a T above the shorter one is marked vacuous ("domain exhausted"), since
+/// then one model has no behaviour of length T at all. Progress (pair, T, answer, nodes, time) goes to stderr.
 /// Exit code: 0 if every answer is proven, 3 if some MILP stopped at a limit (answer unknown),
 /// 4 on numerical trouble, 2 on bad input.
 #include <string>
@@ -26,6 +28,7 @@ struct DetectSettings {
   double time_limit = core::kInf;  ///< seconds per MILP; +infinity: none
   bool json = false;
   std::string export_mps;
+  bool no_transit = false;  ///< skip the domain transit times (T then not checked for vacuity)
   bool quiet = false;
 };
 

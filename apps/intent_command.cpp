@@ -65,7 +65,8 @@ CLI::App* IntentCommand::attach(CLI::App& app) {
   addTimeLimitOption(*sub, o.milp_time_limit, "seconds per MILP (a limit gives 'unknown', never a proof)",
                      "--milp-time-limit")
       ->capture_default_str();
-  sub->add_option("--export-mps", o.export_mps_dir, "write every MILP as MPS into this folder");
+  sub->add_option("--export-mps", o.export_mps_dir,
+                  "write the detection MILPs at T and T - 1 of every pair and N as MPS, with answers.csv, into this folder");
   sub->add_option("--threads", o.threads, "worker threads")->capture_default_str();
   sub->add_flag("--no-figures", no_figures_, "skip the gnuplot figures");
   sub->add_flag("--quiet", quiet_, "no progress lines");
@@ -86,6 +87,7 @@ int IntentCommand::run() {
   intent::IntentRun run = intent::runIntentPipeline(o);
   const intent::ReportSummary s = intent::writeIntentReport(run);
   std::printf("%s", s.text.c_str());
+  for (const std::string& f : s.failures) std::fprintf(stderr, "discern: error: %s\n", f.c_str());
   if (!run.figure_error.empty()) {
     std::fprintf(stderr, "discern: error: %s\n", run.figure_error.c_str());
     return kExitFailure;  // the tables are written; the figures are missing

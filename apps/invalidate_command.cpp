@@ -115,9 +115,17 @@ int InvalidateCommand::run() const {
     for (std::size_t l = 0; l < models.size(); ++l) {
       double seconds = 0.0;
       for (const dd::SolveRecord& rec : results[l].records[0]) seconds += rec.build_seconds + rec.solve_seconds;
-      list.push_back({{"name", models[l].name}, {"flags", results[l].flags[0]},
-                      {"t_max", results[l].t_max[0] < 0 ? nlohmann::json() : nlohmann::json(results[l].t_max[0])},
-                      {"solves", results[l].records[0].size()}, {"seconds", seconds}});
+      const dd::OnlineResult& r = results[l];
+      nlohmann::json verdicts = nlohmann::json::array(), domain = nlohmann::json::array();
+      for (std::size_t t = 0; t < N; ++t) {
+        verdicts.push_back(dd::shortName(r.verdicts[0][t]));
+        domain.push_back(dd::toString(r.domain[0][t]));
+      }
+      list.push_back({{"name", models[l].name}, {"flags", r.flags[0]},
+                      {"t_max", r.t_max[0] < 0 ? nlohmann::json() : nlohmann::json(r.t_max[0])},
+                      {"reason", r.t_max[0] < 0 ? nlohmann::json() : nlohmann::json(dd::shortName(r.reason[0]))},
+                      {"verdicts", verdicts}, {"domain", domain},
+                      {"solves", r.records[0].size()}, {"seconds", seconds}});
     }
     nlohmann::json out{{"models_file", s.models}, {"trajectory", s.trajectory}, {"steps", N},
                        {"window", s.all_data ? nlohmann::json("all") : nlohmann::json(s.window)},
@@ -125,17 +133,25 @@ int InvalidateCommand::run() const {
     std::printf("%s\n", out.dump(2).c_str());
     return rc;
   }
+  // Per step and model: the flag (1 consistent, 0 invalidated) with the reason of a 0, and
+  // where the step stands against the model's domain.
   fmt::print("{:>6}", "t");
-  for (const dd::InclusionModel& m : models) fmt::print(" {:>12}", m.name);
+  for (const dd::InclusionModel& m : models) fmt::print(" {:>14} {:>8}", m.name, "domain");
   fmt::print("\n");
   for (std::size_t t = 0; t < N; ++t) {
     fmt::print("{:>6}", t);
-    for (std::size_t l = 0; l < models.size(); ++l) fmt::print(" {:>12}", results[l].flags[0][t]);
+    for (std::size_t l = 0; l < models.size(); ++l) {
+      const int flag = results[l].flags[0][t];
+      const std::string cell = flag ? "1" : fmt::format("0 {}", dd::shortName(results[l].verdicts[0][t]));
+      fmt::print(" {:>14} {:>8}", cell, dd::toString(results[l].domain[0][t]));
+    }
     fmt::print("\n");
   }
   for (std::size_t l = 0; l < models.size(); ++l) {
     if (results[l].t_max[0] < 0) fmt::print("{}: never invalidated\n", models[l].name);
-    else fmt::print("{}: invalidated at t_max = {}\n", models[l].name, results[l].t_max[0]);
+    else
+      fmt::print("{}: invalidated at t_max = {}: {}\n", models[l].name, results[l].t_max[0],
+                 dd::toString(results[l].reason[0]));
   }
   return rc;
 }

@@ -68,6 +68,17 @@ Search parseSearch(const std::string& text) {
   throw core::InputError({}, 0, "search", "unknown search '" + text + "' (bisect|linear)");
 }
 
+std::string detectionTag(const InclusionModel& a, const InclusionModel& b, const HorizonOptions& opt) {
+  if (!opt.export_tag.empty()) return stem(opt.export_tag);
+  std::string tag = "N" + std::to_string(a.regions.size());
+  if (a.regions.size() != b.regions.size()) tag += "-" + std::to_string(b.regions.size());
+  return tag;
+}
+
+std::string detectionStem(const InclusionModel& a, const InclusionModel& b, int T, const HorizonOptions& opt) {
+  return "detect_" + stem(a.name) + "_" + stem(b.name) + "_" + detectionTag(a, b, opt) + "_T" + std::to_string(T);
+}
+
 core::Model buildDetectionMilp(const InclusionModel& a, const InclusionModel& b, int T,
                                const HorizonOptions& opt, SolveRecord* record) {
   checkPair(a, b);
@@ -76,7 +87,7 @@ core::Model buildDetectionMilp(const InclusionModel& a, const InclusionModel& b,
   SolveRecord& rec = record ? *record : local;
   rec.T = T;
   const core::Stopwatch watch;
-  const std::string name = "detect_" + stem(a.name) + "_" + stem(b.name) + "_T" + std::to_string(T);
+  const std::string name = detectionStem(a, b, T, opt);
   auto [ba, bb] = tightenPair(a, b, T, opt.tightening);
   if (ba.empty || bb.empty) {
     markPropagationInfeasible(rec);
@@ -94,10 +105,27 @@ core::Model buildDetectionMilp(const InclusionModel& a, const InclusionModel& b,
 
 SolveRecord checkDistinguishable(const InclusionModel& a, const InclusionModel& b, int T,
                                  const HorizonOptions& opt) {
-  const std::string name = "detect_" + stem(a.name) + "_" + stem(b.name) + "_T" + std::to_string(T);
+  const std::string name = detectionStem(a, b, T, opt);
   return buildAndSolve(
       [&](const HorizonOptions& o, SolveRecord& rec) { return buildDetectionMilp(a, b, T, o, &rec); },
       opt, name);
+}
+
+SolveRecord exportDetectionMilp(const InclusionModel& a, const InclusionModel& b, int T,
+                                const HorizonOptions& opt) {
+  if (opt.export_mps_dir.empty()) throw core::InputError({}, 0, "export_mps_dir", "no folder to export to");
+  HorizonOptions o = opt;
+  if (o.formulation == Formulation::Auto) o.formulation = Formulation::BigM;
+  SolveRecord rec;
+  rec.formulation = o.formulation;
+  core::Model model = buildDetectionMilp(a, b, T, o, &rec);
+  if (rec.by_propagation) {  // the MILP before propagation, which an outside solver can confirm
+    o.tightening.enabled = false;
+    SolveRecord scratch;
+    model = buildDetectionMilp(a, b, T, o, &scratch);
+  }
+  rec.mps_file = exportMps(model, o.export_mps_dir, detectionStem(a, b, T, o) + "_" + toString(o.formulation));
+  return rec;
 }
 
 core::Model buildBehaviourMilp(const InclusionModel& m, int T, const HorizonOptions& opt,
@@ -210,14 +238,23 @@ TransitResult domainTransitTime(const InclusionModel& m, const DetectOptions& op
   return res;
 }
 
-TransitResult pairTransitTime(const InclusionModel& a, const InclusionModel& b,
-                              const DetectOptions& opt) {
-  TransitResult ta = domainTransitTime(a, opt);
-  TransitResult tb = domainTransitTime(b, opt);
+TransitResult shorterTransit(const TransitResult& ta, const TransitResult& tb) {
   // An unbounded one (no empty T up to t_max) counts as longer than any bounded one.
   const bool a_smaller = ta.bounded && (!tb.bounded || ta.T <= tb.T);
   TransitResult res = a_smaller ? ta : tb;
   if (!ta.bounded && !tb.bounded) res.T = std::min(ta.T, tb.T);
+  return res;
+}
+
+bool vacuousDetection(const PairResult& p, const TransitResult& pair_transit) {
+  return p.detected && pair_transit.bounded && p.T > pair_transit.T;
+}
+
+TransitResult pairTransitTime(const InclusionModel& a, const InclusionModel& b,
+                              const DetectOptions& opt) {
+  TransitResult ta = domainTransitTime(a, opt);
+  TransitResult tb = domainTransitTime(b, opt);
+  TransitResult res = shorterTransit(ta, tb);
   res.tries = ta.tries;
   res.tries.insert(res.tries.end(), tb.tries.begin(), tb.tries.end());
   res.seconds = ta.seconds + tb.seconds;

@@ -15,7 +15,8 @@
 ///
 /// Domain transit time of a model: the largest T for which the model alone has a behaviour of
 /// length T (dynamics, regions, noise, no outputs); of a pair: the smaller of the two. Same
-/// search, monotone the same way.
+/// search, monotone the same way. A detection time above the pair's transit time is vacuous
+/// (`vacuousDetection`): the pair is T-distinguishable because one model runs out of domain.
 ///
 /// \code
 ///   DetectOptions opt;  opt.t_max = 512;  opt.threads = 2;
@@ -54,6 +55,19 @@ struct DetectOptions {
 /// alone proves it (the model returned is then an empty infeasible placeholder: one row 1 <= 0).
 core::Model buildDetectionMilp(const InclusionModel& a, const InclusionModel& b, int T,
                                const HorizonOptions& opt, SolveRecord* record = nullptr);
+
+/// The name of the detection MILP and its MPS file (without the formulation):
+/// detect_<A>_<B>_<tag>_T<T>, tag = opt.export_tag or N<regions> (horizon_milp.hpp).
+std::string detectionStem(const InclusionModel& a, const InclusionModel& b, int T, const HorizonOptions& opt);
+/// The tag of detectionStem alone.
+std::string detectionTag(const InclusionModel& a, const InclusionModel& b, const HorizonOptions& opt);
+
+/// Writes the MILP of Theorem 1 for (a, b, T) to opt.export_mps_dir as
+/// `<detectionStem>_<formulation>.mps` without solving it (Auto: the big-M form); a horizon that
+/// propagation decides is written as its MILP before propagation. The record holds the sizes,
+/// `by_propagation` and the file.
+SolveRecord exportDetectionMilp(const InclusionModel& a, const InclusionModel& b, int T,
+                                const HorizonOptions& opt);
 
 /// Builds and solves the MILP of Theorem 1 for one T.
 SolveRecord checkDistinguishable(const InclusionModel& a, const InclusionModel& b, int T,
@@ -104,5 +118,11 @@ TransitResult domainTransitTime(const InclusionModel& m, const DetectOptions& op
 /// min of the two models' transit times (`bounded`/`exact` of the smaller one; tries of both).
 TransitResult pairTransitTime(const InclusionModel& a, const InclusionModel& b,
                               const DetectOptions& opt);
+/// The shorter of two transit times (an unbounded one is longer than any bounded one).
+TransitResult shorterTransit(const TransitResult& a, const TransitResult& b);
+/// A detection time T is vacuous when T exceeds the pair's transit time: one model has no
+/// behaviour of length T at all, so the MILP of Theorem 1 is infeasible by the domain alone and
+/// T says nothing about how the dynamics differ ("domain exhausted").
+bool vacuousDetection(const PairResult& p, const TransitResult& pair_transit);
 
 }  // namespace discern::discrimination

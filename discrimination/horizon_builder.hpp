@@ -56,8 +56,13 @@ void solveHorizon(const core::Model& model, const HorizonOptions& opt, const std
 /// Builds a horizon MILP for the given options (formulation), filling the record's sizes.
 using BuildFn = std::function<core::Model(const HorizonOptions&, SolveRecord&)>;
 /// Builds and solves with opt.formulation; Auto runs big-M with a node budget, then hull.
-/// MPS files are named `<stem>_<formulation>.mps`.
+/// MPS files are named `<stem>_<formulation>.mps`. A horizon that propagation decides is
+/// exported as the MILP built without propagation (the domain boxes, every region possible), so
+/// that a solver outside discern can confirm the answer.
 SolveRecord buildAndSolve(const BuildFn& build, const HorizonOptions& opt, const std::string& stem);
+
+/// Writes `model` as `<dir>/<file_stem>.mps` (creating the folder); returns the path.
+std::string exportMps(const core::Model& model, const std::string& dir, const std::string& file_stem);
 
 /// Record of a propagation-proved emptiness.
 void markPropagationInfeasible(SolveRecord& record);

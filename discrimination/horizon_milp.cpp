@@ -281,13 +281,16 @@ milp::Options horizonSolveOptions(const HorizonOptions& opt) {
   return mo;
 }
 
+std::string exportMps(const core::Model& model, const std::string& dir, const std::string& file_stem) {
+  std::filesystem::create_directories(dir);
+  const std::string path = (std::filesystem::path(dir) / (file_stem + ".mps")).string();
+  core::writeMps(model, path);
+  return path;
+}
+
 void solveHorizon(const core::Model& model, const HorizonOptions& opt, const std::string& file_stem,
                   SolveRecord& record) {
-  if (!opt.export_mps_dir.empty()) {
-    std::filesystem::create_directories(opt.export_mps_dir);
-    record.mps_file = (std::filesystem::path(opt.export_mps_dir) / (file_stem + ".mps")).string();
-    core::writeMps(model, record.mps_file);
-  }
+  if (!opt.export_mps_dir.empty()) record.mps_file = exportMps(model, opt.export_mps_dir, file_stem);
   const milp::Options mo = horizonSolveOptions(opt);
   const core::Stopwatch watch;
   const milp::Result r = milp::solve(model, mo);
@@ -306,7 +309,16 @@ SolveRecord buildAndSolve(const BuildFn& build, const HorizonOptions& opt, const
     SolveRecord rec;
     rec.formulation = o.formulation;
     const core::Model model = build(o, rec);
-    if (!rec.by_propagation) solveHorizon(model, o, stem + "_" + toString(o.formulation), rec);
+    const std::string file = stem + "_" + toString(o.formulation);
+    if (!rec.by_propagation) {
+      solveHorizon(model, o, file, rec);
+    } else if (!o.export_mps_dir.empty()) {
+      // Propagation proved it: export the MILP before propagation (same rows, the domain boxes).
+      HorizonOptions raw = o;
+      raw.tightening.enabled = false;
+      SolveRecord scratch;
+      rec.mps_file = exportMps(build(raw, scratch), o.export_mps_dir, file);
+    }
     return rec;
   };
   if (opt.formulation != Formulation::Auto) return attempt(opt);

@@ -55,7 +55,13 @@ struct HorizonOptions {
   TighteningOptions tightening;
   double time_limit = core::kInf;     ///< seconds per MILP; +infinity: none
   std::int64_t node_limit = 100000000;
-  std::string export_mps_dir;         ///< "" = no export; else every MILP written there
+  /// "" = no export; else every MILP written there, a horizon decided by propagation as its
+  /// MILP before propagation (horizon_builder.hpp, buildAndSolve)
+  std::string export_mps_dir;
+  /// The part of a detection MILP's file name after the model names: "" = N<regions> from the
+  /// models (N2 when both have 2 state regions, N2-1 when they differ); a caller that builds
+  /// the models for a number of regions passes its own (the intent study: N<regions>).
+  std::string export_tag;
   double redundancy_tol = 1e-9;       ///< a row with max over the box <= rhs + this is dropped
 };
 

@@ -327,7 +327,17 @@ if(TARGET discern AND TARGET discern_discrimination)
       EXPECT_RC 0 STDOUT_REGEX "pair slow / fast: T = 4\n")
   endforeach()
   discern_cli_test(detect.json "detect|${_dis}/scalar_pair.json|--pair|0,1|--json|--quiet"
-    EXPECT_RC 0 JSON_EXPECT "exit_code=0" STDOUT_REGEX "\"T\": 4,.*\"detected\": true")
+    EXPECT_RC 0 JSON_EXPECT "exit_code=0" STDOUT_REGEX "\"T\": 4,.*\"detected\": true.*\"vacuous\": false")
+  # Beside T, the longest behaviour of each model inside its domain, by hand: slow (T - 1) 0.9
+  # <= 100 gives 112 steps, fast (T - 1) 1.9 <= 100 gives 53; T = 4 is below: not vacuous.
+  discern_cli_test(detect.scalar_transit "detect|${_dis}/scalar_pair.json|--quiet"
+    EXPECT_RC 0 STDOUT_REGEX "pair slow / fast: T = 4\n  domain transit time [^\n]*: slow 112 steps, fast 53 steps\n")
+  # identical_pair.json: x+ = x + 1 on [0, 100] twice: every T <= 112 has a common behaviour,
+  # T = 113 exceeds both transit times (112): vacuous, the domain alone separates them.
+  discern_cli_test(detect.identical_vacuous "detect|${_dis}/identical_pair.json|--quiet"
+    EXPECT_RC 0 STDOUT_REGEX "pair one / other: T = 113 \\(vacuous: domain exhausted\\)\n")
+  discern_cli_test(detect.identical_vacuous_json "detect|${_dis}/identical_pair.json|--json|--quiet"
+    EXPECT_RC 0 JSON_EXPECT "exit_code=0" STDOUT_REGEX "\"T\": 113,.*\"vacuous\": true")
   discern_cli_test(detect.t_max_too_small "detect|${_dis}/scalar_pair.json|--t-max|3|--quiet"
     EXPECT_RC 0 STDOUT_REGEX "not distinguishable up to T_max = 3")
   discern_cli_test(detect.progress "detect|${_dis}/scalar_pair.json"
@@ -335,13 +345,17 @@ if(TARGET discern AND TARGET discern_discrimination)
   # Every MILP written as MPS; `discern solve` on the T = 4 file agrees (infeasible), T = 3 feasible.
   discern_cli_test(detect.export_mps
     "detect|${_dis}/scalar_pair.json|--formulation|sos1|--export-mps|${_cli_out}/detect_mps|--quiet"
-    EXPECT_RC 0 FILE ${_cli_out}/detect_mps/detect_slow_fast_T4_sos1.mps FILE_REGEX "SOS")
+    EXPECT_RC 0 FILE ${_cli_out}/detect_mps/detect_slow_fast_N2-1_T4_sos1.mps FILE_REGEX "SOS")
+  discern_cli_test(detect.export_answers
+    "detect|${_dis}/scalar_pair.json|--formulation|bigm|--export-mps|${_cli_out}/detect_answers|--quiet"
+    EXPECT_RC 0 FILE ${_cli_out}/detect_answers/answers.csv
+    FILE_REGEX "file,pair,tag,T,formulation,answer,by_propagation\ndetect_slow_fast_N2-1_T1_bigm\\.mps,slow/fast,N2-1,1,bigm,feasible,0\n")
   set_tests_properties(cli.detect.export_mps PROPERTIES FIXTURES_SETUP detect_mps)
   discern_cli_test(detect.solve_exported_T4
-    "solve|${_cli_out}/detect_mps/detect_slow_fast_T4_sos1.mps|--json"
+    "solve|${_cli_out}/detect_mps/detect_slow_fast_N2-1_T4_sos1.mps|--json"
     EXPECT_RC 0 JSON_EXPECT "status=infeasible")
   discern_cli_test(detect.solve_exported_T3
-    "solve|${_cli_out}/detect_mps/detect_slow_fast_T3_sos1.mps|--feasibility|--verify|--json"
+    "solve|${_cli_out}/detect_mps/detect_slow_fast_N2-1_T3_sos1.mps|--feasibility|--verify|--json"
     EXPECT_RC 0 JSON_EXPECT "status=feasible|verified=ON")
   set_tests_properties(cli.detect.solve_exported_T4 cli.detect.solve_exported_T3
     PROPERTIES FIXTURES_REQUIRED detect_mps)
@@ -351,8 +365,18 @@ if(TARGET discern AND TARGET discern_discrimination)
     string(REPLACE "|" "_" _name "${_mode}")
     discern_cli_test(invalidate.scalar${_name}
       "invalidate|${_dis}/scalar_pair.json|${_dis}/fast_trajectory.csv|${_mode}|--quiet"
-      EXPECT_RC 0 STDOUT_REGEX "slow: invalidated at t_max = 2\nfast: never invalidated")
+      EXPECT_RC 0 STDOUT_REGEX "slow: invalidated at t_max = 2: inconsistent dynamics\nfast: never invalidated")
   endforeach()
+  # leaving_trajectory.csv: y_t = 95 + t leaves [0, 100] (|v| <= 0.5): steps 0-4 inside, 5 at the
+  # edge, 6-7 outside. slow follows it and is dropped only as outside its domain (t = 6); fast
+  # contradicts it inside the domain (t = 2, as for slow above).
+  discern_cli_test(invalidate.leaving_domain
+    "invalidate|${_dis}/scalar_pair.json|${_dis}/leaving_trajectory.csv|--all-data|--quiet"
+    EXPECT_RC 0
+    STDOUT_REGEX " 5 +1 +edge +0 dynamics +edge\n +6 +0 domain +outside.*slow: invalidated at t_max = 6: outside its domain\nfast: invalidated at t_max = 2: inconsistent dynamics")
+  discern_cli_test(invalidate.leaving_domain_json
+    "invalidate|${_dis}/scalar_pair.json|${_dis}/leaving_trajectory.csv|--json|--quiet"
+    EXPECT_RC 0 JSON_EXPECT "exit_code=0" STDOUT_REGEX "\"reason\": \"domain\".*\"t_max\": 6")
   discern_cli_test(invalidate.json
     "invalidate|${_dis}/scalar_pair.json|${_dis}/fast_trajectory.csv|--json|--quiet"
     EXPECT_RC 0 JSON_EXPECT "exit_code=0|steps=10" STDOUT_REGEX "\"t_max\": 2")

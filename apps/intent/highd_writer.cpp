@@ -1,4 +1,7 @@
 // Writer of the highD format (highd_format.hpp), used by the synthetic highway generator.
+// The columns the pipeline reads (x, y, width, height, velocities, accelerations) are written as
+// the shortest decimal that reads back to the same double, so the recorded noise is the drawn
+// noise: within the stated bounds V (--pos-noise, --vel-noise), with no rounding on top.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -37,7 +40,7 @@ void writeHighdRecording(const std::string& dir, const HighdRecording& rec) {
   std::string t = headerLine(kHighdTrackColumns);
   t.reserve(rec.rows.size() * 160);
   for (const HighdTrackRow& r : rec.rows)
-    t += fmt::format("{},{},{:.3f},{:.3f},{:.2f},{:.2f},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f},{:.2f},{:.2f},{:.2f},"
+    t += fmt::format("{},{},{},{},{},{},{},{},{},{},{:.2f},{:.2f},{:.2f},{:.2f},"
                      "{:.2f},{:.2f},{},{},{},{},{},{},{},{},{}\n",
                      r.frame, r.id, r.x, r.y, r.width, r.height, r.x_velocity, r.y_velocity, r.x_acceleration,
                      r.y_acceleration, r.front_sight, r.back_sight, r.dhw, r.thw, r.ttc, r.preceding_x_velocity,

@@ -50,6 +50,8 @@ FunctionModel buildFunctionData(std::string name, std::vector<int> state_of_inpu
   f.name = std::move(name);
   f.state_of_input = std::move(state_of_input);
   f.raw = raw;
+  for (double e : f.data.bounds->samples().epsQ()) f.margin_data = std::max(f.margin_data, e);
+  f.margin_used = std::max(o.margin, f.margin_data);
   f.seconds_data = watch.seconds();
   return f;
 }
@@ -57,6 +59,7 @@ FunctionModel buildFunctionData(std::string name, std::vector<int> state_of_inpu
 void addPwa(FunctionModel& f, int regions, const AbstractionStageOptions& o) {
   const core::Stopwatch watch;
   abstraction::BuildOptions b = buildOptions(o, f.name);
+  b.margin = b.bound_margin = f.margin_used;
   b.pieces = piecesFor(f.state_of_input, o.split_states, regions);
   abstraction::Abstraction a = f.data;  // the data side is shared (the bounds by pointer)
   abstraction::buildPwa(a, b);

@@ -35,7 +35,9 @@ struct AbstractionStageOptions {
   abstraction::Norm norm = abstraction::Norm::Inf;
   double delta_q = 0.03;       ///< Alg. 1 merge radius (scaled inputs)
   double resolution = 0.25;    ///< Alg. 2 grid resolution r (scaled inputs)
-  double margin = 0.25;        ///< region margin around the data (scaled), also added to the bound box
+  /// Region margin around the data (scaled), also added to the bound box. The margin used is
+  /// at least the data's own (FunctionModel::margin_data).
+  double margin = 0.25;
   double lipschitz_factor = 1.0;  ///< L used = factor * estimate (3)
   std::vector<int> split_states = {0};  ///< state indices split into N pieces (0 p_x)
   int threads = 0;
@@ -49,6 +51,11 @@ struct FunctionModel {
   /// The data side (abstraction::buildBounds): scaling, points after Alg. 1, the estimate (3),
   /// the L used (factor * estimate), the scaled input noise, the bounds of Prop. 1.
   abstraction::Abstraction data;
+  /// The domain margin grounded in the data (scaled inputs): the largest eps_q of the points
+  /// after Alg. 1, the input noise plus the spread of a merged cluster (docs/paper-notes.md,
+  /// (16)), so that the true inputs of every training sample lie inside the regions.
+  double margin_data = 0.0;
+  double margin_used = 0.0;  ///< max(--margin, margin_data): the regions' margin
   std::vector<abstraction::PwaAbstraction> pwa;           ///< per number of regions
   std::vector<abstraction::SoundnessReport> soundness;    ///< per number of regions
   std::vector<double> band_mean, band_max;                ///< at the raw training points, per N

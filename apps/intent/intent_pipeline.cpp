@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "apps/exported_answers.hpp"
 #include "apps/intent/highd_reader.hpp"
 #include "core/error.hpp"
 #include "core/stopwatch.hpp"
@@ -140,8 +141,34 @@ dd::DetectOptions detectOptions(const IntentOptions& o) {
   d.threads = o.threads;
   d.horizon.formulation = o.formulation;
   d.horizon.time_limit = o.milp_time_limit;
-  d.horizon.export_mps_dir = o.export_mps_dir;
   return d;
+}
+
+/// --export-mps: the detection MILPs at T and T - 1 of every pair and N (T infeasible, T - 1
+/// feasible when T is minimal), and answers.csv with discern's answers, for outside solvers.
+void exportDetection(IntentRun& run, const std::vector<std::pair<int, int>>& pairs) {
+  const IntentOptions& o = run.options;
+  std::vector<ExportedAnswer> rows;
+  for (std::size_t n = 0; n < o.regions.size(); ++n)
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      const dd::PairResult& d = run.pairs[p].detect[n];
+      if (!d.detected) continue;
+      dd::HorizonOptions h = detectOptions(o).horizon;
+      h.export_mps_dir = o.export_mps_dir;
+      h.export_tag = fmt::format("N{}", o.regions[n]);
+      const auto& m = run.models[n];
+      for (int T : {d.T - 1, d.T}) {
+        if (T < 1) continue;
+        dd::SolveRecord rec = dd::exportDetectionMilp(m[pairs[p].first], m[pairs[p].second], T, h);
+        rec.answer = dd::Feasibility::Unknown;  // discern's answer at T from the search, if tried
+        for (const dd::SolveRecord& tried : d.tries)
+          if (tried.T == T && tried.answer != dd::Feasibility::Unknown) rec.answer = tried.answer;
+        if (T == d.T - 1 && d.minimal) rec.answer = dd::Feasibility::Feasible;
+        run.exported.push_back(rec.mps_file);
+        rows.push_back({rec, m[pairs[p].first].name + "/" + m[pairs[p].second].name, h.export_tag});
+      }
+    }
+  writeExportedAnswers(o.export_mps_dir, rows);
 }
 
 void detection(IntentRun& run, const Progress& progress) {
@@ -163,6 +190,7 @@ void detection(IntentRun& run, const Progress& progress) {
                                             res[p].minimal ? "minimal" : "not proven minimal", res[p].seconds));
     }
   }
+  if (!o.export_mps_dir.empty()) exportDetection(run, pairs);
   dd::DetectOptions dt = d;
   dt.threads = 1;
   for (std::size_t n = 0; n < o.regions.size(); ++n)
@@ -200,48 +228,91 @@ void invalidation(IntentRun& run, const Progress& progress) {
       tr.identified_at.push_back(at);
       progress("invalidation", fmt::format("N={} test trajectory of model {}: t_max = {}, own model {}, {:.2f} s",
                                            o.regions[n], intentModel(tr.intent), at,
-                                           r.t_max[i] < 0 ? "consistent" : "INVALIDATED", tr.seconds.back()));
+                                           r.t_max[i] < 0 ? "consistent"
+                                                          : fmt::format("invalidated ({})", dd::toString(r.reason[i])),
+                                           tr.seconds.back()));
       tr.result.push_back(std::move(r));
     }
     run.online.push_back(std::move(tr));
   }
 }
 
-int stepsOutside(const dd::InclusionModel& m, const IntentWindow& w) {
-  int out = 0;
-  for (const State& x : w.x) {
-    const dd::Vector v = Eigen::Map<const dd::Vector>(x.data(), 4);
-    bool in = false;
-    for (const dd::StateRegion& r : m.regions)
-      if (((r.S * v).array() <= r.beta.array() + 1e-9).all()) in = true;
-    out += in ? 0 : 1;
+/// The verdict of a held-out trajectory of intent `own` (Identification).
+std::string verdictOf(const std::vector<dd::Judgement>& judged, int own) {
+  switch (judged[static_cast<std::size_t>(own)].verdict) {
+    case dd::Verdict::Consistent: break;
+    case dd::Verdict::OutsideDomain: return "outside";
+    case dd::Verdict::InconsistentDynamics: return "wrong";
   }
-  return out;
+  int left = 0;
+  for (const dd::Judgement& j : judged) left += j.verdict == dd::Verdict::Consistent ? 1 : 0;
+  return left == 1 ? "correct" : "ambiguous";
+}
+
+Identification identify(const IntentRun& run, const IntentWindow& w, int i) {
+  const IntentOptions& o = run.options;
+  Identification id;
+  id.window = static_cast<std::size_t>(&w - run.windows.data());
+  id.intent = static_cast<Intent>(i);
+  const dd::Matrix y = windowOutputs(w);
+  const dd::HorizonOptions h = detectOptions(o).horizon;
+  for (std::size_t n = 0; n < o.regions.size(); ++n) {
+    const auto& m = run.models[n];
+    const std::vector<dd::Judgement> judged =
+        dd::judgeModels(std::vector<dd::InclusionModel>(m.begin(), m.end()), y, h, dd::DomainCheckOptions{});
+    std::vector<int> valid;
+    std::array<dd::Verdict, kIntents> reasons{};
+    std::array<int, kIntents> inside{}, edge{}, outside{};
+    int covering = 0;
+    for (int l = 0; l < kIntents; ++l) {
+      const dd::Judgement& j = judged[static_cast<std::size_t>(l)];
+      if (j.verdict == dd::Verdict::Consistent) valid.push_back(l);
+      reasons[l] = j.verdict;
+      inside[l] = j.inside, edge[l] = j.edge, outside[l] = j.outside;
+      covering += j.inside == static_cast<int>(y.rows()) ? 1 : 0;
+    }
+    id.verdict.push_back(verdictOf(judged, i));
+    id.failure_step.push_back(id.verdict.back() == "wrong" ? dd::firstInvalidatingStep(m[i], y, h) : -1);
+    id.valid.push_back(std::move(valid));
+    id.reasons.push_back(reasons);
+    id.inside.push_back(inside);
+    id.edge.push_back(edge);
+    id.outside.push_back(outside);
+    id.covering.push_back(covering);
+  }
+  return id;
+}
+
+/// Per N and model: the held-out steps inside its domain (its own intent's, and all).
+void coverage(IntentRun& run) {
+  const std::size_t N = run.options.regions.size();
+  run.coverage.assign(N, {});
+  for (const Identification& id : run.identification) {
+    const long steps = static_cast<long>(run.windows[id.window].x.size());
+    for (std::size_t n = 0; n < N; ++n)
+      for (int l = 0; l < kIntents; ++l) {
+        Coverage& c = run.coverage[n][l];
+        c.all_steps += steps;
+        c.all_inside += id.inside[n][l];
+        if (static_cast<int>(id.intent) != l) continue;
+        c.own_steps += steps;
+        c.own_inside += id.inside[n][l];
+        c.own_edge += id.edge[n][l];
+        c.own_outside += id.outside[n][l];
+      }
+  }
 }
 
 void identification(IntentRun& run, const Progress& progress) {
-  const IntentOptions& o = run.options;
   std::size_t done = 0, total = 0;
   for (int i = 0; i < kIntents; ++i) total += run.split.test[i].size();
   for (int i = 0; i < kIntents; ++i)
     for (const IntentWindow* w : run.split.test[i]) {
-      Identification id;
-      id.window = static_cast<std::size_t>(w - run.windows.data());
-      id.intent = static_cast<Intent>(i);
-      const dd::Matrix y = windowOutputs(*w);
-      for (std::size_t n = 0; n < o.regions.size(); ++n) {
-        const auto& m = run.models[n];
-        const std::vector<int> valid =
-            dd::findModels(std::vector<dd::InclusionModel>(m.begin(), m.end()), y, detectOptions(o).horizon);
-        const bool own = std::find(valid.begin(), valid.end(), i) != valid.end();
-        id.valid.push_back(valid);
-        id.verdict.push_back(!own ? "wrong" : valid.size() == 1 ? "correct" : "ambiguous");
-        id.steps_outside.push_back(stepsOutside(m[i], *w));
-      }
-      run.identification.push_back(std::move(id));
+      run.identification.push_back(identify(run, *w, i));
       ++done;
       if (done % 5 == 0 || done == total) progress("identification", fmt::format("{} / {} test trajectories", done, total));
     }
+  coverage(run);
 }
 
 }  // namespace

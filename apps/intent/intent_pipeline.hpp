@@ -6,7 +6,8 @@
 ///   (intent_abstraction.hpp) for each number of regions N -> inclusion models (18)-(21)
 ///   -> T-detectability of every pair with its domain transit time (Table I)
 ///   -> invalidation of one held-out trajectory per intent over time (Table II, Fig. 2)
-///   -> identification of every held-out trajectory (correct / ambiguous / wrong).
+///   -> identification of every held-out trajectory (correct / ambiguous / outside / wrong), with
+///      the domain status of every step (discrimination/domain_check.hpp) and the coverage.
 /// `runIntentPipeline` returns every number; intent_report.hpp writes the report folder.
 #include <array>
 #include <cstdint>
@@ -43,7 +44,11 @@ struct IntentOptions {
   double milp_time_limit = 5.0;   ///< per MILP
   discrimination::Window online_window = discrimination::Window::AllData;
   int threads = 2;
-  std::string export_mps_dir;     ///< "" = none; else every MILP is written there (MPS)
+  /// "" = none; else for every pair and N the detection MILPs at T and T - 1 (the MILP before
+  /// propagation when propagation decided it), with answers.csv (apps/exported_answers.hpp)
+  std::string export_mps_dir;
+  /// Share of a model's own held-out steps inside its domain below which the report warns.
+  double coverage_warning = 0.95;
   bool figures = true;
   /// Progress lines (stage, how far, elapsed); empty = silent.
   std::function<void(const std::string&)> progress;
@@ -63,12 +68,33 @@ struct OnlineTrace {
   std::vector<double> seconds;      ///< per N
 };
 
+/// The identification of one held-out trajectory, per N. Verdicts:
+///   correct    its own model is the only one left;
+///   ambiguous  its own model and others are left;
+///   outside    its own model is invalidated and the trajectory leaves (or may leave, within
+///              the noise) that model's domain: unknown, no guarantee covers it;
+///   wrong      its own model is invalidated while every step is inside its domain: a failure of
+///              the guarantee of Theorem 2 (or of the Lipschitz assumption (3)); `failure_step`
+///              names the first step of the invalidation.
 struct Identification {
   std::size_t window = 0;
   Intent intent = Intent::Keep;
   std::vector<std::vector<int>> valid;  ///< per N: models not invalidated by the whole trajectory
-  std::vector<std::string> verdict;     ///< per N: correct, ambiguous, wrong
-  std::vector<int> steps_outside;       ///< per N: states outside the true model's domain
+  std::vector<std::string> verdict;     ///< per N: correct, ambiguous, outside, wrong
+  /// per N, per model: consistent, invalidated by its dynamics, or outside its domain
+  std::vector<std::array<discrimination::Verdict, kIntents>> reasons;
+  /// per N, per model: steps inside / at the edge of / outside that model's domain
+  std::vector<std::array<int, kIntents>> inside, edge, outside;
+  std::vector<int> covering;            ///< per N: models whose domain holds every step
+  std::vector<int> failure_step;        ///< per N: first invalidating step of a wrong one (-1)
+};
+
+/// The share of the held-out steps inside a model's domain (domain_check.hpp), per N and model.
+struct Coverage {
+  long own_steps = 0, own_inside = 0, own_edge = 0, own_outside = 0;  ///< its own intent's test steps
+  long all_steps = 0, all_inside = 0;                                 ///< every test step
+  double ownShare() const { return own_steps ? static_cast<double>(own_inside) / own_steps : 1.0; }
+  double allShare() const { return all_steps ? static_cast<double>(all_inside) / all_steps : 1.0; }
 };
 
 struct StageTime {
@@ -90,6 +116,12 @@ struct IntentRun {
   std::vector<PairTable> pairs;            ///< (I,II), (II,III), (I,III) as in Table I
   std::vector<OnlineTrace> online;         ///< one per intent (Table II, Fig. 2)
   std::vector<Identification> identification;
+  std::vector<std::array<Coverage, kIntents>> coverage;  ///< per N, per model
+  /// per intent: the domain margin grounded in the data (scaled inputs: the largest eps_q of
+  /// the points after Alg. 1, i.e. the input noise plus the pre-processing spread), of f^x/f^y
+  /// and of f^c, and the margin used (the larger of it and --margin)
+  std::array<double, kIntents> margin_data_x{}, margin_data_c{}, margin_used_x{}, margin_used_c{};
+  std::vector<std::string> exported;       ///< MPS files written by --export-mps
   std::vector<StageTime> stages;
   std::vector<std::string> figures;        ///< files written
   std::string figure_error;                ///< why figures are missing ("" if drawn)

@@ -81,33 +81,75 @@ std::string tableTwoText(const IntentRun& run) {
     const OnlineTrace& tr = run.online[i];
     std::string rowT = fmt::format("| {} | t_max (steps) [paper] | ", kModelNames[i]);
     std::string rowS = "| | t_max (s) | ", rowO = "| | own model | ", rowC = "| | CPU time (s) [paper] | ";
+    std::string rowR = "| | others invalidated by | ";
     for (std::size_t n = 0; n < R.size(); ++n) {
       const int c = paperColumn(R[n]);
       const int at = tr.identified_at[n];
       rowT += (at >= 0 ? std::to_string(at) : "not identified") + (c >= 0 ? fmt::format(" [{}]", PaperTables::kTmax[i][c]) : "") + " | ";
       rowS += (at >= 0 ? fmt::format("{:.2f}", at * run.dt) : "-") + " | ";
-      rowO += std::string(tr.result[n].t_max[i] < 0 ? "consistent" : "INVALIDATED") + " | ";
+      rowO += (tr.result[n].t_max[i] < 0 ? std::string("consistent")
+                                          : fmt::format("invalidated at {} ({})", tr.result[n].t_max[i],
+                                                        discrimination::toString(tr.result[n].reason[i]))) +
+              " | ";
+      std::string others;
+      for (int l = 0; l < kIntents; ++l)
+        if (l != i)
+          others += fmt::format("{}{}: {}", others.empty() ? "" : ", ", intentModel(static_cast<Intent>(l)),
+                                tr.result[n].t_max[l] < 0 ? "consistent"
+                                                          : discrimination::shortName(tr.result[n].reason[l]));
+      rowR += others + " | ";
       rowC += fmt::format("{:.2f}", tr.seconds[n]) + (c >= 0 ? fmt::format(" [{}]", PaperTables::kTmaxCpu[i][c]) : "") + " | ";
     }
-    s += rowT + "\n" + rowS + "\n" + rowO + "\n" + rowC + "\n";
+    s += rowT + "\n" + rowS + "\n" + rowO + "\n" + rowR + "\n" + rowC + "\n";
   }
+  s += "\n(dynamics: the data contradict the model inside its domain; domain: the data leave the model's domain, "
+       "where Theorem 2 makes no claim)\n";
   return s;
 }
 
 std::string identificationText(const IntentRun& run, ReportSummary* sum) {
   const auto& R = run.options.regions;
   std::string s = "IDENTIFICATION of every held-out test trajectory (Thm 2 on the whole trajectory, each model)\n\n"
-                  "| N | model | trajectories | correct | ambiguous | wrong |\n|---|---|---|---|---|---|\n";
+                  "| N | model | trajectories | correct | ambiguous | outside | wrong |\n|---|---|---|---|---|---|---|\n";
   for (std::size_t n = 0; n < R.size(); ++n)
     for (int i = 0; i < kIntents; ++i) {
-      int c = 0, a = 0, w = 0;
+      int c = 0, a = 0, out = 0, w = 0;
       for (const Identification& id : run.identification) {
         if (static_cast<int>(id.intent) != i) continue;
         const std::string& v = id.verdict[n];
-        (v == "correct" ? c : v == "ambiguous" ? a : w)++;
+        (v == "correct" ? c : v == "ambiguous" ? a : v == "outside" ? out : w)++;
+        if (v == "wrong" && sum) {
+          const IntentWindow& win = run.windows[id.window];
+          sum->failures.push_back(fmt::format(
+              "N={}: the held-out trajectory of vehicle {} (first frame {}, model {}) invalidates its own model at "
+              "step {} while every step lies inside that model's domain: the guarantee of Theorem 2 failed",
+              R[n], win.vehicle, win.first_frame, intentModel(id.intent), id.failure_step[n]));
+        }
       }
-      if (sum) sum->correct += c, sum->ambiguous += a, sum->wrong += w;
-      s += fmt::format("| {} | {} | {} | {} | {} | {} |\n", R[n], intentModel(static_cast<Intent>(i)), c + a + w, c, a, w);
+      if (sum) sum->correct += c, sum->ambiguous += a, sum->outside += out, sum->wrong += w;
+      s += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", R[n], intentModel(static_cast<Intent>(i)),
+                       c + a + out + w, c, a, out, w);
+    }
+  s += "\n(outside: the own model is invalidated and the trajectory leaves its domain, within the noise: no model "
+       "covers it, unknown; wrong: the own model is invalidated inside its domain)\n";
+  return s;
+}
+
+std::string coverageText(const IntentRun& run, std::vector<std::string>* warnings) {
+  const auto& R = run.options.regions;
+  std::string s = "COVERAGE: held-out steps inside each model's domain (every state consistent with the measurement "
+                  "lies in the domain)\n\n| N | model | own steps | inside | edge | outside | inside share | "
+                  "all test steps inside |\n|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t n = 0; n < R.size(); ++n)
+    for (int i = 0; i < kIntents; ++i) {
+      const Coverage& c = run.coverage[n][i];
+      s += fmt::format("| {} | {} | {} | {} | {} | {} | {:.1f} % | {:.1f} % |\n", R[n], intentModel(static_cast<Intent>(i)),
+                       c.own_steps, c.own_inside, c.own_edge, c.own_outside, 100.0 * c.ownShare(), 100.0 * c.allShare());
+      if (warnings && c.ownShare() < run.options.coverage_warning)
+        warnings->push_back(fmt::format("warning: N={}: only {:.1f} % of the held-out steps of model {} lie inside its "
+                                        "domain (below {:.0f} %): its verdicts there carry no guarantee",
+                                        R[n], 100.0 * c.ownShare(), intentModel(static_cast<Intent>(i)),
+                                        100.0 * run.options.coverage_warning));
     }
   return s;
 }
@@ -146,11 +188,14 @@ nlohmann::json parametersJson(const IntentRun& run) {
   j["dt"] = run.dt;
   j["window"] = {{"before_s", o.windows.before}, {"length_s", o.windows.length}, {"dt_s", o.windows.dt}};
   j["noise"] = {{"pos_m", o.noise.pos}, {"vel_mps", o.noise.vel}};
+  if (o.data.empty())  // the built-in recording holds every double exactly (highd_writer.cpp)
+    j["noise"]["recording_rounding"] = "none: values written exactly, V = the generator's bounds";
   j["split"] = {{"test_fraction", o.split.test_fraction}, {"max_train", o.split.max_train}, {"max_test", o.split.max_test}};
   j["abstraction"] = {{"norm", std::string(abstraction::toString(o.abstraction.norm))},
                       {"delta_q", o.abstraction.delta_q},
                       {"resolution", o.abstraction.resolution},
                       {"margin", o.abstraction.margin},
+                      {"margin_rule", "max(margin, the largest eps_q after Alg. 1: input noise + merge spread)"},
                       {"lipschitz_factor", o.abstraction.lipschitz_factor}};
   j["t_max"] = o.t_max;
   j["formulation"] = discrimination::toString(o.formulation);
@@ -172,6 +217,10 @@ nlohmann::json parametersJson(const IntentRun& run) {
     nlohmann::json m;
     m["W_hi"] = std::vector<double>(run.W[i].hi.data(), run.W[i].hi.data() + 4);
     m["V_hi"] = std::vector<double>(run.V[i].hi.data(), run.V[i].hi.data() + 4);
+    m["margin_used_fx_fy"] = run.functions[i].a_x.margin_used;
+    m["margin_data_fx_fy"] = run.functions[i].a_x.margin_data;
+    m["margin_used_fc"] = run.functions[i].p_y.margin_used;
+    m["margin_data_fc"] = run.functions[i].p_y.margin_data;
     m["train_windows"] = run.split.train[i].size();
     m["test_windows"] = run.split.test[i].size();
     for (const FunctionModel* f : run.functions[i].all())
@@ -217,12 +266,19 @@ std::string table2Csv(const IntentRun& run) {
 }
 
 std::string identificationCsv(const IntentRun& run) {
-  std::string s = "vehicle,first_frame,true_model,regions,valid_models,verdict,steps_outside_own_domain\n";
+  std::string s = "vehicle,first_frame,true_model,regions,valid_models,verdict,own_model_reason,steps,"
+                  "steps_inside_own_domain,steps_edge_own_domain,steps_outside_own_domain,models_covering,"
+                  "reason_I,reason_II,reason_III,failure_step\n";
   for (const Identification& id : run.identification)
     for (std::size_t n = 0; n < run.options.regions.size(); ++n) {
       const IntentWindow& w = run.windows[id.window];
-      s += fmt::format("{},{},{},{},{},{},{}\n", w.vehicle, w.first_frame, intentModel(id.intent), run.options.regions[n],
-                       modelList(id.valid[n]), id.verdict[n], id.steps_outside[n]);
+      const int own = static_cast<int>(id.intent);
+      s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", w.vehicle, w.first_frame,
+                       intentModel(id.intent), run.options.regions[n], modelList(id.valid[n]), id.verdict[n],
+                       discrimination::shortName(id.reasons[n][own]), w.x.size(), id.inside[n][own], id.edge[n][own],
+                       id.outside[n][own], id.covering[n], discrimination::shortName(id.reasons[n][0]),
+                       discrimination::shortName(id.reasons[n][1]), discrimination::shortName(id.reasons[n][2]),
+                       id.failure_step[n]);
     }
   return s;
 }
@@ -250,13 +306,18 @@ ReportSummary writeIntentReport(IntentRun& run) {
 
   ReportSummary sum;
   const std::string t1 = tableOneText(run), t2 = tableTwoText(run), id = identificationText(run, &sum);
+  const std::string cov = coverageText(run, &sum.warnings);
   sum.sound = sum.wrong == 0;
   std::string md = "# Driver intent identification\n\nData: " + run.data_source +
                    fmt::format("\n\n{} tracks, {} windows (aligned {:g} s before the lane-marking crossing, {:g} s long, "
                                "dt = {:g} s).\n\n",
                                run.tracks, run.windows.size(), o.windows.before, o.windows.length, run.dt);
   md += "## Table I\n\n" + t1 + "\n## Table II\n\n" + t2 + "\n## Identification\n\n" + id +
-        fmt::format("\nTotal: {} correct, {} ambiguous, {} wrong.\n", sum.correct, sum.ambiguous, sum.wrong);
+        fmt::format("\nTotal: {} correct, {} ambiguous, {} outside, {} wrong.\n", sum.correct, sum.ambiguous,
+                    sum.outside, sum.wrong);
+  for (const std::string& f : sum.failures) md += "\n**Soundness failure:** " + f + "\n";
+  md += "\n## Coverage\n\n" + cov;
+  for (const std::string& w : sum.warnings) md += "\n" + w + "\n";
   md += "\n## Abstractions\n\nBands are f_up_pwa - f_lo_pwa at the raw training points (output units: m/s^2 for "
         "a_x, a_y; m for p_y).\n\n" + abstractionText(run);
   md += "\n## Parameters\n\n```json\n" + parametersJson(run).dump(2) + "\n```\n";
@@ -274,7 +335,12 @@ ReportSummary writeIntentReport(IntentRun& run) {
   writeTextFile(path("parameters.json"), parametersJson(run).dump(2) + "\n");
   writeTextFile(path("report.md"), md);
   sum.text = t1 + "\n" + t2 + "\n" + id +
-             fmt::format("\nidentified: {} correct, {} ambiguous, {} wrong\n", sum.correct, sum.ambiguous, sum.wrong);
+             fmt::format("\nidentified: {} correct, {} ambiguous, {} outside, {} wrong\n", sum.correct, sum.ambiguous,
+                         sum.outside, sum.wrong) +
+             "\n" + cov;
+  for (const std::string& w : sum.warnings) sum.text += w + "\n";
+  if (!run.exported.empty())
+    sum.text += fmt::format("exported: {} MPS files and answers.csv to {}\n", run.exported.size(), o.export_mps_dir);
   if (!run.figure_error.empty()) sum.text += "figures: " + run.figure_error + "\n";
   sum.text += "report: " + path("report.md") + "\n";
   return sum;

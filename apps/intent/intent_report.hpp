@@ -6,6 +6,7 @@
 /// parameters.json, and the figures (intent_figures.hpp). Every file goes through a temporary
 /// file and a rename.
 #include <string>
+#include <vector>
 
 #include "apps/intent/intent_pipeline.hpp"
 
@@ -23,13 +24,17 @@ struct PaperTables {
 struct ReportSummary {
   std::string text;   ///< Tables I and II and the identification counts, as printed
   bool sound = true;  ///< no held-out trajectory identified wrongly
-  int correct = 0, ambiguous = 0, wrong = 0;  ///< over all N
+  int correct = 0, ambiguous = 0, outside = 0, wrong = 0;  ///< over all N
+  std::vector<std::string> failures;  ///< per wrong one: the trajectory, N and step
+  std::vector<std::string> warnings;  ///< a model whose own held-out steps are < 95 % inside its domain
 };
 
 /// Text of the tables (also used by the benchmark).
 std::string tableOneText(const IntentRun& run);
 std::string tableTwoText(const IntentRun& run);
 std::string identificationText(const IntentRun& run, ReportSummary* counts = nullptr);
+/// The coverage table; `warnings` (optional) receives a line per model below the threshold.
+std::string coverageText(const IntentRun& run, std::vector<std::string>* warnings = nullptr);
 
 /// Writes the report folder `run.options.out`; draws the figures when run.options.figures (a
 /// missing gnuplot is reported in the summary and in report.md, the rest is written anyway).

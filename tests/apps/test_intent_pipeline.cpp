@@ -1,5 +1,6 @@
 // The intent pipeline end to end on a small built-in data set (one N): every held-out
-// trajectory is identified as its true intent or left ambiguous (soundness); two code paths
+// trajectory is identified as its true intent, left ambiguous, or outside its model's domain,
+// never wrong (soundness: a true model dropped inside its domain); two code paths
 // agree: the online flags of Alg. 4 with all data (runOnline) at the last step and Thm 2 on the
 // whole trajectory (findModels); the detection searches are consistent with their tries.
 #include <string>
@@ -30,13 +31,25 @@ TEST_CASE("intent pipeline: sound identification, online flags agree with Thm 2 
   REQUIRE(run.online.size() == 3);
   REQUIRE(!run.identification.empty());
   CHECK(run.dt == Approx(0.2));
+  long own_steps[kIntents] = {0, 0, 0};
   for (const Identification& id : run.identification) {
     INFO("window " << id.window << " intent " << intentName(id.intent));
+    const int i = static_cast<int>(id.intent);
     const std::vector<int>& v = id.valid[0];
-    const bool own = std::find(v.begin(), v.end(), static_cast<int>(id.intent)) != v.end();
-    CHECK(own);  // the true model is never invalidated
-    CHECK(id.verdict[0] == (!own ? "wrong" : v.size() == 1 ? "correct" : "ambiguous"));
+    const bool own = std::find(v.begin(), v.end(), i) != v.end();
+    // The true model is never invalidated while the trajectory stays inside its domain: the
+    // domain status of every step, recomputed here, has a step not inside whenever it is.
+    const dd::Matrix y = windowOutputs(run.windows[id.window]);
+    const std::vector<dd::DomainStatus> steps =
+        dd::domainStatus(run.models[0][i], y, dd::HorizonOptions{}, dd::DomainCheckOptions{});
+    const long inside = std::count(steps.begin(), steps.end(), dd::DomainStatus::Inside);
+    CHECK(inside == id.inside[0][i]);
+    if (!own) CHECK(inside < y.rows());
+    CHECK(id.reasons[0][i] == (own ? dd::Verdict::Consistent : dd::Verdict::OutsideDomain));
+    CHECK(id.verdict[0] == (!own ? "outside" : v.size() == 1 ? "correct" : "ambiguous"));
+    own_steps[i] += y.rows();
   }
+  for (int i = 0; i < kIntents; ++i) CHECK(run.coverage[0][i].own_steps == own_steps[i]);
   // The representative trajectory of each intent: flags with all data at the last step equal the
   // models not invalidated by the whole trajectory.
   for (const OnlineTrace& tr : run.online) {
