@@ -350,6 +350,21 @@ if(TARGET discern AND TARGET discern_discrimination)
     "detect|${_dis}/scalar_pair.json|--formulation|bigm|--export-mps|${_cli_out}/detect_answers|--quiet"
     EXPECT_RC 0 FILE ${_cli_out}/detect_answers/answers.csv
     FILE_REGEX "file,pair,tag,T,formulation,answer,by_propagation\ndetect_slow_fast_N2-1_T1_bigm\\.mps,slow/fast,N2-1,1,bigm,feasible,0\n")
+  set_tests_properties(cli.detect.export_answers PROPERTIES FIXTURES_SETUP detect_answers)
+  # The exported big-M MILPs solved by HiGHS and CBC (benchmarks/confirm): T = 4 infeasible,
+  # T = 3 feasible with a point checked on the model. Without HiGHS the entry reports a skip.
+  set(DISCERN_HIGHS "${PROJECT_SOURCE_DIR}/../shared/peers/highs/bin/highs" CACHE FILEPATH
+      "The HiGHS program, a peer for the confirmation of exported MILPs")
+  if(TARGET discern_confirm_exported AND EXISTS ${DISCERN_HIGHS})
+    add_test(NAME bench.confirm_exported
+      COMMAND discern_confirm_exported ${_cli_out}/detect_answers --highs ${DISCERN_HIGHS} --time-limit 60)
+    set_tests_properties(bench.confirm_exported PROPERTIES FIXTURES_REQUIRED detect_answers LABELS bench
+      PASS_REGULAR_EXPRESSION "T =   4: HiGHS infeasible at T, feasible at T - 1  \\(confirmed\\).*answers of discern refuted: 0")
+  else()
+    add_test(NAME bench.confirm_exported
+      COMMAND ${CMAKE_COMMAND} -E echo "SKIP: HiGHS not found at ${DISCERN_HIGHS} (configure with -DDISCERN_HIGHS=<program>)")
+    set_tests_properties(bench.confirm_exported PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: " LABELS bench)
+  endif()
   set_tests_properties(cli.detect.export_mps PROPERTIES FIXTURES_SETUP detect_mps)
   discern_cli_test(detect.solve_exported_T4
     "solve|${_cli_out}/detect_mps/detect_slow_fast_N2-1_T4_sos1.mps|--json"

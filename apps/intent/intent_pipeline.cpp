@@ -145,10 +145,13 @@ dd::DetectOptions detectOptions(const IntentOptions& o) {
 }
 
 /// --export-mps: the detection MILPs at T and T - 1 of every pair and N (T infeasible, T - 1
-/// feasible when T is minimal), and answers.csv with discern's answers, for outside solvers.
+/// feasible when T is minimal), in the big-M form (which every MPS reader takes) and, when the
+/// searches use it, the SOS-1 form, and answers.csv with discern's answers, for outside solvers.
 void exportDetection(IntentRun& run, const std::vector<std::pair<int, int>>& pairs) {
   const IntentOptions& o = run.options;
   std::vector<ExportedAnswer> rows;
+  std::vector<dd::Formulation> forms{dd::Formulation::BigM};
+  if (o.formulation != dd::Formulation::BigM) forms.push_back(o.formulation);
   for (std::size_t n = 0; n < o.regions.size(); ++n)
     for (std::size_t p = 0; p < pairs.size(); ++p) {
       const dd::PairResult& d = run.pairs[p].detect[n];
@@ -157,16 +160,18 @@ void exportDetection(IntentRun& run, const std::vector<std::pair<int, int>>& pai
       h.export_mps_dir = o.export_mps_dir;
       h.export_tag = fmt::format("N{}", o.regions[n]);
       const auto& m = run.models[n];
-      for (int T : {d.T - 1, d.T}) {
-        if (T < 1) continue;
-        dd::SolveRecord rec = dd::exportDetectionMilp(m[pairs[p].first], m[pairs[p].second], T, h);
-        rec.answer = dd::Feasibility::Unknown;  // discern's answer at T from the search, if tried
-        for (const dd::SolveRecord& tried : d.tries)
-          if (tried.T == T && tried.answer != dd::Feasibility::Unknown) rec.answer = tried.answer;
-        if (T == d.T - 1 && d.minimal) rec.answer = dd::Feasibility::Feasible;
-        run.exported.push_back(rec.mps_file);
-        rows.push_back({rec, m[pairs[p].first].name + "/" + m[pairs[p].second].name, h.export_tag});
-      }
+      for (const dd::Formulation form : forms)
+        for (int T : {d.T - 1, d.T}) {
+          if (T < 1) continue;
+          h.formulation = form;
+          dd::SolveRecord rec = dd::exportDetectionMilp(m[pairs[p].first], m[pairs[p].second], T, h);
+          rec.answer = dd::Feasibility::Unknown;  // discern's answer at T from the search, if tried
+          for (const dd::SolveRecord& tried : d.tries)
+            if (tried.T == T && tried.answer != dd::Feasibility::Unknown) rec.answer = tried.answer;
+          if (T == d.T - 1 && d.minimal) rec.answer = dd::Feasibility::Feasible;
+          run.exported.push_back(rec.mps_file);
+          rows.push_back({rec, m[pairs[p].first].name + "/" + m[pairs[p].second].name, h.export_tag});
+        }
     }
   writeExportedAnswers(o.export_mps_dir, rows);
 }

@@ -57,7 +57,8 @@ std::string tableOneText(const IntentRun& run) {
     for (std::size_t n = 0; n < R.size(); ++n) {
       const int c = paperColumn(R[n]);
       const auto& d = pt.detect[n];
-      rowT += tString(d) + (c >= 0 ? fmt::format(" [{}]", PaperTables::kT[p][c]) : "") + " | ";
+      rowT += tString(d) + (discrimination::vacuousDetection(d, pt.transit[n]) ? " (vacuous: domain exhausted)" : "") +
+              (c >= 0 ? fmt::format(" [{}]", PaperTables::kT[p][c]) : "") + " | ";
       rowS += (d.detected ? fmt::format("{:.2f}", d.T * run.dt) : "-") + " | ";
       rowX += (pt.transit[n].bounded ? std::to_string(pt.transit[n].T) : fmt::format(">= {}", pt.transit[n].T)) + " | ";
       rowC += fmt::format("{:.2f}", d.seconds) + (c >= 0 ? fmt::format(" [{}]", PaperTables::kTCpu[p][c]) : "") + " | ";
@@ -237,15 +238,17 @@ nlohmann::json parametersJson(const IntentRun& run) {
 }
 
 std::string table1Csv(const IntentRun& run) {
-  std::string s = "pair,regions,T,T_seconds,detected,minimal,transit_steps,transit_bounded,cpu_seconds,milps,paper_T,paper_cpu_seconds\n";
+  std::string s = "pair,regions,T,T_seconds,detected,minimal,transit_steps,transit_bounded,vacuous,cpu_seconds,milps,"
+                  "paper_T,paper_cpu_seconds\n";
   for (std::size_t p = 0; p < run.pairs.size(); ++p)
     for (std::size_t n = 0; n < run.options.regions.size(); ++n) {
       const auto& d = run.pairs[p].detect[n];
       const auto& t = run.pairs[p].transit[n];
       const int c = paperColumn(run.options.regions[n]);
-      s += fmt::format("{}&{},{},{},{:.6g},{},{},{},{},{:.4f},{},{},{}\n", intentModel(static_cast<Intent>(run.pairs[p].a)),
+      s += fmt::format("{}&{},{},{},{:.6g},{},{},{},{},{},{:.4f},{},{},{}\n", intentModel(static_cast<Intent>(run.pairs[p].a)),
                        intentModel(static_cast<Intent>(run.pairs[p].b)), run.options.regions[n], d.detected ? d.T : -1,
-                       d.detected ? d.T * run.dt : -1.0, d.detected, d.minimal, t.T, t.bounded, d.seconds, d.tries.size(),
+                       d.detected ? d.T * run.dt : -1.0, d.detected, d.minimal, t.T, t.bounded,
+                       discrimination::vacuousDetection(d, t), d.seconds, d.tries.size(),
                        c >= 0 ? std::to_string(PaperTables::kT[p][c]) : "", c >= 0 ? fmt::format("{}", PaperTables::kTCpu[p][c]) : "");
     }
   return s;
