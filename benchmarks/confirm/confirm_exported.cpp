@@ -63,9 +63,11 @@ struct Row {
   std::string truth;  ///< settled answer ("" when nobody disagrees)
 };
 
-/// Column values by name from "NAME VALUE" lines (HiGHS) or "IDX NAME VALUE ..." lines (CBC).
-std::vector<double> pointFrom(const discern::core::Model& model, const std::map<std::string, double>& values) {
-  std::vector<double> x(static_cast<std::size_t>(model.numColumns()), std::nan(""));
+/// Column values by name from "NAME VALUE" lines (HiGHS) or "IDX NAME VALUE ..." lines (CBC);
+/// a column not listed gets `absent` (CBC lists only the nonzero columns; HiGHS lists every one).
+std::vector<double> pointFrom(const discern::core::Model& model, const std::map<std::string, double>& values,
+                              double absent) {
+  std::vector<double> x(static_cast<std::size_t>(model.numColumns()), absent);
   for (int j = 0; j < model.numColumns(); ++j) {
     const auto it = values.find(model.columnNames()[static_cast<std::size_t>(j)]);
     if (it != values.end()) x[static_cast<std::size_t>(j)] = it->second;
@@ -111,7 +113,7 @@ Claim runHighs(const Settings& s, const discern::core::Model& model, const std::
       if (fields >> name >> v) values[name] = v;
     }
   }
-  if (c.answer == "feasible") c.x = pointFrom(model, values);
+  if (c.answer == "feasible") c.x = pointFrom(model, values, std::nan(""));
   return c;
 }
 
@@ -142,7 +144,7 @@ Claim runCbc(const Settings& s, const discern::core::Model& model, const std::st
       if (fields >> name >> v) values[name] = v;
     }
   }
-  c.x = pointFrom(model, values);
+  c.x = pointFrom(model, values, 0.0);
   return c;
 }
 
@@ -205,6 +207,7 @@ void printSummary(const std::vector<Row>& rows, const Settings& s) {
   for (const Row& r : rows) by_pair[r.pair + " " + r.tag + " " + r.formulation][r.T] = r.highs.answer;
   int confirmed = 0, pairs = 0;
   for (const auto& [key, answers] : by_pair) {
+    if (answers.rbegin()->second == "skipped") continue;  // SOS-1 files: HiGHS reads no SOS section
     const int T = answers.rbegin()->first;
     const auto below = answers.find(T - 1);
     const bool ok = answers.rbegin()->second == "infeasible" && (T == 1 || (below != answers.end() && below->second == "feasible"));
