@@ -102,6 +102,12 @@ TEST_CASE("true-model trajectories inside the domain are never invalidated, nois
       INFO("noise factor " << factor << ", run " << run << ", " << inside << " steps");
       CHECK(j.verdict == Verdict::Consistent);
       CHECK(j.inside == inside);
+      // Algorithm 4 online with a sliding window keeps it at every step too.
+      OnlineOptions o;
+      o.horizon = h;
+      o.T = 5;
+      o.threads = 1;
+      CHECK(runOnline({m}, y, o).t_max[0] == -1);
       ++judged;
       all_inside += inside == tr.y.rows() ? 1 : 0;
     }
