@@ -43,15 +43,23 @@ TEST_CASE("generator: the three files read back, one track per vehicle", "[highw
   REQUIRE(d.tracks.size() == static_cast<std::size_t>(o.vehicles));
   CHECK(d.recordings[0].frame_rate == o.frame_rate);
   CHECK(d.recordings[0].upper_lane_markings.size() == static_cast<std::size_t>(o.lanes + 1));
-  // Compare with the in-memory recording: the centre as written (3 decimals on the corner, 2 on
-  // the box) within rounding.
+  // Compare with the in-memory recording: every value is written as the shortest decimal that
+  // reads back to the same double, so the read-back centre is the generated one exactly (the
+  // recorded noise is the drawn noise, within V, with no rounding on top).
   const HighdRecording rec = generateHighway(o, 1);
-  const HighdTrackRow& r0 = rec.rows.front();
   const VehicleTrack& t0 = d.tracks.front();
   const double s = rec.tracks_meta.front().driving_direction == 2 ? 1.0 : -1.0;
-  CHECK(t0.px[0] == Approx(s * (r0.x + 0.5 * r0.width)).margin(0.01));
-  CHECK(t0.py[0] == Approx(-s * (r0.y + 0.5 * r0.height)).margin(0.01));
-  CHECK(t0.vx[0] == Approx(s * r0.x_velocity).margin(1e-4));
+  std::size_t k = 0;
+  for (const HighdTrackRow& r : rec.rows) {
+    if (r.id != t0.id) continue;
+    REQUIRE(k < t0.size());
+    CHECK(t0.px[k] == s * (r.x + 0.5 * r.width));
+    CHECK(t0.py[k] == -s * (r.y + 0.5 * r.height));
+    CHECK(t0.vx[k] == s * r.x_velocity);
+    CHECK(t0.vy[k] == -s * r.y_velocity);
+    ++k;
+  }
+  CHECK(k == t0.size());
 }
 
 TEST_CASE("generator: positions follow the velocities (Euler at the frame rate) within the noise", "[highway]") {
@@ -60,9 +68,9 @@ TEST_CASE("generator: positions follow the velocities (Euler at the frame rate) 
   writeHighway(dir, o);
   const HighdData d = readHighd({dir});
   const double dt = 1.0 / o.frame_rate;
-  // |p_{k+1} - p_k - v_k dt| <= 2 pos_noise + vel_noise dt, plus the rounding of the files
-  // (corner 0.5e-3, box 0.5e-2 halved, velocity 0.5e-4).
-  const double bound = 2 * o.pos_noise + o.vel_noise * dt + 2 * (0.5e-3 + 0.25e-2) + 0.5e-4 * dt;
+  // |p_{k+1} - p_k - v_k dt| <= 2 pos_noise + vel_noise dt (the files round nothing; 1e-9 for
+  // the floating-point sums of the corner and half the box).
+  const double bound = 2 * o.pos_noise + o.vel_noise * dt + 1e-9;
   double worst = 0.0, v_lo = 1e9, v_hi = 0.0;
   for (const VehicleTrack& t : d.tracks)
     for (std::size_t k = 0; k + 1 < t.size(); ++k) {
