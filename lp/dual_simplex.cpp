@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/log.hpp"
+#include "lp/iteration_report.hpp"
 
 namespace discern::lp {
 
@@ -365,6 +366,7 @@ SimplexOutcome DualSimplex::runPhase2() {
     s_.position[q] = r;
     updateInfeasibility(r);
     ++budget_.iterations;
+    if (opt_.on_iteration) reportIteration(opt_, s_, budget_.iterations, method_, q, leaving, theta_p);
     fresh = false;
     cycle_.toggle(leaving, 0);
     cycle_.toggle(q, 0);
@@ -402,7 +404,9 @@ SimplexOutcome DualSimplex::runPhase1() {
   for (int v = 0; v < nv; ++v)
     if (s_.position[v] < 0 && s_.at[v] == NonbasicAt::Zero) s_.at[v] = NonbasicAt::Lower;
   // The edge weights depend on B only, not on the bounds: phase 2 goes on with them.
+  method_ = IterationInfo::Method::DualPhase1;
   SimplexOutcome out = runPhase2();
+  method_ = IterationInfo::Method::DualPhase2;
   s_.lower = lower;
   s_.upper = upper;
   // The auxiliary problem is feasible (0 is in every box): "infeasible" is numerical failure.

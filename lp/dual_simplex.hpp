@@ -153,6 +153,7 @@ class DualSimplex {
   std::int64_t refused_pivots_ = 0;
   std::vector<char> devex_reference_;  ///< Devex: variable in the reference framework
   bool new_devex_framework_ = false;   ///< Devex: start a new framework after this iteration
+  IterationInfo::Method method_ = IterationInfo::Method::DualPhase2;  ///< for Options::on_iteration
 };
 
 }  // namespace discern::lp

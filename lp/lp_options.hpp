@@ -3,6 +3,7 @@
 /// Every tolerance and switch of the LP engine, in one plain struct (no literals in the loops).
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <limits>
 
 namespace discern::lp {
@@ -50,6 +51,25 @@ inline bool boundsHoldZeroInside(double lower, double upper) {
 ///   ProductForm:   one eta column B^{-1} a_q per update (Dantzig & Orchard-Hays 1954).
 enum class BasisUpdate { ForrestTomlin, ProductForm };
 
+/// What Options::on_iteration receives after every simplex iteration: a hook to follow a
+/// solve's path (teaching, tracing). Variables are numbered as in the LP the simplex works on
+/// (lp/simplex_state.hpp): v < n is column v, n + i the logical s_i = -(A x)_i of row i; with
+/// the presolve off these are the model's columns and rows. Values are those of that LP: scaled
+/// unless Options::scale is off, in minimisation form (a maximisation's objective negated).
+struct IterationInfo {
+  enum class Method { DualPhase1, DualPhase2, PrimalPhase1, PrimalPhase2 };
+  Method method = Method::DualPhase2;
+  std::int64_t iteration = 0;  ///< iterations of the solve so far, this one included
+  int entering = -1;           ///< the variable that entered the basis (or flipped its bound)
+  int leaving = -1;            ///< the variable that left the basis; -1 for a bound flip
+  double step = 0.0;           ///< the primal step: the change of the entering variable
+  /// c^T x + offset with the working costs (cost perturbation and shifts included; in dual
+  /// phase 1 the x of its auxiliary bounds): in exact arithmetic it does not decrease over a dual
+  /// phase 2 and does not increase over a primal phase 2.
+  double objective = 0.0;
+  double primal_infeasibility = 0.0;  ///< sum of the bound violations of the basic variables
+};
+
 struct Options {
   // Tolerances (on the scaled problem).
   double primal_feasibility_tol = 1e-7;  ///< |bound violation| allowed for a basic variable
@@ -79,6 +99,9 @@ struct Options {
   /// When set and true, the solve stops at the next check with Status::Interrupted (a SIGINT
   /// handler sets it). Checked where the time limit is.
   const std::atomic<bool>* interrupt = nullptr;
+  /// When set, called after every dual and primal simplex iteration (lp/iteration_report.hpp);
+  /// unset, an iteration pays one test of an empty std::function.
+  std::function<void(const IterationInfo&)> on_iteration;
 
   // Algorithmic choices.
   DualPricing pricing = DualPricing::SteepestEdge;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "lp/iteration_report.hpp"
+
 namespace discern::lp {
 
 namespace {
@@ -198,6 +200,9 @@ SimplexOutcome PrimalPhase1::run() {
     for (int k : column_.index) s_.x[s_.basic[k]] -= step * direction * column_.value[k];
     s_.x[q] += step * direction;
     ++budget_.iterations;
+    if (opt_.on_iteration)
+      reportIteration(opt_, s_, budget_.iterations, IterationInfo::Method::PrimalPhase1, q,
+                      b < 0 ? -1 : s_.basic[breaks_[b].row], step * direction);
     fresh = false;
     if (b < 0) {  // q's own bound flip
       s_.at[q] = s_.at[q] == NonbasicAt::Lower ? NonbasicAt::Upper : NonbasicAt::Lower;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "lp/iteration_report.hpp"
+
 namespace discern::lp {
 
 namespace {
@@ -128,6 +130,9 @@ SimplexOutcome PrimalSimplex::run() {
       if (column_[k] != 0.0) s_.x[s_.basic[k]] -= step * direction * column_[k];
     s_.x[q] += step * direction;
     ++budget_.iterations;
+    if (opt_.on_iteration)
+      reportIteration(opt_, s_, budget_.iterations, IterationInfo::Method::PrimalPhase2, q,
+                      flip ? -1 : s_.basic[r], step * direction);
     fresh = false;
     if (flip) {
       s_.at[q] = s_.at[q] == NonbasicAt::Lower ? NonbasicAt::Upper : NonbasicAt::Lower;
