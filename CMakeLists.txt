@@ -13,6 +13,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 option(DISCERN_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(DISCERN_BUILD_APPS "Build the discern command-line program" ON)
 option(DISCERN_BUILD_BENCHMARKS "Build the benchmark runners" ON)
+option(DISCERN_PYTHON "Build the discern Python module (pybind11, numpy), when they are found" ON)
 
 include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -36,6 +37,19 @@ if(DISCERN_BUILD_APPS)
 endif()
 if(DISCERN_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+# The Python module (python/, docs/python.md) binds the libraries and the apps library. A
+# sanitizer build leaves it out: an extension module under ASan needs libasan preloaded into
+# the interpreter.
+set(DISCERN_PYTHON_FOUND OFF)
+if(DISCERN_PYTHON AND CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  message(STATUS "Python module: not built in a sanitizer build (CMAKE_CXX_FLAGS has -fsanitize)")
+elseif(DISCERN_PYTHON AND TARGET discern_apps)
+  add_subdirectory(python)
+elseif(DISCERN_PYTHON)
+  message(STATUS "Python module: not built (it needs the apps library: DISCERN_BUILD_APPS=ON)")
+else()
+  message(STATUS "Python module: off (DISCERN_PYTHON=OFF)")
 endif()
 # libFuzzer targets for the readers (clang only; scripts/fuzz.sh, scripts/sanitize.sh).
 option(DISCERN_FUZZ "Build the libFuzzer targets in fuzz/" OFF)
