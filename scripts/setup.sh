@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Shared setup of demo.sh and test.sh: installs the Debian packages discern needs (only when one
-# is missing, and only then runs apt-get update), then configures a Release build.
+# is missing, and only then runs apt-get update), then configures a Release build. The Python
+# packages build the Python module (pybind11-dev, python3-dev, python3-numpy) and run its tests
+# and examples (python3-scipy, python3-pytest, python3-matplotlib; docs/python.md).
 #
 #   DISCERN_BUILD_DIR  build directory (default: build, in the source tree)
 #   DISCERN_JOBS       parallel build jobs (default: 2)
@@ -13,7 +15,9 @@ BUILD_DIR="${DISCERN_BUILD_DIR:-$ROOT/build}"
 JOBS="${DISCERN_JOBS:-2}"
 
 DISCERN_PACKAGES=(cmake make g++ libeigen3-dev libsuitesparse-dev catch2 zlib1g-dev
-                  libcli11-dev nlohmann-json3-dev libfmt-dev liblip-dev gnuplot-nox)
+                  libcli11-dev nlohmann-json3-dev libfmt-dev liblip-dev gnuplot-nox
+                  pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest
+                  python3-matplotlib)
 
 discern_install_packages() {
   if ! command -v dpkg-query >/dev/null 2>&1 || ! command -v apt-get >/dev/null 2>&1; then
