@@ -424,6 +424,58 @@ elseif(TARGET discern_netlib_bench)
     PASS_REGULAR_EXPRESSION "solved \\(rel.err <= 1e-06 and verified\\): 1 / 1")
 endif()
 
+# ---- the Python module: pytest (tests/python) ---------------------------------------------------
+# One ctest entry per test file, run by the interpreter the module was built for (python/
+# CMakeLists.txt), with the module of this build on PYTHONPATH. A sanitizer build has no module
+# (the top-level CMakeLists.txt: an extension under ASan needs libasan preloaded), so these
+# entries are registered only in the other builds. Files that read a shared test set carry its
+# name as a data tag below; a missing set gives the visible skip of discern_data_skip, and a
+# pytest skip (missing matplotlib, say) is reported by ctest as skipped ("SKIP: " reasons).
+if(DISCERN_PYTHON_FOUND AND TARGET discern)
+  set(_py_env "PYTHONPATH=${DISCERN_PYTHON_PATH}" "PYTHONDONTWRITEBYTECODE=1"
+      "DISCERN_EXE=$<TARGET_FILE:discern>" "DISCERN_DATA_DIR=${DISCERN_DATA_DIR}"
+      "DISCERN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  set(_py_data_tags "lp_netlib|netlib")
+  file(GLOB _py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(_file IN LISTS _py_tests)
+    get_filename_component(_stem ${_file} NAME_WE)
+    string(REGEX REPLACE "^test_" "" _name "${_stem}")
+    set(_set "")
+    foreach(_tag IN LISTS _py_data_tags)
+      discern_unpack("${_tag}" _tag_name _tag_set)
+      if(_tag_name STREQUAL _name)
+        set(_set ${_tag_set})
+      endif()
+    endforeach()
+    if(_set AND _set IN_LIST DISCERN_MISSING_DATA_SETS)
+      discern_data_skip(python.${_name} ${_set})
+      continue()
+    endif()
+    add_test(NAME python.${_name}
+      COMMAND ${DISCERN_PYTHON_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${_file})
+    set_tests_properties(python.${_name} PROPERTIES ENVIRONMENT "${_py_env}" TIMEOUT 300 LABELS python
+      SKIP_REGULAR_EXPRESSION "SKIP: ")
+  endforeach()
+  # The README's first Python line, exactly: the module of the build solves afiro.
+  if(netlib IN_LIST DISCERN_MISSING_DATA_SETS)
+    discern_data_skip(python.import_afiro netlib)
+  else()
+    add_test(NAME python.import_afiro
+      COMMAND ${DISCERN_PYTHON_EXECUTABLE} -c
+        "import discern; print(discern.solve('${DISCERN_DATA_DIR}/netlib/afiro.mps.gz').objective)")
+    set_tests_properties(python.import_afiro PROPERTIES ENVIRONMENT "PYTHONPATH=${DISCERN_PYTHON_PATH}"
+      LABELS python PASS_REGULAR_EXPRESSION "^-464\\.7531428")
+  endif()
+  # `cmake --install` puts the package where the interpreter finds it below the prefix.
+  add_test(NAME python.install
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/python_install
+      -DPYTHON=${DISCERN_PYTHON_EXECUTABLE} -DBUILD_TYPE=$<CONFIG>
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/python/install_check.cmake)
+  set_tests_properties(python.install PROPERTIES TIMEOUT 300 LABELS "python;install")
+elseif(TARGET discern)
+  message(STATUS "Python tests: not registered (no Python module in this build)")
+endif()
+
 # ---- install + find_package(discern) from a downstream project --------------------------------
 add_test(NAME install.downstream
   COMMAND ${CMAKE_COMMAND}
