@@ -41,15 +41,19 @@ endif()
 # The Python module (python/, docs/python.md) binds the libraries and the apps library. A
 # sanitizer build leaves it out: an extension module under ASan needs libasan preloaded into
 # the interpreter.
+# DISCERN_PYTHON_REASON says why it is missing (tests/CMakeLists.txt reports it as a skip).
 set(DISCERN_PYTHON_FOUND OFF)
 if(DISCERN_PYTHON AND CMAKE_CXX_FLAGS MATCHES "-fsanitize")
-  message(STATUS "Python module: not built in a sanitizer build (CMAKE_CXX_FLAGS has -fsanitize)")
+  set(DISCERN_PYTHON_REASON "not built in a sanitizer build (CMAKE_CXX_FLAGS has -fsanitize)")
 elseif(DISCERN_PYTHON AND TARGET discern_apps)
   add_subdirectory(python)
 elseif(DISCERN_PYTHON)
-  message(STATUS "Python module: not built (it needs the apps library: DISCERN_BUILD_APPS=ON)")
+  set(DISCERN_PYTHON_REASON "not built (it needs the apps library: DISCERN_BUILD_APPS=ON)")
 else()
-  message(STATUS "Python module: off (DISCERN_PYTHON=OFF)")
+  set(DISCERN_PYTHON_REASON "off (DISCERN_PYTHON=OFF)")
+endif()
+if(DISCERN_PYTHON_REASON)
+  message(STATUS "Python module: ${DISCERN_PYTHON_REASON}")
 endif()
 # libFuzzer targets for the readers (clang only; scripts/fuzz.sh, scripts/sanitize.sh).
 option(DISCERN_FUZZ "Build the libFuzzer targets in fuzz/" OFF)

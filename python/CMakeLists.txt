@@ -9,7 +9,8 @@
 # The interpreter must have numpy (the module hands numpy arrays out, the tests use numpy and
 # scipy). Without -DPython3_EXECUTABLE=..., the first of `python3` on PATH and /usr/bin/python3
 # that imports numpy is taken: a pyenv or venv interpreter without numpy may come first on PATH.
-# Sets DISCERN_PYTHON_FOUND (in the parent scope) when the module is built.
+# Sets DISCERN_PYTHON_FOUND (in the parent scope) when the module is built, DISCERN_PYTHON_REASON
+# when it is not.
 set(DISCERN_PYTHON_FOUND OFF PARENT_SCOPE)
 
 if(NOT Python3_EXECUTABLE)
@@ -28,13 +29,12 @@ endif()
 
 find_package(Python3 3.8 COMPONENTS Interpreter Development.Module NumPy)
 if(NOT Python3_FOUND OR NOT Python3_NumPy_FOUND)
-  message(STATUS "Python module: not built (no Python 3 interpreter with numpy and its headers; "
-                 "Debian: python3-dev python3-numpy, or -DPython3_EXECUTABLE=...)")
+  set(DISCERN_PYTHON_REASON "not built (no Python 3 interpreter with numpy and its headers; Debian: python3-dev python3-numpy, or -DPython3_EXECUTABLE=...)" PARENT_SCOPE)
   return()
 endif()
 find_package(pybind11 2.6 CONFIG QUIET)
 if(NOT pybind11_FOUND)
-  message(STATUS "Python module: not built (pybind11 not found; Debian: pybind11-dev)")
+  set(DISCERN_PYTHON_REASON "not built (pybind11 not found; Debian: pybind11-dev)" PARENT_SCOPE)
   return()
 endif()
 

@@ -196,8 +196,7 @@ void bindModel(py::module_& m) {
 An LP or MILP:  min/max c^T x + c0  s.t.  row_lower <= A x <= row_upper,
 col_lower <= x <= col_upper, integrality, SOS sets, indicator constraints.
 Read one with discern.read_model(path) or build one with Model.from_arrays(...).)doc");
-  model.def(py::init<>())
-      .def_static("from_arrays", &modelFromArrays, "c"_a, "A"_a, "row_lower"_a = py::none(),
+  model.def_static("from_arrays", &modelFromArrays, "c"_a, "A"_a, "row_lower"_a = py::none(),
                   "row_upper"_a = py::none(), "col_lower"_a = py::none(), "col_upper"_a = py::none(),
                   "integrality"_a = py::none(), "sense"_a = "min", "sos1"_a = py::none(), "names"_a = py::none(),
                   R"doc(The model min/max c^T x s.t. row_lower <= A x <= row_upper, col_lower <= x <= col_upper.

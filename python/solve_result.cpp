@@ -46,8 +46,7 @@ py::dict basisDict(const lp::Basis& basis) {
   return d;
 }
 
-SolveResult resultOf(const core::Model& model, const lp::Result& r) {
-  (void)model;
+SolveResult resultOf(const core::Model& /*model*/, const lp::Result& r) {
   SolveResult out;
   out.status = std::string(core::toString(r.status));
   out.problem_type = "lp";

@@ -473,7 +473,9 @@ if(DISCERN_PYTHON_FOUND AND TARGET discern)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/python/install_check.cmake)
   set_tests_properties(python.install PROPERTIES TIMEOUT 300 LABELS "python;install")
 elseif(TARGET discern)
-  message(STATUS "Python tests: not registered (no Python module in this build)")
+  # One visible skip instead: the module is ${DISCERN_PYTHON_REASON}.
+  add_test(NAME python COMMAND ${CMAKE_COMMAND} -E echo "SKIP: the Python module is ${DISCERN_PYTHON_REASON}")
+  set_tests_properties(python PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: " LABELS python)
 endif()
 
 # ---- install + find_package(discern) from a downstream project --------------------------------

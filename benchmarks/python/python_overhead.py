@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The cost of solving from Python: discern.solve against `discern solve --json` on the Netlib
-set, interleaved, median of several repeats.
+set, interleaved, the best of several repeats (the run least disturbed by other load).
 
     PYTHONPATH=build/python python3 benchmarks/python/python_overhead.py \\
         --exe build/apps/discern --netlib ../shared/data/netlib --repeats 3
@@ -10,7 +10,8 @@ read and solve seconds; discern.solve(path) (reading and solving) and discern.so
 model read before, both timed around the call; the engine's seconds (result.seconds); and the
 overhead of the call, solve(model) minus the engine's seconds (argument conversion, the worker
 thread, the numpy copies of the result). Both sides must agree on the status, the objective
-and the iterations (the same engine), else the row is flagged.
+and the iterations (the same engine), else the row is flagged. Last, the fixed cost of a call:
+discern.solve on a one-column LP, many times.
 """
 
 import argparse
@@ -55,7 +56,7 @@ def main():
     files = sorted(p for p in pathlib.Path(args.netlib).glob("*.mps.gz")
                    if re.search(args.filter, p.name) and p.stat().st_size <= args.max_bytes)
     print(f"{'problem':<10} {'rows':>6} {'cols':>6} {'iters':>6} {'cli wall':>9} {'cli read':>9} {'cli solve':>9} "
-          f"{'py path':>9} {'py model':>9} {'engine':>9} {'overhead':>9}  (milliseconds, median of {args.repeats})")
+          f"{'py path':>9} {'py model':>9} {'engine':>9} {'overhead':>9}  (milliseconds, best of {args.repeats})")
     overheads, py_totals, cli_totals, mismatches = [], [], [], []
     for path in files:
         name = path.name.split(".")[0]
@@ -75,7 +76,7 @@ def main():
                 and (r.objective is None or abs(data["objective"] - r.objective) <= 1e-9 * (1 + abs(r.objective))))
         if not same:
             mismatches.append(name)
-        med = {k: 1e3 * statistics.median(v) for k, v in rows.items()}
+        med = {k: 1e3 * min(v) for k, v in rows.items()}
         overhead = med["py_model"] - med["engine"]
         overheads.append(overhead)
         py_totals.append(med["py_path"])
@@ -88,9 +89,16 @@ def main():
         return 1
     print(f"\n{len(files)} problems: overhead of discern.solve(model) over the engine's time: median "
           f"{statistics.median(overheads):.3f} ms, max {max(overheads):.3f} ms; sum of discern.solve(path) "
-          f"{sum(py_totals) / 1e3:.2f} s against {sum(cli_totals) / 1e3:.2f} s of program runs")
+          f"{sum(py_totals):.1f} ms against {sum(cli_totals):.1f} ms of program runs")
     print(f"status, objective and iterations equal on {len(files) - len(mismatches)} / {len(files)}"
           + (f" (differ: {', '.join(mismatches)})" if mismatches else ""))
+    tiny = discern.Model.from_arrays([1.0], [[1.0]], [1.0], [2.0])
+    calls = []
+    for _ in range(500):
+        start = time.perf_counter()
+        discern.solve(tiny)
+        calls.append(time.perf_counter() - start)
+    print(f"one-column LP, 500 calls: best {1e6 * min(calls):.1f} us, median {1e6 * statistics.median(calls):.1f} us per call")
     return 1 if mismatches else 0
 
 
