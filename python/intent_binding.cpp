@@ -8,6 +8,7 @@
 #include "abstraction/norm.hpp"
 #include "apps/intent/intent_pipeline.hpp"
 #include "apps/intent/intent_report.hpp"
+#include "discrimination/invalidation.hpp"
 #include "core/error.hpp"
 #include "python/abstraction_binding.hpp"
 #include "python/bindings.hpp"
@@ -140,10 +141,18 @@ py::list identification(const it::IntentRun& run) {
       const it::IntentWindow& w = run.windows[id.window];
       py::list valid;
       for (int l : id.valid[n]) valid.append(it::intentModel(static_cast<it::Intent>(l)));
+      const int own = static_cast<int>(id.intent);
+      py::dict reasons;
+      for (int l = 0; l < it::kIntents; ++l)
+        reasons[it::intentModel(static_cast<it::Intent>(l))] = discern::discrimination::shortName(id.reasons[n][l]);
       rows.append(py::dict("vehicle"_a = w.vehicle, "first_frame"_a = w.first_frame,
                            "true_model"_a = it::intentModel(id.intent), "regions"_a = run.options.regions[n],
                            "valid_models"_a = valid, "verdict"_a = id.verdict[n],
-                           "steps_outside_own_domain"_a = id.steps_outside[n]));
+                           "own_model_reason"_a = discern::discrimination::shortName(id.reasons[n][own]),
+                           "steps"_a = w.x.size(), "steps_inside_own_domain"_a = id.inside[n][own],
+                           "steps_edge_own_domain"_a = id.edge[n][own],
+                           "steps_outside_own_domain"_a = id.outside[n][own], "models_covering"_a = id.covering[n],
+                           "reasons"_a = reasons, "failure_step"_a = id.failure_step[n]));
     }
   return rows;
 }

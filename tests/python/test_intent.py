@@ -54,8 +54,11 @@ def test_tables_equal_the_command_line(runs):
     assert len(python["identification"]) == len(theirs) > 0
     for row, csv_row in zip(python["identification"], theirs):
         for key in ("vehicle", "first_frame", "true_model", "regions", "valid_models", "verdict",
-                    "steps_outside_own_domain"):
+                    "own_model_reason", "steps", "steps_inside_own_domain", "steps_edge_own_domain",
+                    "steps_outside_own_domain", "models_covering", "failure_step"):
             assert as_text(row[key]) == csv_row[key], key
+        for model in ("I", "II", "III"):
+            assert row["reasons"][model] == csv_row["reason_" + model], model
 
 
 def test_report_folder_and_results(runs):
