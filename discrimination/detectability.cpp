@@ -70,8 +70,9 @@ Search parseSearch(const std::string& text) {
 
 std::string detectionTag(const InclusionModel& a, const InclusionModel& b, const HorizonOptions& opt) {
   if (!opt.export_tag.empty()) return stem(opt.export_tag);
-  std::string tag = "N" + std::to_string(a.regions.size());
-  if (a.regions.size() != b.regions.size()) tag += "-" + std::to_string(b.regions.size());
+  std::string tag = "N";
+  tag += std::to_string(a.regions.size());
+  if (a.regions.size() != b.regions.size()) (tag += '-') += std::to_string(b.regions.size());
   return tag;
 }
 

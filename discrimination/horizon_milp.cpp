@@ -56,6 +56,18 @@ Box HorizonBuilder::columnBox(const std::vector<int>& cols) const {
 }
 
 namespace {
+
+/// The name `<letter><k>_<t>` of row k at step t, built by appending: the same text as
+/// "y" + std::to_string(k) + ..., without the temporaries on which GCC 12 reports a false
+/// -Wrestrict.
+std::string indexedName(char letter, int k, int t) {
+  std::string name(1, letter);
+  name += std::to_string(k);
+  name += '_';
+  name += std::to_string(t);
+  return name;
+}
+
 /// A row of a region kept for the MILP: its index in the RowSet and big-M = max(row) - rhs.
 struct KeptRow {
   int row;
@@ -204,7 +216,8 @@ StateColumns HorizonBuilder::addCopy(const InclusionModel& m, const HorizonBoxes
       x[t][k] = model_.addColumn(prefix + "x" + std::to_string(k) + "_" + std::to_string(t),
                                  boxes.x[t].lo[k], boxes.x[t].hi[k], 0.0);
   for (int t = 0; t < T; ++t) {
-    const std::string step = "_" + std::to_string(t);
+    std::string step = "_";
+    step += std::to_string(t);
     std::vector<const RowSet*> sets;
     std::vector<std::vector<int>> zcols;
     std::vector<int> z = x[t];
@@ -233,7 +246,7 @@ void HorizonBuilder::addMeasuredOutputs(const InclusionModel& m, const StateColu
   for (int t = 0; t < static_cast<int>(x.size()); ++t)
     for (int k = 0; k < m.outputDim(); ++k) {
       if (std::isnan(y(t, k))) continue;
-      addSparseRow(model_, "y" + std::to_string(k) + "_" + std::to_string(t), y(t, k) - m.V.hi[k],
+      addSparseRow(model_, indexedName('y', k, t), y(t, k) - m.V.hi[k],
                    y(t, k) - m.V.lo[k], m.C.row(k).transpose(), x[t]);
     }
 }
@@ -246,7 +259,7 @@ void HorizonBuilder::addCoupling(const InclusionModel& a, const StateColumns& xa
     z.insert(z.end(), xb[t].begin(), xb[t].end());
     for (int k = 0; k < a.outputDim(); ++k) {
       row << a.C.row(k).transpose(), -b.C.row(k).transpose();
-      addSparseRow(model_, "y" + std::to_string(k) + "_" + std::to_string(t),
+      addSparseRow(model_, indexedName('y', k, t),
                    b.V.lo[k] - a.V.hi[k], b.V.hi[k] - a.V.lo[k], row, z);
     }
   }

@@ -178,7 +178,7 @@ Model randomMilp(std::uint64_t seed, bool sos_as_big_m = false) {
   for (std::size_t s = 0; s < sos_members.size(); ++s) {
     std::vector<int> selectors;
     for (const int j : sos_members[s]) {
-      const int z = m.addColumn(longName(("z" + std::to_string(s) + "_").c_str(), j), 0.0, 1.0,
+      const int z = m.addColumn(longName(fmt::format("z{}_", s).c_str(), j), 0.0, 1.0,
                                 0.0, VarType::Integer);
       selectors.push_back(z);
       m.addRow(longName(("up" + std::to_string(s) + "_").c_str(), j), -kInf, 0.0, {j, z},

@@ -115,8 +115,21 @@ TEST_CASE("LP: the time limit and the interrupt flag stop a long solve", "[netli
   SECTION("interrupt during the solve") {
     std::atomic<bool> flag{false};
     o.interrupt = &flag;
-    const auto r = solveInterruptedAfter(0.3, flag, solve);
-    CHECK(r.iterations > 0);
+    solveInterruptedAfter(0.3, flag, solve);
+  }
+  SECTION("interrupt raised at a known iteration") {
+    // The flag is set from the iteration hook, so the stop does not depend on the machine's
+    // speed: the solve ends within the 32 iterations between two looks at the flag.
+    constexpr std::int64_t kAt = 200;
+    std::atomic<bool> flag{false};
+    o.interrupt = &flag;
+    o.on_iteration = [&](const discern::lp::IterationInfo& info) {
+      if (info.iteration >= kAt) flag.store(true);
+    };
+    const auto r = solve();
+    CHECK(r.status == Status::Interrupted);
+    CHECK(r.iterations >= kAt);
+    CHECK(r.iterations <= kAt + 64);
   }
 }
 

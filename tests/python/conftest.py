@@ -54,7 +54,7 @@ class Cli:
         return json.loads(self.run(*args, "--json").stdout)
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def cli():
     exe = os.environ.get("DISCERN_EXE", str(SOURCE_DIR / "build" / "apps" / "discern"))
     if not os.access(exe, os.X_OK):
@@ -62,6 +62,6 @@ def cli():
     return Cli(exe)
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def source_dir():
     return SOURCE_DIR
