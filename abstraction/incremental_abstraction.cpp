@@ -20,9 +20,11 @@ std::vector<double> indexBoxCorners(const Grid& g, const std::vector<int>& a, co
   return box.corners();
 }
 
+/// The Lemma 1 LP is feasible and bounded for any data (theta large enough, theta >= 0), so any
+/// other status than optimal is a numerical failure of the solve.
 void requireOptimal(const LemmaOneSolution& s) {
   if (s.status != core::Status::Optimal)
-    throw core::InputError("Lemma 1 LP not solved: status " + std::string(core::toString(s.status)));
+    throw core::NumericalError("Lemma 1 LP not solved: status " + std::string(core::toString(s.status)));
 }
 
 }  // namespace

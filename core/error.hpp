@@ -43,6 +43,13 @@ class InputError : public std::runtime_error {
   std::string message_;
 };
 
+/// A computation on valid input that stopped with numerical trouble (an LP whose data span too
+/// many orders of magnitude for double precision). The command line exits with code 4.
+class NumericalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// `text` with every byte outside printable UTF-8 written as \xHH: C0 controls and DEL, the
 /// C1 controls U+0080..U+009F, and each byte of an invalid, truncated or overlong sequence, of
 /// a surrogate (U+D800..U+DFFF) or of a code point above U+10FFFF (RFC 3629, section 4).
