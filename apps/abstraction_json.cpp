@@ -1,17 +1,14 @@
 #include "apps/abstraction_json.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <optional>
-#include <sstream>
-#include <system_error>
 
 #include <nlohmann/json.hpp>
 
+#include "apps/json_input.hpp"
 #include "apps/json_number.hpp"
+#include "apps/json_output.hpp"
 #include "apps/text_file.hpp"
 #include "core/error.hpp"
 
@@ -204,9 +201,26 @@ json toJson(const AbstractionModel& m) {
   return j;
 }
 
+namespace {
+
+/// Every field the writer writes: a model with one region and one sample.
+const json& schema() {
+  static const json example = [] {
+    AbstractionModel m;
+    m.pwa.regions.resize(1);
+    m.samples = SampleSet(1);
+    m.samples.add(std::vector<double>{0.0}, 0.0, 0.0, 0.0);
+    return toJson(m);
+  }();
+  return example;
+}
+
+}  // namespace
+
 AbstractionModel fromJson(const json& j, const std::string& source) {
   const Reader r{source};
   if (!j.is_object()) r.fail({}, "not a JSON object");
+  checkKeysLike(j, schema(), source);
   if (r.s(j, "format") != kFormat) r.fail("format", "not a discern abstraction model");
   if (r.i(j, "version") != kVersion) r.fail("version", "unsupported version");
   AbstractionModel m;
@@ -318,19 +332,11 @@ AbstractionModel fromJson(const json& j, const std::string& source) {
 }
 
 void saveAbstractionJson(const std::string& path, const AbstractionModel& model) {
-  writeTextFile(path, toJson(model).dump(1) + "\n");
+  writeTextFile(path, dumpJson(toJson(model), 1) + "\n");
 }
 
 AbstractionModel loadAbstractionJson(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::InputError(path, 0, {}, "cannot open file");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw core::InputError(path, 0, {}, std::string("not valid JSON: ") + e.what());
-  }
-  return fromJson(j, path);
+  return fromJson(readJsonFile(path), path);
 }
 
 }  // namespace discern::apps

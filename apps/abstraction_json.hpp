@@ -35,9 +35,11 @@ nlohmann::json toJson(const AbstractionModel& model);
 /// Throws core::InputError (naming `source`) on a missing or ill-typed field.
 AbstractionModel fromJson(const nlohmann::json& j, const std::string& source = "model");
 
-/// Writes through `path + ".tmp"` renamed at the end. Throws core::InputError if it cannot write.
+/// Writes through a temporary file renamed at the end (text_file.hpp). Throws core::InputError if
+/// it cannot write.
 void saveAbstractionJson(const std::string& path, const AbstractionModel& model);
-/// Throws core::InputError naming the file (and line/column for a JSON syntax error).
+/// Throws core::InputError naming the file (and the line of a JSON syntax error), also for a
+/// duplicate or unknown key (json_input.hpp).
 AbstractionModel loadAbstractionJson(const std::string& path);
 
 }  // namespace discern::apps

@@ -2,16 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <optional>
 
 #include <nlohmann/json.hpp>
 
+#include "apps/json_input.hpp"
 #include "apps/json_number.hpp"
+#include "apps/json_output.hpp"
 #include "apps/text_file.hpp"
 #include "core/error.hpp"
 
@@ -143,12 +141,6 @@ InclusionModel readModel(const Reader& rd, const json& j, const std::string& pat
   return m;
 }
 
-/// 1-based line of a byte offset in `text`.
-long lineOf(const std::string& text, std::size_t byte) {
-  const std::size_t end = std::min(byte, text.size());
-  return 1 + static_cast<long>(std::count(text.begin(), text.begin() + static_cast<long>(end), '\n'));
-}
-
 }  // namespace
 
 json toJson(const std::vector<InclusionModel>& models) {
@@ -171,11 +163,30 @@ json toJson(const std::vector<InclusionModel>& models) {
   return json{{"format", kFormat}, {"version", kVersion}, {"models", list}};
 }
 
+namespace {
+
+/// Every field the writer writes: one model with state bounds, a region and a constraint region.
+const json& schema() {
+  static const json example = [] {
+    InclusionModel m;
+    m.state_bounds = Box{Vector::Zero(1), Vector::Zero(1)};
+    m.regions.resize(1);
+    m.constraint_regions.resize(1);
+    return toJson(std::vector<InclusionModel>{m});
+  }();
+  return example;
+}
+
+}  // namespace
+
 std::vector<InclusionModel> inclusionModelsFromJson(const json& j, const std::string& source) {
   const Reader rd{source};
   if (!j.is_object()) rd.fail("", "expected an object with a \"models\" array");
+  checkKeysLike(j, schema(), source);
   if (j.contains("format") && j.at("format") != kFormat)
     rd.fail("format", std::string("expected \"") + kFormat + "\"");
+  if (j.contains("version") && j.at("version") != kVersion)
+    rd.fail("version", "unsupported version (expected " + std::to_string(kVersion) + ")");
   const json& list = rd.at(j, "", "models");
   if (!list.is_array() || list.empty()) rd.fail("models", "expected a nonempty array");
   std::vector<InclusionModel> models;
@@ -185,20 +196,11 @@ std::vector<InclusionModel> inclusionModelsFromJson(const json& j, const std::st
 }
 
 void saveInclusionModelsJson(const std::string& path, const std::vector<InclusionModel>& models) {
-  writeTextFile(path, toJson(models).dump(1) + "\n");
+  writeTextFile(path, dumpJson(toJson(models), 1) + "\n");
 }
 
 std::vector<InclusionModel> loadInclusionModelsJson(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::InputError(path, 0, {}, "cannot open file");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw core::InputError(path, lineOf(text, e.byte), {}, std::string("not valid JSON: ") + e.what());
-  }
-  return inclusionModelsFromJson(j, path);
+  return inclusionModelsFromJson(readJsonFile(path), path);
 }
 
 }  // namespace discern::apps
