@@ -1,5 +1,4 @@
 #include "apps/gnuplot.hpp"
-#include "apps/text_file.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -8,6 +7,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "apps/text_file.hpp"
 #include "core/error.hpp"
 
 namespace discern::apps {
@@ -56,23 +56,24 @@ std::vector<std::string> renderFigure(const GnuplotFigure& f, const std::string&
   std::vector<std::string> written;
   for (const char* term : {"pngcairo", "svg"}) {
     const std::string ext = std::string(term) == "svg" ? ".svg" : ".png";
-    const std::string tmp = f.stem + ".tmp" + ext;
-    // The command runs inside `dir`, so the error file is named relative to it.
-    const std::string err_name = f.stem + ".gnuplot.err";
-    const std::string err = (fs::path(dir) / err_name).string();
+    // gnuplot writes the picture and its messages to files of unique names (text_file.hpp), so
+    // that a file of the user's or a second run drawing into the same folder is never touched;
+    // the command runs inside `dir`, so they are named relative to it.
+    const fs::path tmp_path = reserveTemporaryFile(dir, f.stem, ext);
+    const fs::path err_path = reserveTemporaryFile(dir, f.stem, ".gnuplot.err");
+    const std::string tmp = tmp_path.filename().string(), err_name = err_path.filename().string();
     const std::string cmd = "cd " + shellQuote(dir) + " && gnuplot -e " +
                             shellQuote("term='" + std::string(term) + "'; out='" + tmp + "'") + " " +
                             shellQuote(gp) + " 2>" + shellQuote(err_name);
     const int rc = std::system(cmd.c_str());
-    const std::string messages = readFile(err);
-    std::remove(err.c_str());
-    const fs::path tmp_path = fs::path(dir) / tmp, final_path = fs::path(dir) / (f.stem + ext);
-    if (rc != 0 || !fs::exists(tmp_path)) {
+    const std::string messages = readFile(err_path.string());
+    fs::remove(err_path, ec);
+    const fs::path final_path = fs::path(dir) / (f.stem + ext);
+    if (rc != 0 || fs::file_size(tmp_path, ec) == 0) {
       fs::remove(tmp_path, ec);
       throw std::runtime_error("gnuplot failed on " + (fs::path(dir) / gp).string() + ": " + messages);
     }
-    fs::rename(tmp_path, final_path, ec);
-    if (ec) throw std::runtime_error("cannot write " + final_path.string() + ": " + ec.message());
+    renameOnto(tmp_path.string(), final_path.string());
     written.push_back(final_path.string());
   }
   return written;

@@ -1,8 +1,8 @@
 #pragma once
 /// \file solution_writer.hpp
-/// Writes the column values of a solve to a text file, atomically: the text goes to a temporary
-/// file beside the target, which is renamed over it only when complete, so an error never leaves
-/// a partial file behind.
+/// Writes the column values of a solve to a text file, atomically (text_file.hpp: a temporary
+/// file of a unique name beside the target, renamed over it only when complete), so an error
+/// never leaves a partial file behind.
 ///
 /// Format: comment lines starting with '#' (source, status, objective), then one line
 /// "NAME VALUE" per column, values printed with full (round-trip) precision.
@@ -15,7 +15,7 @@
 namespace discern::apps {
 
 /// Writes x (one value per column of `model`) with the status and objective of the solve that
-/// found it. Throws std::runtime_error naming the path when the file cannot be written.
+/// found it. Throws core::InputError naming the path when the file cannot be written.
 ///
 /// \code
 ///   writeSolutionFile("out.sol", "model.mps", model, result.status, result.objective, result.x);
