@@ -11,7 +11,9 @@ namespace discern::lp {
 
 namespace {
 
-/// Stores v, or kListedZero for an exact cancellation in a listed entry.
+/// Stores v, or kListedZero for an exact cancellation in a listed entry. Only for listed
+/// vectors: in a dense solve (listed = false) the marker would leak into the answer as a value
+/// of 1e-50 where the exact result is 0 (a primal value at its bound, a dual at 0).
 inline double keepListed(double v) { return v != 0.0 ? v : kListedZero; }
 
 /// Transposes a pivot-space matrix held by (start, len, index, value) into compressed form;
@@ -331,7 +333,7 @@ void ForrestTomlinLu::applyRowEtas(ScatteredVector& w, bool listed) const {
     if (s == 0.0) continue;
     const int p = eta_pivot_[e];
     if (listed && v[p] == 0.0) w.index.push_back(p);
-    v[p] = keepListed(v[p] - s);
+    v[p] = listed ? keepListed(v[p] - s) : v[p] - s;  // a dense vector keeps exact zeros
   }
 }
 
@@ -344,7 +346,7 @@ void ForrestTomlinLu::applyRowEtasTransposed(ScatteredVector& w, bool listed) co
     for (int t = eta_start_[e]; t < eta_start_[e + 1]; ++t) {
       const int j = eta_index_[t];
       if (listed && v[j] == 0.0) w.index.push_back(j);
-      v[j] = keepListed(v[j] - eta_value_[t] * wp);
+      v[j] = listed ? keepListed(v[j] - eta_value_[t] * wp) : v[j] - eta_value_[t] * wp;
     }
   }
 }
