@@ -3,7 +3,8 @@
 /// `discern abstract SAMPLES.csv --inputs c1,c2 --output c -o MODEL.json`: the data-driven and
 /// piecewise-affine abstraction (abstraction/abstraction_builder.hpp: scaling, Alg. 1, eq. (3),
 /// Prop. 1, Alg. 3 with Alg. 2, soundness check), saved as JSON (abstraction_json.hpp) with a
-/// printed summary.
+/// printed summary (or one JSON object with --json, docs/cli.md). A grid that cannot fit is
+/// refused before the build (abstraction_size.hpp).
 /// `discern abstract eval MODEL.json POINTS.csv [-o OUT.csv]`: the bounds at given points.
 ///
 /// \code
@@ -12,14 +13,18 @@
 ///   app.parse(argc, argv);
 ///   if (sub->parsed()) return abstract.run();
 /// \endcode
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "abstraction/abstraction_builder.hpp"
 #include "abstraction/csv.hpp"
+#include "apps/abstraction_size.hpp"
+#include "apps/cli_options.hpp"
 
 namespace CLI {
 class App;
+class Option;
 }
 
 namespace discern::apps {
@@ -34,15 +39,28 @@ struct AbstractSettings {
   bool incremental = false, one_shot = false;
   std::string scaling = "data-range";
   bool no_shrink = false;
-  std::string model_path;
+  std::string model_path;  ///< -o/--out
   std::string plot_dir;  ///< --plot: Fig. 1-style slices (gnuplot) into this folder
   std::string slice;     ///< --slice name=value,...: where the other inputs are fixed (default: median)
+  std::int64_t max_grid_points = kDefaultMaxGridPoints;  ///< abstraction_size.hpp
+  bool json = false;
+  LogSettings log;
 };
 
 struct AbstractEvalSettings {
   std::string model;
   std::string points;
   std::string out;  ///< "" = stdout
+  LogSettings log;
+};
+
+/// The options whose effect depends on others (warnings when they have none).
+struct AbstractOptionHandles {
+  const CLI::Option* scales = nullptr;
+  const CLI::Option* slice = nullptr;
+  const CLI::Option* margin = nullptr;
+  const CLI::Option* eps_q = nullptr;
+  const CLI::Option* eps_p = nullptr;
 };
 
 class AbstractCommand {
@@ -56,8 +74,10 @@ class AbstractCommand {
  private:
   int runAbstract() const;
   int runEval() const;
+  void warnUnusedOptions() const;
   AbstractSettings settings_;
   AbstractEvalSettings eval_;
+  AbstractOptionHandles handles_;
   CLI::App* eval_app_ = nullptr;
 };
 

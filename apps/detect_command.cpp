@@ -12,6 +12,7 @@
 #include "apps/cli_options.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/inclusion_model_json.hpp"
+#include "apps/json_output.hpp"
 #include "core/error.hpp"
 #include "discrimination/detectability.hpp"
 
@@ -93,24 +94,33 @@ CLI::App* DetectCommand::attach(CLI::App& app) {
   DetectSettings& s = settings_;
   sub->add_option("MODELS", s.models, "model set (JSON, docs/inclusion-model-json.md)")->required();
   sub->add_option("--pair", s.pair, "only the pair I,J (0-based indices)");
-  sub->add_option("--formulation", s.formulation, "sos1 (the paper's), bigm, hull or auto (default: big-M with a node budget, then hull)")
-      ->check(CLI::IsMember({"sos1", "bigm", "hull", "auto"}));
-  sub->add_option("--t-max", s.t_max, "largest T tried (default 256)")->check(CLI::PositiveNumber);
+  addFormulationOption(*sub, s.formulation);
+  addTMaxOption(*sub, s.t_max);
   sub->add_option("--search", s.search, "bisect (doubling + bisection, default) or linear")
-      ->check(CLI::IsMember({"bisect", "linear"}));
-  sub->add_option("--threads", s.threads, "pairs solved in parallel (0 = one per core)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::IsMember({"bisect", "linear"}))
+      ->capture_default_str();
+  threads_option_ = addThreadsOption(*sub, s.threads, "pairs solved in parallel");
   addTimeLimitOption(*sub, s.time_limit, "seconds per MILP (a hit makes the answer unknown; default: none)");
   sub->add_flag("--json", s.json, "print one JSON object");
   sub->add_option("--export-mps", s.export_mps, "write every MILP as MPS into DIR");
-  sub->add_flag("--quiet", s.quiet, "no progress on stderr");
-  sub->footer(std::string(kExitCodeHelp));
+  addLogOptions(*sub, s.log);
+  sub->footer(exitCodeHelp(
+      {{kExitSolved, "every answer proven (T found, or no T up to --t-max)"},
+       {kExitFailure, "an I/O or internal error"},
+       {kExitBadInput, "bad input: a malformed or missing model file (the message names the file "
+                       "and the field), or a bad command line"},
+       {kExitLimit, "some MILP stopped at a limit (its answer is unknown)"},
+       {kExitNumerical, "some MILP stopped with numerical trouble"}}));
   return sub;
 }
 
 int DetectCommand::run() const {
   const DetectSettings& s = settings_;
+  applyLogSettings(s.log);
+  if (!s.pair.empty())
+    warnIfGiven(threads_option_, "detect", "--threads has no effect with --pair (one pair is one search)");
   const std::vector<dd::InclusionModel> models = loadInclusionModelsJson(s.models);
+  if (!s.export_mps.empty()) prepareOutputFolder(s.export_mps, "--export-mps");
   dd::DetectOptions opt;
   opt.horizon.formulation = dd::parseFormulation(s.formulation);
   opt.horizon.time_limit = s.time_limit;
@@ -118,7 +128,8 @@ int DetectCommand::run() const {
   opt.search = dd::parseSearch(s.search);
   opt.t_max = s.t_max;
   opt.threads = s.threads;
-  if (!s.quiet) opt.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  if (progressEnabled())
+    opt.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", core::printableText(line).c_str()); };
   std::vector<dd::PairResult> results;
   if (!s.pair.empty())
     results = dd::detectPairs(models, {parsePair(s.pair, static_cast<int>(models.size()))}, opt);
@@ -139,7 +150,7 @@ int DetectCommand::run() const {
     }
     nlohmann::json out{{"file", s.models}, {"formulation", s.formulation}, {"search", s.search},
                        {"pairs", pairs}, {"exit_code", rc}};
-    std::printf("%s\n", out.dump(2).c_str());
+    std::printf("%s\n", dumpJson(out).c_str());
   } else {
     printText(results);
   }

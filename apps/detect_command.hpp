@@ -1,17 +1,20 @@
 #pragma once
 /// \file detect_command.hpp
 /// `discern detect MODELS.json [--pair I,J] [--formulation sos1|bigm|hull|auto] [--t-max N]
-///  [--search bisect|linear] [--threads K] [--time-limit S] [--json] [--export-mps DIR] [--quiet]`:
+///  [--search bisect|linear] [--threads K] [--time-limit S] [--json] [--export-mps DIR]
+///  [--log-level L | --quiet]`:
 /// the smallest T of Theorem 1 for each pair of models (discrimination/detectability.hpp), with
 /// the table of every T tried. Progress (pair, T, answer, nodes, time) goes to stderr.
 /// Exit code: 0 if every answer is proven, 3 if some MILP stopped at a limit (answer unknown),
 /// 4 on numerical trouble, 2 on bad input.
 #include <string>
 
+#include "apps/cli_options.hpp"
 #include "core/model.hpp"
 
 namespace CLI {
 class App;
+class Option;
 }
 
 namespace discern::apps {
@@ -19,14 +22,14 @@ namespace discern::apps {
 struct DetectSettings {
   std::string models;
   std::string pair;  ///< "I,J" (0-based) or "" for all pairs
-  std::string formulation = "auto";
-  int t_max = 256;
+  std::string formulation = kDefaultFormulation;
+  int t_max = kDefaultTMax;
   std::string search = "bisect";
   int threads = 0;
   double time_limit = core::kInf;  ///< seconds per MILP; +infinity: none
   bool json = false;
   std::string export_mps;
-  bool quiet = false;
+  LogSettings log;  ///< --log-level, --quiet
 };
 
 class DetectCommand {
@@ -36,6 +39,7 @@ class DetectCommand {
 
  private:
   DetectSettings settings_;
+  const CLI::Option* threads_option_ = nullptr;
 };
 
 }  // namespace discern::apps

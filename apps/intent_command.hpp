@@ -1,13 +1,19 @@
 #pragma once
 /// \file intent_command.hpp
-/// `discern intent [--data DIR|FILE...] [--regions 2,3,4] [--out DIR] [--seed S] ...`: the driver
+/// `discern intent [--data DIR|FILE...] [--regions 2,3,4] [-o DIR] [--seed S] ...`: the driver
 /// intent identification pipeline (apps/intent/intent_pipeline.hpp) with its report folder
 /// (apps/intent/intent_report.hpp): report.md, table1.csv, table2.csv, identification.csv,
-/// parameters.json, fig1.{png,svg}, fig2.{png,svg}. Progress on stderr stage by stage.
+/// parameters.json, fig1.{png,svg}, fig2.{png,svg}. Progress on stderr stage by stage; the
+/// tables on stdout, or one JSON object with --json (docs/cli.md).
+#include <cstdint>
+#include <string>
+
+#include "apps/cli_options.hpp"
 #include "apps/intent/intent_pipeline.hpp"
 
 namespace CLI {
 class App;
+class Option;
 }
 
 namespace discern::apps {
@@ -18,13 +24,18 @@ class IntentCommand {
   int run();
 
  private:
+  void addDataOptions(CLI::App& sub);
+  void addModelOptions(CLI::App& sub);
+  void checkOptions(const intent::IntentOptions& o) const;
   intent::IntentOptions options_;
   std::string split_states_ = "p_x";
-  std::string formulation_ = "sos1";
+  std::string formulation_ = kDefaultFormulation;
   std::string window_ = "all";
   std::string norm_ = "inf";
-  bool quiet_ = false, no_figures_ = false;
-  int vehicles_ = 0;
+  bool no_figures_ = false, json_ = false;
+  std::int64_t max_grid_points_ = 0;
+  LogSettings log_;
+  const CLI::Option* vehicles_option_ = nullptr;
 };
 
 }  // namespace discern::apps

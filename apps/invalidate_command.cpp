@@ -12,7 +12,9 @@
 #include "apps/cli_options.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/inclusion_model_json.hpp"
+#include "apps/json_output.hpp"
 #include "core/csv_table.hpp"
+#include "core/parallel.hpp"
 #include "core/error.hpp"
 #include "discrimination/invalidation.hpp"
 
@@ -69,23 +71,30 @@ CLI::App* InvalidateCommand::attach(CLI::App& app) {
   InvalidateSettings& s = settings_;
   sub->add_option("MODELS", s.models, "model set (JSON, docs/inclusion-model-json.md)")->required();
   sub->add_option("TRAJ", s.trajectory, "CSV of outputs y_t (header = output names)")->required();
-  auto* window = sub->add_option("--window", s.window, "sliding window length T (default 10)")
-                     ->check(CLI::PositiveNumber);
+  auto* window = sub->add_option("--window", s.window, "sliding window length T")
+                     ->transform(integerAtLeast(1))
+                     ->capture_default_str();
   sub->add_flag("--all-data", s.all_data, "use all data so far instead of a sliding window")
       ->excludes(window);
-  sub->add_option("--formulation", s.formulation, "sos1, bigm, hull or auto (default)")
-      ->check(CLI::IsMember({"sos1", "bigm", "hull", "auto"}));
-  sub->add_option("--threads", s.threads, "models checked in parallel (0 = one per core)")
-      ->check(CLI::NonNegativeNumber);
+  addFormulationOption(*sub, s.formulation);
+  addThreadsOption(*sub, s.threads, "models checked in parallel");
   addTimeLimitOption(*sub, s.time_limit, "seconds per MILP (a hit keeps the model consistent; default: none)");
   sub->add_flag("--json", s.json, "print one JSON object");
-  sub->add_flag("--quiet", s.quiet, "no progress on stderr");
-  sub->footer(std::string(kExitCodeHelp));
+  addLogOptions(*sub, s.log);
+  sub->footer(exitCodeHelp(
+      {{kExitSolved, "every answer proven"},
+       {kExitFailure, "an I/O or internal error"},
+       {kExitBadInput, "bad input: a malformed or missing model or trajectory file (the message "
+                       "names the file, the line or field), or a bad command line"},
+       {kExitLimit, "some MILP stopped at a limit (the model is kept consistent at that step)"},
+       {kExitNumerical, "some MILP stopped with numerical trouble"}}));
   return sub;
 }
 
 int InvalidateCommand::run() const {
   const InvalidateSettings& s = settings_;
+  applyLogSettings(s.log);
+  checkInputPath(s.trajectory);
   const std::vector<dd::InclusionModel> models = loadInclusionModelsJson(s.models);
   const TrajectoryCsv csv = readTrajectoryCsv(s.trajectory);
   dd::OnlineOptions opt;
@@ -93,16 +102,21 @@ int InvalidateCommand::run() const {
   opt.horizon.time_limit = s.time_limit;
   opt.window = s.all_data ? dd::Window::AllData : dd::Window::Sliding;
   opt.T = s.window;
-  opt.threads = s.threads;
-  // Each model reads its own output columns, so the models are run one at a time.
-  std::vector<dd::OnlineResult> results;
-  for (const dd::InclusionModel& m : models) {
-    if (!s.quiet)
-      opt.progress = [&m](const std::string& line) {
-        std::fprintf(stderr, "%s %s\n", m.name.c_str(), line.c_str());
+  // Each model reads its own output columns: one online run per model, the models in parallel
+  // (--threads), each run on one thread.
+  opt.threads = 1;
+  std::vector<dd::Matrix> outputs;
+  for (const dd::InclusionModel& m : models) outputs.push_back(outputsFor(m, csv, s.trajectory));
+  std::vector<dd::OnlineResult> results(models.size());
+  core::parallelForEach(static_cast<int>(models.size()), s.threads, [&](int l) {
+    dd::OnlineOptions own = opt;
+    const dd::InclusionModel& m = models[static_cast<std::size_t>(l)];
+    if (progressEnabled())
+      own.progress = [&m](const std::string& line) {
+        std::fprintf(stderr, "%s %s\n", core::printableText(m.name).c_str(), core::printableText(line).c_str());
       };
-    results.push_back(dd::runOnline({m}, outputsFor(m, csv, s.trajectory), opt));
-  }
+    results[static_cast<std::size_t>(l)] = dd::runOnline({m}, outputs[static_cast<std::size_t>(l)], own);
+  });
   int rc = kExitSolved;
   for (const dd::OnlineResult& r : results)
     for (const dd::SolveRecord& rec : r.records[0])
@@ -122,7 +136,7 @@ int InvalidateCommand::run() const {
     nlohmann::json out{{"models_file", s.models}, {"trajectory", s.trajectory}, {"steps", N},
                        {"window", s.all_data ? nlohmann::json("all") : nlohmann::json(s.window)},
                        {"models", list}, {"exit_code", rc}};
-    std::printf("%s\n", out.dump(2).c_str());
+    std::printf("%s\n", dumpJson(out).c_str());
     return rc;
   }
   fmt::print("{:>6}", "t");

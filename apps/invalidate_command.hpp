@@ -1,13 +1,14 @@
 #pragma once
 /// \file invalidate_command.hpp
 /// `discern invalidate MODELS.json TRAJ.csv [--window T | --all-data] [--formulation F]
-///  [--threads K] [--time-limit S] [--json] [--quiet]`: Algorithm 4 at every step of a measured
+///  [--threads K] [--time-limit S] [--json] [--log-level L | --quiet]`: Algorithm 4 at every step of a measured
 /// output trajectory (discrimination/invalidation.hpp): the flag of each model per step (1
 /// consistent, 0 invalidated) and t_max, the step at which it was invalidated. TRAJ.csv has a
 /// header naming the outputs (the model file's output names; other columns are ignored), one
 /// row per step; an empty cell is an output not measured at that step.
 #include <string>
 
+#include "apps/cli_options.hpp"
 #include "core/model.hpp"
 
 namespace CLI {
@@ -21,11 +22,11 @@ struct InvalidateSettings {
   std::string trajectory;
   int window = 10;
   bool all_data = false;
-  std::string formulation = "auto";
+  std::string formulation = kDefaultFormulation;
   int threads = 0;
   double time_limit = core::kInf;  ///< seconds per MILP; +infinity: none
   bool json = false;
-  bool quiet = false;
+  LogSettings log;  ///< --log-level, --quiet
 };
 
 class InvalidateCommand {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <map>
+#include <limits>
 #include <new>
 #include <optional>
 #include <span>
@@ -19,6 +19,7 @@
 
 #include "apps/cli_options.hpp"
 #include "apps/exit_codes.hpp"
+#include "apps/json_output.hpp"
 #include "apps/solution_writer.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -68,16 +69,6 @@ class SigintGuard {
   bool installed_ = false;
 };
 
-const std::map<std::string, core::LogLevel>& logLevels() {
-  static const std::map<std::string, core::LogLevel> levels{
-      {"quiet", core::LogLevel::Quiet}, {"error", core::LogLevel::Error},
-      {"warning", core::LogLevel::Warning}, {"info", core::LogLevel::Info},
-      {"debug", core::LogLevel::Debug}, {"0", core::LogLevel::Quiet},
-      {"1", core::LogLevel::Error}, {"2", core::LogLevel::Warning},
-      {"3", core::LogLevel::Info}, {"4", core::LogLevel::Debug}};
-  return levels;
-}
-
 /// The ASCII lower case of s (CLI11 matched the choices ignoring case).
 std::string lowercase(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -126,8 +117,8 @@ milp::Options milpOptions(const SolveSettings& s) {
   o.feasibility_mode = s.feasibility;
   if (s.no_superbasic_start) o.zero_start_rounding = false;
   // milp prints a progress line every few seconds (nodes, open nodes, incumbent, bound, time)
-  // and each new incumbent on stderr; off with --log-level quiet or error.
-  o.verbosity = core::logEnabled(core::LogLevel::Warning) ? 1 : 0;
+  // and each new incumbent on stderr; off with --quiet (or --log-level error or quiet).
+  o.verbosity = progressEnabled() ? 1 : 0;
   o.interrupt = &g_interrupted;
   return o;
 }
@@ -171,7 +162,7 @@ struct SolveReport {
   core::Status status = core::Status::NotSolved;
   bool has_objective = false;  ///< a primal feasible point with its objective
   double objective = 0.0;
-  bool has_point = false;      ///< a point to write with --solution
+  bool has_point = false;      ///< a point to write with -o/--out
   std::span<const double> x;
   std::int64_t iterations = 0;
   const milp::Result* milp = nullptr;  ///< the tree's numbers, for a MILP
@@ -215,21 +206,21 @@ nlohmann::json finiteOrNull(double v) {
   return nullptr;
 }
 
-/// Writes --solution OUT when the run has a primal feasible point; returns the note printed about
+/// Writes -o/--out OUT when the run has a primal feasible point; returns the note printed about
 /// it. A failed write leaves no partial file (temp + rename) and makes the run fail (exit 1).
 std::string writeSolutionIfAny(const SolveSettings& s, const core::Model& model, SolveReport& rep) {
   if (s.solution_path.empty()) return {};
   if (!rep.has_point || rep.x.size() != static_cast<std::size_t>(model.numColumns())) {
     const std::string note = fmt::format("not written: status {} has no feasible point",
                                          core::toString(rep.status));
-    std::fprintf(stderr, "discern solve: warning: solution %s\n", note.c_str());
+    warning("solve", "solution " + note);
     return note;
   }
   try {
     writeSolutionFile(s.solution_path, s.file, model, rep.status, rep.objective, rep.x);
     return fmt::format("written to {}", s.solution_path);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "discern solve: error: solution %s\n", e.what());
+    std::fprintf(stderr, "discern solve: error: solution %s\n", core::printableText(e.what()).c_str());
     rep.exit_code = kExitFailure;
     return fmt::format("FAILED: {}", e.what());
   }
@@ -271,7 +262,7 @@ void printJson(const SolveSettings& s, const core::Model& model, const SolveRepo
       rep.verification ? nlohmann::json(rep.verification->summary) : nlohmann::json(nullptr);
   if (!s.solution_path.empty()) j["solution"] = rep.solution_note;
   j["exit_code"] = rep.exit_code;
-  std::printf("%s\n", j.dump(2).c_str());
+  std::printf("%s\n", dumpJson(j).c_str());
 }
 
 void printText(const SolveSettings& s, const core::Model& model, const SolveReport& rep) {
@@ -337,18 +328,18 @@ int solveAndReport(const SolveSettings& s, const core::Model& model, const core:
   std::fflush(stdout);
   if (rep.verification && rep.verification->ran && !rep.verification->ok)
     std::fprintf(stderr, "discern solve: verification failed: %s\n",
-                 rep.verification->summary.c_str());
+                 core::printableText(rep.verification->summary).c_str());
   return rep.exit_code;
 }
 
 void printError(const SolveSettings& s, const std::string& status, const std::string& message,
                 int code) {
-  std::fprintf(stderr, "discern solve: error: %s\n", message.c_str());
+  std::fprintf(stderr, "discern solve: error: %s\n", core::printableText(message).c_str());
   if (s.json) {
     nlohmann::json j{{"file", s.file},     {"status", status}, {"error", message},
                      {"objective", nullptr}, {"iterations", 0},  {"seconds", 0.0},
                      {"verified", false},  {"exit_code", code}};
-    std::printf("%s\n", j.dump().c_str());
+    std::printf("%s\n", dumpJson(j, -1).c_str());
   }
 }
 
@@ -359,64 +350,84 @@ CLI::App* SolveCommand::attach(CLI::App& app) {
       "solve",
       "Solve the LP or MILP in an MPS file (.mps, .mps.gz; also CPLEX LP: .lp, .lp.gz); integer "
       "columns, SOS sets or indicator constraints in the file select branch-and-bound");
-  sub->add_option("FILE", settings_.file, "MPS file (free or fixed format; gzip'd files too)")
+  SolveSettings& s = settings_;
+  sub->add_option("FILE", s.file, "MPS file (free or fixed format; gzip'd files too)")
       ->required();
-  addTimeLimitOption(*sub, settings_.time_limit, "Time limit of the solve in seconds (default: none)");
-  sub->add_flag("--verify", settings_.verify,
+  addTimeLimitOption(*sub, s.time_limit, "Time limit of the solve in seconds (default: none)");
+  sub->add_flag("--verify", s.verify,
                 "Check the result with the independent certificate checker (MILP: the point "
                 "against the original model: bounds, rows, integrality, every SOS and indicator "
                 "constraint, objective); exit 1 if it fails");
-  sub->add_flag("--json", settings_.json,
+  sub->add_flag("--json", s.json,
                 "Print one JSON object (status, objective, iterations, seconds, verified, ...; "
                 "MILP adds nodes, gap, bound)");
-  sub->add_flag("--feasibility", settings_.feasibility,
-                "MILP: stop at the first verified feasible point (status feasible, exit 0); "
-                "infeasible only after the whole tree is explored");
-  sub->add_option("--node-limit", settings_.node_limit,
-                  "MILP: stop after N branch-and-bound nodes (status node_limit, exit 3)")
-      ->check(CLI::NonNegativeNumber);
-  sub->add_option("--gap", settings_.gap,
-                  "MILP: stop when (incumbent - bound) <= G * max(1, |incumbent|) (default 1e-6)")
-      ->check(CLI::NonNegativeNumber);
-  sub->add_option("--solution", settings_.solution_path,
-                  "Write the column values to this file (atomically: no partial file on error)");
-  sub->add_option("--log-level", settings_.log_level,
-                  "quiet, error, warning, info or debug (or 0-4); logs go to stderr")
-      ->check(CLI::IsMember(logLevels(), CLI::ignore_case))
-      ->capture_default_str();
-  sub->add_flag("--no-presolve", settings_.no_presolve, "Switch the presolve off");
-  sub->add_flag("--no-scale", settings_.no_scale, "Switch the scaling off");
-  sub->add_flag("--no-superbasic-start", settings_.no_superbasic_start,
+  addOutOption(*sub, s.solution_path,
+               "Write the column values to this file (atomically: no partial file on error)");
+  addLogOptions(*sub, s.log);
+  milp_options_.push_back(sub->add_flag(
+      "--feasibility", s.feasibility,
+      "MILP: stop at the first verified feasible point (status feasible, exit 0); "
+      "infeasible only after the whole tree is explored"));
+  milp_options_.push_back(
+      sub->add_option("--node-limit", s.node_limit,
+                      "MILP: stop after N branch-and-bound nodes (status node_limit, exit 3)")
+          ->transform(integerAtLeast(0, std::numeric_limits<std::int64_t>::max())));
+  milp_options_.push_back(
+      sub->add_option("--gap", s.gap,
+                      "MILP: stop when (incumbent - bound) <= G * max(1, |incumbent|) (default 1e-6)")
+          ->check(numberAtLeast(0.0)));
+  sub->add_flag("--no-presolve", s.no_presolve, "Switch the presolve off");
+  sub->add_flag("--no-scale", s.no_scale, "Switch the scaling off");
+  sub->add_flag("--no-superbasic-start", s.no_superbasic_start,
                 "Cold starts of the dual simplex: the columns without cost start at a bound, "
                 "never at 0 inside their bounds (lp/superbasic_push.hpp); for a MILP also "
                 "no zero-start rounding at the root");
-  sub->add_option("--algorithm", settings_.algorithm,
+  sub->add_option("--algorithm", s.algorithm,
                   "Simplex method of the cold-start LP (for a MILP: its root LP): dual, or primal "
                   "(primal phase 1 on the sum of infeasibilities, then primal phase 2)")
       ->check(CLI::IsMember({"dual", "primal"}, CLI::ignore_case))
       ->capture_default_str();
-  sub->add_option("--basis-update", settings_.basis_update,
+  sub->add_option("--basis-update", s.basis_update,
                   "How the basis LU follows the pivots between refactorizations: forrest-tomlin "
                   "(U changed in place plus a row eta) or product-form (an eta column per pivot)")
       ->check(CLI::IsMember({"forrest-tomlin", "product-form"}, CLI::ignore_case))
       ->capture_default_str();
-  sub->add_option("--pricing", settings_.pricing,
+  sub->add_option("--pricing", s.pricing,
                   "Dual simplex pricing (CHUZR) of the LP and of a MILP's node LPs: steepest-edge "
                   "(exact weights, one more FTRAN per iteration), devex (approximate weights) or "
                   "dantzig")
       ->check(CLI::IsMember({"steepest-edge", "devex", "dantzig"}, CLI::ignore_case))
       ->capture_default_str();
-  sub->footer(std::string(kExitCodeHelp));
+  sub->footer(exitCodeHelp(
+      {{kExitSolved, "solved to a proven status: optimal, infeasible, unbounded (a MILP with "
+                     "--feasibility: also feasible)"},
+       {kExitFailure, "--verify found a wrong answer, the solver gave no proven status, or the "
+                      "solution file could not be written"},
+       {kExitBadInput, "bad input: a malformed or missing file (the message names file, line, "
+                       "field), or a bad command line"},
+       {kExitLimit, "a time, iteration or node limit was hit, or the solve was interrupted "
+                    "(SIGINT: the best result so far is reported, status interrupted)"},
+       {kExitNumerical, "numerical trouble"}}));
   return sub;
+}
+
+/// Warnings for the MILP options on a model without integer columns, SOS sets or indicators.
+void SolveCommand::warnUnusedOptions(const core::Model& model) const {
+  if (model.isMip()) return;
+  for (const CLI::Option* o : milp_options_)
+    warnIfGiven(o, "solve", o->get_name() + " has no effect: " + settings_.file +
+                                " is an LP (no integer columns, SOS sets or indicator constraints)");
 }
 
 int SolveCommand::run() const {
   const SolveSettings& s = settings_;
   try {
-    core::setLogLevel(logLevels().at(lowercase(s.log_level)));
+    applyLogSettings(s.log);
     const core::Stopwatch whole;
     checkInputPath(s.file);
+    checkOutputPath(s.solution_path, {s.file});
     const core::Model model = readModel(s.file);
+    warnUnusedOptions(model);
     return solveAndReport(s, model, whole, whole.seconds());
   } catch (const core::InputError& e) {
     printError(s, "input_error", e.what(), kExitBadInput);

@@ -14,11 +14,14 @@
 /// \endcode
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "apps/cli_options.hpp"
 #include "core/model.hpp"
 
 namespace CLI {
 class App;
+class Option;
 }
 
 namespace discern::apps {
@@ -28,8 +31,8 @@ struct SolveSettings {
   double time_limit = core::kInf;  ///< seconds; +infinity: none
   bool verify = false;
   bool json = false;
-  std::string solution_path;
-  std::string log_level = "warning";
+  std::string solution_path;  ///< -o/--out
+  LogSettings log;
   bool no_presolve = false;
   bool no_scale = false;
   bool no_superbasic_start = false;  ///< lp::Options::superbasic_start off
@@ -55,7 +58,9 @@ class SolveCommand {
   const SolveSettings& settings() const { return settings_; }
 
  private:
+  void warnUnusedOptions(const core::Model& model) const;
   SolveSettings settings_;
+  std::vector<const CLI::Option*> milp_options_;  ///< --feasibility, --node-limit, --gap
 };
 
 }  // namespace discern::apps

@@ -128,14 +128,14 @@ if(TARGET discern)
   file(GLOB _malformed CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/malformed/*.mps)
   foreach(_fixture IN LISTS _malformed)
     get_filename_component(_name ${_fixture} NAME_WE)
-    discern_cli_test(malformed.${_name} "solve|${_fixture}|--solution|${_cli_out}/${_name}.sol"
+    discern_cli_test(malformed.${_name} "solve|${_fixture}|-o|${_cli_out}/${_name}.sol"
       EXPECT_RC 2 FIXTURE ${_fixture} ABSENT_FILE ${_cli_out}/${_name}.sol)
   endforeach()
   # Malformed CPLEX LP-format files: the same checks ("\* expect-error:" in each fixture).
   file(GLOB _malformed_lp CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/malformed/*.lp)
   foreach(_fixture IN LISTS _malformed_lp)
     get_filename_component(_name ${_fixture} NAME_WE)
-    discern_cli_test(malformed_lp.${_name} "solve|${_fixture}|--solution|${_cli_out}/${_name}_lp.sol"
+    discern_cli_test(malformed_lp.${_name} "solve|${_fixture}|-o|${_cli_out}/${_name}_lp.sol"
       EXPECT_RC 2 FIXTURE ${_fixture} ABSENT_FILE ${_cli_out}/${_name}_lp.sol)
   endforeach()
   # Fixed MPS with blanks in names and blank set names, and its free-MPS twin: the same verified
@@ -162,7 +162,7 @@ if(TARGET discern)
   # The shipped demo LP: optimal, objective 27, certificate verified, solution written.
   discern_cli_test(demo_verify "solve|${_demo}|--verify|--json"
     EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON" JSON_NEAR "objective=27")
-  discern_cli_test(demo_text "solve|${_demo}|--verify|--solution|${_cli_out}/demo.sol"
+  discern_cli_test(demo_text "solve|${_demo}|--verify|-o|${_cli_out}/demo.sol"
     EXPECT_RC 0 STDOUT_REGEX "status +optimal.*objective +27.*iterations.*time.*verified +yes"
     FILE ${_cli_out}/demo.sol FILE_REGEX "X1 (4|3\\.9999[0-9]*|4\\.0000[0-9]*)\n.*X2 (6|5\\.9999[0-9]*|6\\.0000[0-9]*)\n.*X4 -(3|2\\.9999[0-9]*|3\\.0000[0-9]*)\n")
   discern_cli_test(demo_no_presolve_no_scale "solve|${_demo}|--no-presolve|--no-scale|--verify|--json"
@@ -197,20 +197,20 @@ if(TARGET discern)
     discern_cli_test(demo_lp_format "solve|${CMAKE_CURRENT_SOURCE_DIR}/cli/demo.lp|--verify|--json"
       EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON|rows=5" JSON_NEAR "objective=27")
   endif()
-  discern_cli_test(unwritable_solution "solve|${_demo}|--solution|${_cli_out}/no_dir/x.sol"
-    EXPECT_RC 1 STDERR_REGEX "no_dir/x\\.sol" ABSENT_FILE ${_cli_out}/no_dir/x.sol)
+  discern_cli_test(unwritable_solution "solve|${_demo}|-o|${_cli_out}/no_dir/x.sol"
+    EXPECT_RC 2 STDERR_REGEX "no_dir/x\\.sol: cannot write file: the folder .*no_dir does not exist" ABSENT_FILE ${_cli_out}/no_dir/x.sol)
   if(NOT netlib IN_LIST DISCERN_MISSING_DATA_SETS)
     discern_cli_test(netlib_afiro_gz "solve|${DISCERN_DATA_DIR}/netlib/afiro.mps.gz|--verify|--json"
       EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON|rows=27|columns=32"
       JSON_NEAR "objective=-464.753142857")
-    discern_cli_test(time_limit_hit "solve|${DISCERN_DATA_DIR}/netlib/dfl001.mps.gz|--time-limit|0.001|--json|--solution|${_cli_out}/dfl001.sol"
+    discern_cli_test(time_limit_hit "solve|${DISCERN_DATA_DIR}/netlib/dfl001.mps.gz|--time-limit|0.001|--json|-o|${_cli_out}/dfl001.sol"
       EXPECT_RC 3 JSON_EXPECT "status=time_limit|exit_code=3|objective=null" ABSENT_FILE ${_cli_out}/dfl001.sol)
   else()
     discern_data_skip(cli.netlib netlib)
   endif()
   # MILP through `discern solve` (integer columns or SOS sets in the file select milp::solve).
   set(_knap ${CMAKE_CURRENT_SOURCE_DIR}/cli/knapsack.mps)
-  discern_cli_test(milp_knapsack "solve|${_knap}|--verify|--json|--solution|${_cli_out}/knapsack.sol"
+  discern_cli_test(milp_knapsack "solve|${_knap}|--verify|--json|-o|${_cli_out}/knapsack.sol"
     EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON|problem_type=milp|integers=8|exit_code=0"
     JSON_NEAR "objective=31|bound=31|gap=0" STDOUT_REGEX "\"nodes\": [1-9]"
     JSON_KEYS "nodes|gap|bound|open_nodes|iterations"
@@ -219,7 +219,7 @@ if(TARGET discern)
     EXPECT_RC 0 STDOUT_REGEX "status +optimal.*objective +31\n.*bound +31\n.*gap.*nodes +[1-9].*verified +yes")
   discern_cli_test(milp_feasibility "solve|${_knap}|--feasibility|--verify|--json"
     EXPECT_RC 0 JSON_EXPECT "status=feasible|verified=ON|exit_code=0" JSON_KEYS "objective|nodes")
-  discern_cli_test(milp_infeasible "solve|${CMAKE_CURRENT_SOURCE_DIR}/cli/infeasible_parity.mps|--verify|--json|--solution|${_cli_out}/parity.sol"
+  discern_cli_test(milp_infeasible "solve|${CMAKE_CURRENT_SOURCE_DIR}/cli/infeasible_parity.mps|--verify|--json|-o|${_cli_out}/parity.sol"
     EXPECT_RC 0 JSON_EXPECT "status=infeasible|objective=null|exit_code=0|undecided_nodes=0"
     ABSENT_FILE ${_cli_out}/parity.sol)
   discern_cli_test(milp_infeasible_feasibility "solve|${CMAKE_CURRENT_SOURCE_DIR}/cli/infeasible_parity.mps|--feasibility|--json"

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <filesystem>
 #include <random>
+#include <utility>
+
+#include <fmt/format.h>
 
 #include "core/error.hpp"
 
@@ -167,11 +170,38 @@ void fillNeighbours(const std::vector<SimVehicle>& veh, const std::vector<Presen
 
 }  // namespace
 
-HighdRecording generateHighway(const HighwayOptions& o, int r) {
-  if (o.vehicles < 1 || o.lanes < 2 || o.frame_rate <= 0 || o.road_length <= 0 || o.lane_width <= 0 ||
-      o.v_min <= 0 || o.v_max < o.v_min || o.duration_min <= 0 || o.duration_max < o.duration_min)
-    throw core::InputError("generate-highway: inconsistent options (vehicles >= 1, lanes >= 2, positive rates, "
-                           "lengths and speeds, min <= max)");
+void checkHighwayOptions(const HighwayOptions& o) {
+  auto require = [](bool ok, const char* option, const std::string& what) {
+    if (!ok) throw core::InputError({}, 0, option, what);
+  };
+  require(o.vehicles >= 1, "--vehicles", "expected an integer >= 1, got " + std::to_string(o.vehicles));
+  require(o.recordings >= 1, "--recordings", "expected an integer >= 1, got " + std::to_string(o.recordings));
+  require(o.lanes >= 2, "--lanes", "expected an integer >= 2, got " + std::to_string(o.lanes));
+  for (const auto& [value, option] : {std::pair{o.frame_rate, "--frame-rate"}, {o.road_length, "--road-length"},
+                                      {o.lane_width, "lane_width"}, {o.v_min, "--v-min"}, {o.v_max, "--v-max"},
+                                      {o.duration_min, "--duration-min"}, {o.duration_max, "--duration-max"},
+                                      {o.entry_spacing, "entry_spacing"}})
+    require(std::isfinite(value) && value > 0, option, "expected a finite number > 0");
+  for (const auto& [value, option] : {std::pair{o.pos_noise, "--pos-noise"}, {o.vel_noise, "--vel-noise"},
+                                      {o.acc_noise, "acc_noise"}})
+    require(std::isfinite(value) && value >= 0, option, "expected a finite number >= 0");
+  require(o.v_min <= o.v_max, "--v-min", "must be <= --v-max");
+  require(o.duration_min <= o.duration_max, "--duration-min", "must be <= --duration-max");
+}
+
+HighwaySize estimateHighwaySize(const HighwayOptions& o) {
+  constexpr double kRowText = 160.0;  // bytes of a line of NN_tracks.csv
+  constexpr double kSimulated = 6 * sizeof(double) + sizeof(int) + sizeof(Present);  // per frame of a vehicle
+  HighwaySize size;
+  const double frames_per_vehicle = std::ceil(o.road_length / (0.9 * o.v_min) * o.frame_rate) + 1.0;
+  size.rows_per_recording = static_cast<double>(o.vehicles) * frames_per_vehicle;
+  size.memory_bytes = size.rows_per_recording * (sizeof(HighdTrackRow) + kRowText + kSimulated);
+  size.disk_bytes = size.rows_per_recording * kRowText * o.recordings;
+  return size;
+}
+
+HighdRecording generateHighway(const HighwayOptions& o, int r, const HighwayProgress& progress) {
+  checkHighwayOptions(o);
   Random rnd(o.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(r));
   const Geometry g = geometry(o);
   std::vector<SimVehicle> veh;
@@ -181,6 +211,8 @@ HighdRecording generateHighway(const HighwayOptions& o, int r) {
     const int entry = 1 + static_cast<int>(std::lround((i * o.entry_spacing + rnd.uniform(0.0, 0.5 * o.entry_spacing)) *
                                                        o.frame_rate));
     veh.push_back(simulate(o, rnd, i + 1, plan, direction, entry));
+    if (progress && (i + 1) % 1000 == 0)
+      progress(fmt::format("recording {}: {} / {} vehicles simulated", r, i + 1, o.vehicles));
   }
   int last_frame = 0;
   for (const SimVehicle& v : veh) last_frame = std::max(last_frame, v.entry_frame + static_cast<int>(v.s.size()) - 1);
@@ -244,15 +276,23 @@ HighdRecording generateHighway(const HighwayOptions& o, int r) {
     m.min_dhw = min_dhw < 1e300 ? min_dhw : -1;
     rec.meta.total_driven_distance += m.traveled_distance;
     rec.tracks_meta.push_back(m);
+    if (progress && (i + 1) % 1000 == 0)
+      progress(fmt::format("recording {}: rows of {} / {} vehicles", r, i + 1, veh.size()));
   }
   return rec;
 }
 
-int writeHighway(const std::string& dir, const HighwayOptions& o) {
+int writeHighway(const std::string& dir, const HighwayOptions& o, const HighwayProgress& progress) {
+  checkHighwayOptions(o);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw core::InputError(dir, 0, {}, "cannot create folder: " + ec.message());
-  for (int r = 1; r <= o.recordings; ++r) writeHighdRecording(dir, generateHighway(o, r));
+  for (int r = 1; r <= o.recordings; ++r) {
+    const HighdRecording rec = generateHighway(o, r, progress);
+    if (progress) progress(fmt::format("recording {}: writing {} rows", r, rec.rows.size()));
+    writeHighdRecording(dir, rec);
+    if (progress) progress(fmt::format("recording {} / {} written", r, o.recordings));
+  }
   return 3 * o.recordings;
 }
 

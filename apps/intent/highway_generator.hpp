@@ -22,6 +22,7 @@
 /// columns (preceding/following, left/right preceding/alongside/following) from the vehicles
 /// present in the same frame; dhw/thw/ttc to the preceding vehicle (0 if none).
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "apps/intent/highd_format.hpp"
@@ -54,10 +55,29 @@ struct HighwayOptions {
   double car_length_min = 4.2, car_length_max = 5.0, car_width_min = 1.75, car_width_max = 2.0;
 };
 
-/// The recording number `r` (1-based) of the data set.
-HighdRecording generateHighway(const HighwayOptions& options, int r = 1);
+/// Progress of the generator: a line such as "recording 1 / 2: 400 / 1500 vehicles simulated".
+using HighwayProgress = std::function<void(const std::string&)>;
+
+/// The recording number `r` (1-based) of the data set. Throws core::InputError on inconsistent
+/// options (checkHighwayOptions).
+HighdRecording generateHighway(const HighwayOptions& options, int r = 1, const HighwayProgress& progress = {});
 
 /// Writes every recording into `dir` (created if needed); returns the number of files written.
-int writeHighway(const std::string& dir, const HighwayOptions& options);
+int writeHighway(const std::string& dir, const HighwayOptions& options, const HighwayProgress& progress = {});
+
+/// Throws core::InputError naming the option for inconsistent options: counts below 1 (2 lanes),
+/// rates, lengths, speeds and durations not > 0, noise bounds < 0, a minimum above its maximum.
+void checkHighwayOptions(const HighwayOptions& options);
+
+/// The size of the data set before it is generated. A recording is built whole in memory (its
+/// vehicles, the rows, the text of NN_tracks.csv) before it is written. A vehicle stays on the
+/// road for at most road_length / v_low seconds, v_low = 0.9 v_min (the speed controller and
+/// the intent term move v by less than that over a pass), one row per frame.
+struct HighwaySize {
+  double rows_per_recording = 0.0;
+  double memory_bytes = 0.0;  ///< peak memory of one recording
+  double disk_bytes = 0.0;    ///< the files of every recording
+};
+HighwaySize estimateHighwaySize(const HighwayOptions& options);
 
 }  // namespace discern::apps::intent

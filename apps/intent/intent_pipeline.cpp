@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <mutex>
 #include <utility>
 
 #include <fmt/format.h>
@@ -16,17 +17,28 @@ namespace discern::apps::intent {
 namespace dd = discern::discrimination;
 namespace {
 
-/// Progress on stderr: "[intent] stage: what (elapsed 12.3 s)".
+/// Progress on stderr: "[intent 12.3 s] stage: what".
 class Progress {
  public:
   explicit Progress(const IntentOptions& o) : fn_(o.progress) {}
   void operator()(const std::string& stage, const std::string& what) const {
     if (fn_) fn_(fmt::format("[intent {:7.1f} s] {}: {}", watch_.seconds(), stage, what));
   }
+  /// The same, at most one line per `period` seconds (for work that reports every MILP).
+  void throttled(double period, const std::string& stage, const std::string& what) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const double now = watch_.seconds();
+    if (now - last_ < period) return;
+    last_ = now;
+    (*this)(stage, what);
+  }
+  bool enabled() const { return static_cast<bool>(fn_); }
 
  private:
   std::function<void(const std::string&)> fn_;
   core::Stopwatch watch_;
+  mutable std::mutex mutex_;
+  mutable double last_ = -1e300;
 };
 
 /// Adds the seconds of a stage to run.stages when the scope ends.
@@ -168,6 +180,12 @@ void detection(IntentRun& run, const Progress& progress) {
   for (std::size_t n = 0; n < o.regions.size(); ++n)
     for (std::size_t p = 0; p < pairs.size(); ++p) {
       const auto& m = run.models[n];
+      // Each transit search solves one MILP per T tried, long ones at a fine dt: a line every
+      // progress_seconds.
+      if (progress.enabled())
+        dt.progress = [&, n](const std::string& line) {
+          progress.throttled(o.progress_seconds, "transit", fmt::format("N={} {}", o.regions[n], line));
+        };
       run.pairs[p].transit.push_back(dd::pairTransitTime(m[pairs[p].first], m[pairs[p].second], dt));
       progress("transit", fmt::format("N={} pair {}&{}: {} steps{}", o.regions[n],
                                       intentModel(static_cast<Intent>(pairs[p].first)),

@@ -18,6 +18,7 @@
 #include "apps/intent/intent_abstraction.hpp"
 #include "apps/intent/intent_samples.hpp"
 #include "apps/intent/intent_windows.hpp"
+#include "core/model.hpp"
 #include "discrimination/detectability.hpp"
 #include "discrimination/inclusion_model.hpp"
 #include "discrimination/invalidation.hpp"
@@ -38,15 +39,17 @@ struct IntentOptions {
   /// residual bound 1/2 a_max dt^2 with a_max = w_pos_factor * the largest |a| of the training data.
   double w_pos = -1.0, w_pos_factor = 1.25;
   double w_vel = 0.02;
-  int t_max = 150;                ///< largest T of the detection searches
-  discrimination::Formulation formulation = discrimination::Formulation::Sos1;
-  double milp_time_limit = 5.0;   ///< per MILP
+  int t_max = 256;                ///< largest T of the detection searches (as `discern detect`)
+  discrimination::Formulation formulation = discrimination::Formulation::Auto;  ///< as `discern detect`
+  double milp_time_limit = core::kInf;  ///< seconds per MILP; +infinity: none
   discrimination::Window online_window = discrimination::Window::AllData;
-  int threads = 2;
+  int threads = 0;                ///< 0: all cores
   std::string export_mps_dir;     ///< "" = none; else every MILP is written there (MPS)
   bool figures = true;
   /// Progress lines (stage, how far, elapsed); empty = silent.
   std::function<void(const std::string&)> progress;
+  /// Seconds between the lines of a stage that reports every MILP (the transit times).
+  double progress_seconds = 5.0;
 };
 
 struct PairTable {

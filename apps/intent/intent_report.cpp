@@ -1,5 +1,4 @@
 #include "apps/intent/intent_report.hpp"
-#include "apps/text_file.hpp"
 
 #include <filesystem>
 
@@ -8,6 +7,9 @@
 
 #include "apps/gnuplot.hpp"
 #include "apps/intent/intent_figures.hpp"
+#include "apps/json_number.hpp"
+#include "apps/json_output.hpp"
+#include "apps/text_file.hpp"
 #include "core/error.hpp"
 
 namespace discern::apps::intent {
@@ -24,6 +26,13 @@ int paperColumn(int regions) {
   return -1;
 }
 
+/// The delimiter row of a Markdown (GFM) table: one "---|" per column after the leading '|'.
+std::string separatorRow(std::size_t columns) {
+  std::string s = "|";
+  for (std::size_t c = 0; c < columns; ++c) s += "---|";
+  return s + "\n";
+}
+
 double cpuSum(const IntentRun& run) {
   double s = 0;
   for (const PairTable& p : run.pairs)
@@ -33,6 +42,13 @@ double cpuSum(const IntentRun& run) {
 
 std::string tString(const discrimination::PairResult& d) {
   return d.detected ? std::to_string(d.T) + (d.minimal ? "" : "*") : fmt::format("> {}", d.t_max);
+}
+
+/// The transit time: exact, an upper bound ("<= T": some smaller T was unknown), or a lower bound
+/// (">= T": no T up to t_max was proven without a behaviour).
+std::string transitString(const discrimination::TransitResult& t) {
+  if (!t.bounded) return fmt::format(">= {}", t.T);
+  return t.exact ? std::to_string(t.T) : fmt::format("<= {}", t.T);
 }
 
 std::string modelList(const std::vector<int>& valid) {
@@ -49,7 +65,7 @@ std::string tableOneText(const IntentRun& run) {
                   " s), domain transit time, CPU time; paper's values in brackets\n\n";
   s += "| pair | | " ;
   for (int n : R) s += fmt::format("N = {} | ", n);
-  s += "\n|---|---|" + std::string(R.size() * 4, '-') + "\n";
+  s += "\n" + separatorRow(2 + R.size());
   for (std::size_t p = 0; p < run.pairs.size(); ++p) {
     const PairTable& pt = run.pairs[p];
     std::string rowT = fmt::format("| {} | T (steps) [paper] | ", kPairNames[p]);
@@ -59,12 +75,13 @@ std::string tableOneText(const IntentRun& run) {
       const auto& d = pt.detect[n];
       rowT += tString(d) + (c >= 0 ? fmt::format(" [{}]", PaperTables::kT[p][c]) : "") + " | ";
       rowS += (d.detected ? fmt::format("{:.2f}", d.T * run.dt) : "-") + " | ";
-      rowX += (pt.transit[n].bounded ? std::to_string(pt.transit[n].T) : fmt::format(">= {}", pt.transit[n].T)) + " | ";
+      rowX += transitString(pt.transit[n]) + " | ";
       rowC += fmt::format("{:.2f}", d.seconds) + (c >= 0 ? fmt::format(" [{}]", PaperTables::kTCpu[p][c]) : "") + " | ";
     }
     s += rowT + "\n" + rowS + "\n" + rowX + "\n" + rowC + "\n";
   }
-  s += fmt::format("\nTable I CPU time, all {} searches: {:.2f} s. (* = an unknown answer left T not proven minimal)\n",
+  s += fmt::format("\nTable I CPU time, all {} searches: {:.2f} s. (* = an unknown answer left T not proven minimal; "
+                   "transit \"<= T\": an upper bound for the same reason)\n",
                    run.pairs.size() * R.size(), cpuSum(run));
   return s;
 }
@@ -76,7 +93,7 @@ std::string tableTwoText(const IntentRun& run) {
                   std::string(run.options.online_window == discrimination::Window::AllData ? "all data so far" : "sliding window") +
                   "); paper's values in brackets\n\n| model | | ";
   for (int n : R) s += fmt::format("N = {} | ", n);
-  s += "\n|---|---|" + std::string(R.size() * 4, '-') + "\n";
+  s += "\n" + separatorRow(2 + R.size());
   for (int i = 0; i < kIntents; ++i) {
     const OnlineTrace& tr = run.online[i];
     std::string rowT = fmt::format("| {} | t_max (steps) [paper] | ", kModelNames[i]);
@@ -97,7 +114,7 @@ std::string tableTwoText(const IntentRun& run) {
 std::string identificationText(const IntentRun& run, ReportSummary* sum) {
   const auto& R = run.options.regions;
   std::string s = "IDENTIFICATION of every held-out test trajectory (Thm 2 on the whole trajectory, each model)\n\n"
-                  "| N | model | trajectories | correct | ambiguous | wrong |\n|---|---|---|---|---|---|\n";
+                  "| N | model | trajectories | correct | ambiguous | wrong |\n" + separatorRow(6);
   for (std::size_t n = 0; n < R.size(); ++n)
     for (int i = 0; i < kIntents; ++i) {
       int c = 0, a = 0, w = 0;
@@ -118,7 +135,7 @@ std::string abstractionText(const IntentRun& run) {
   const auto& R = run.options.regions;
   std::string s = "| model | function | samples | after Alg. 1 | L (scaled) | eps_q (scaled) |";
   for (int n : R) s += fmt::format(" band N={} (mean / max) |", n);
-  s += " largest soundness violation |\n|---|---|---|---|---|---|" + std::string(R.size() * 4 + 4, '-') + "\n";
+  s += " largest soundness violation |\n" + separatorRow(7 + R.size());
   for (int i = 0; i < kIntents; ++i)
     for (const FunctionModel* g : run.functions[i].all()) {
       const FunctionModel& f = *g;
@@ -154,7 +171,7 @@ nlohmann::json parametersJson(const IntentRun& run) {
                       {"lipschitz_factor", o.abstraction.lipschitz_factor}};
   j["t_max"] = o.t_max;
   j["formulation"] = discrimination::toString(o.formulation);
-  j["milp_time_limit_s"] = o.milp_time_limit;
+  j["milp_time_limit_s"] = jsonNumber(o.milp_time_limit);  // "inf": none
   j["online_window"] = o.online_window == discrimination::Window::AllData ? "all" : "sliding";
   j["threads"] = o.threads;
   if (o.data.empty()) {
@@ -259,8 +276,8 @@ ReportSummary writeIntentReport(IntentRun& run) {
         fmt::format("\nTotal: {} correct, {} ambiguous, {} wrong.\n", sum.correct, sum.ambiguous, sum.wrong);
   md += "\n## Abstractions\n\nBands are f_up_pwa - f_lo_pwa at the raw training points (output units: m/s^2 for "
         "a_x, a_y; m for p_y).\n\n" + abstractionText(run);
-  md += "\n## Parameters\n\n```json\n" + parametersJson(run).dump(2) + "\n```\n";
-  md += "\n## Stage times\n\n| stage | seconds |\n|---|---|\n";
+  md += "\n## Parameters\n\n```json\n" + dumpJson(parametersJson(run)) + "\n```\n";
+  md += "\n## Stage times\n\n| stage | seconds |\n" + separatorRow(2);
   for (const StageTime& st : run.stages) md += fmt::format("| {} | {:.2f} |\n", st.stage, st.seconds);
   md += "\n## Figures\n\n";
   if (run.figure_error.empty() && o.figures)
@@ -271,7 +288,7 @@ ReportSummary writeIntentReport(IntentRun& run) {
   writeTextFile(path("table1.csv"), table1Csv(run));
   writeTextFile(path("table2.csv"), table2Csv(run));
   writeTextFile(path("identification.csv"), identificationCsv(run));
-  writeTextFile(path("parameters.json"), parametersJson(run).dump(2) + "\n");
+  writeTextFile(path("parameters.json"), dumpJson(parametersJson(run)) + "\n");
   writeTextFile(path("report.md"), md);
   sum.text = t1 + "\n" + t2 + "\n" + id +
              fmt::format("\nidentified: {} correct, {} ambiguous, {} wrong\n", sum.correct, sum.ambiguous, sum.wrong);

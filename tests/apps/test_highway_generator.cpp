@@ -12,6 +12,7 @@
 #include "apps/intent/highd_reader.hpp"
 #include "apps/intent/highway_generator.hpp"
 #include "apps/intent/intent_windows.hpp"
+#include "core/error.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace discern::apps::intent;
@@ -117,4 +118,58 @@ TEST_CASE("generator: seeded and reproducible", "[highway]") {
   CHECK(slurp(a.path() + "/01_tracks.csv") == slurp(b.path() + "/01_tracks.csv"));
   CHECK(slurp(a.path() + "/01_tracksMeta.csv") == slurp(b.path() + "/01_tracksMeta.csv"));
   CHECK(slurp(a.path() + "/01_tracks.csv") != slurp(c.path() + "/01_tracks.csv"));
+}
+
+TEST_CASE("generator: the size estimate bounds the rows generated, within a factor", "[highway]") {
+  // estimateHighwaySize takes each vehicle's pass at 0.9 v_min; the rows generated must not
+  // exceed it (else the refusal of `generate-highway --max-memory` would let too large a data
+  // set through). With every vehicle at the slowest speed (v_max = v_min) the bound is nearly
+  // reached: the estimate stays within 2x of the rows (else it would refuse too much).
+  for (double v_min : {24.0, 10.0}) {
+    for (double road : {420.0, 150.0}) {
+      HighwayOptions o = small();
+      o.v_min = v_min;
+      o.v_max = v_min;
+      o.road_length = road;
+      const HighdRecording rec = generateHighway(o, 1);
+      const HighwaySize size = estimateHighwaySize(o);
+      INFO("v_min " << v_min << ", road " << road << ": " << rec.rows.size() << " rows, estimate "
+                    << size.rows_per_recording);
+      CHECK(static_cast<double>(rec.rows.size()) <= size.rows_per_recording);
+      CHECK(size.rows_per_recording <= 2.0 * static_cast<double>(rec.rows.size()));
+      o.v_max = 36.0;  // speeds spread over [v_min, 36]: the bound still holds
+      CHECK(static_cast<double>(generateHighway(o, 1).rows.size()) <= estimateHighwaySize(o).rows_per_recording);
+    }
+  }
+}
+
+TEST_CASE("generator: inconsistent options are refused with the option named", "[highway]") {
+  auto message = [](HighwayOptions o) {
+    try {
+      checkHighwayOptions(o);
+    } catch (const discern::core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  HighwayOptions o = small();
+  CHECK(message(o) == "accepted");
+  o.vehicles = 0;
+  CHECK_THAT(message(o), Catch::Contains("--vehicles") && Catch::Contains(">= 1"));
+  o = small();
+  o.recordings = -1;
+  CHECK_THAT(message(o), Catch::Contains("--recordings"));
+  o = small();
+  o.pos_noise = -1;
+  CHECK_THAT(message(o), Catch::Contains("--pos-noise") && Catch::Contains(">= 0"));
+  o = small();
+  o.v_min = 40;
+  CHECK_THAT(message(o), Catch::Contains("--v-min") && Catch::Contains("--v-max"));
+  o = small();
+  o.frame_rate = std::nan("");
+  CHECK_THAT(message(o), Catch::Contains("--frame-rate"));
+  o = small();
+  o.vehicles = 0;
+  CHECK_THROWS_AS(writeHighway("never_written", o), discern::core::InputError);
+  CHECK(!fs::exists("never_written"));
 }

@@ -3,6 +3,7 @@
 #   ARGS           its arguments, separated by '|'
 #   EXPECT_RC      expected exit code (optional)
 #   STDOUT_REGEX   regex stdout must match (optional)
+#   STDOUT_NOT_REGEX regex stdout must not match (optional)
 #   STDERR_REGEX   regex stderr must match (optional; the value FROM_FIXTURE reads the
 #                  "* expect-error:" line of the model file given as FIXTURE)
 #   STDERR_NOT_REGEX regex stderr must not match (optional)
@@ -14,6 +15,8 @@
 #   JSON_NEAR      key=value pairs compared as numbers within 1e-6 relative
 #   ABSENT_FILE    a file that must not exist after the run (removed before it)
 #   FILE_REGEX     with FILE: regex the file's content must match
+#   RUN_ENV        NAME=VALUE pairs set for the program, separated by '|' (optional)
+#   WORKDIR        the working directory of the program (optional)
 cmake_minimum_required(VERSION 3.25)
 
 if(NOT DEFINED EXE)
@@ -32,7 +35,18 @@ if(DEFINED FIXTURE)
   string(REGEX REPLACE "^\\\\?\\* expect-error: " "" STDERR_REGEX "${_expect}")
 endif()
 
-execute_process(COMMAND "${EXE}" ${_args}
+set(_env)
+if(DEFINED RUN_ENV)
+  string(REPLACE "|" ";" _pairs "${RUN_ENV}")
+  foreach(_pair IN LISTS _pairs)
+    list(APPEND _env "${_pair}")
+  endforeach()
+  set(_env "${CMAKE_COMMAND}" -E env ${_env})
+endif()
+if(NOT DEFINED WORKDIR)
+  set(WORKDIR ".")
+endif()
+execute_process(COMMAND ${_env} "${EXE}" ${_args} WORKING_DIRECTORY "${WORKDIR}"
   RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _err TIMEOUT 120)
 list(JOIN _args " " _shown)
 message(STATUS "$ ${EXE} ${_shown}\n-- exit code: ${_rc}\n-- stdout:\n${_out}\n-- stderr:\n${_err}")
@@ -43,6 +57,9 @@ if(DEFINED EXPECT_RC AND NOT "${_rc}" STREQUAL "${EXPECT_RC}")
 endif()
 if(DEFINED STDOUT_REGEX AND NOT _out MATCHES "${STDOUT_REGEX}")
   string(APPEND _failures "stdout does not match '${STDOUT_REGEX}'\n")
+endif()
+if(DEFINED STDOUT_NOT_REGEX AND _out MATCHES "${STDOUT_NOT_REGEX}")
+  string(APPEND _failures "stdout matches '${STDOUT_NOT_REGEX}'\n")
 endif()
 if(DEFINED STDERR_REGEX AND NOT _err MATCHES "${STDERR_REGEX}")
   string(APPEND _failures "stderr does not match '${STDERR_REGEX}'\n")

@@ -5,7 +5,7 @@
 #   sigint.sh timelimit DISCERN MODEL WORKDIR LIMIT  --time-limit LIMIT
 #
 # interrupt: the run must end soon after the signal with exit 3 and "status": "interrupted" in
-# its JSON; the --solution file exists only if a point is reported (a MILP incumbent), and then
+# its JSON; the -o solution file exists only if a point is reported (a MILP incumbent), and then
 # it is complete (one line per column); no temporary file is left behind.
 # timelimit: exit 3, "status": "time_limit", and solve_seconds <= LIMIT + max(10 %, 0.5 s).
 set -euo pipefail
@@ -28,7 +28,7 @@ if [[ "$mode" == timelimit ]]; then
   exit 0
 fi
 
-"$exe" solve "$model" --json --log-level error --solution "$sol" >"$out" 2>"$work/err.txt" &
+"$exe" solve "$model" --json --log-level error -o "$sol" >"$out" 2>"$work/err.txt" &
 pid=$!
 sleep "$arg"
 kill -INT "$pid" 2>/dev/null || fail "the solve ended before the signal"

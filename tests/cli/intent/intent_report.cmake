@@ -1,6 +1,7 @@
 # End-to-end test of `discern generate-highway` + `discern intent --data`: the report folder holds
 # both tables, the identification and parameters files and both figures; no held-out trajectory
-# is identified wrongly (exit code 0); the CSV files have one row per pair / model and N.
+# is identified wrongly (exit code 0); the CSV files have one row per pair / model and N; the
+# tables of report.md and of stdout are valid Markdown.
 #   -DEXE=discern -DWORK=folder
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE "${WORK}")
@@ -17,7 +18,7 @@ endforeach()
 # A relative --out, as in the README's first command (gnuplot runs inside the report folder, so
 # the figures' paths must not depend on the working directory).
 execute_process(COMMAND "${EXE}" intent --data "${WORK}/data" --regions 2 --out report --seed 5
-                        --t-max 60 --milp-time-limit 2
+                        --t-max 60 --time-limit 2
   WORKING_DIRECTORY "${WORK}"
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 600)
 message(STATUS "stdout:\n${out}\nstderr:\n${err}")
@@ -62,3 +63,51 @@ file(READ "${WORK}/report/fig1.svg" svg)
 if(NOT svg MATCHES "<svg")
   message(FATAL_ERROR "fig1.svg is not SVG")
 endif()
+# Markdown (GFM) tables in report.md and on stdout: every block of lines starting with '|' is a
+# table whose second line is the delimiter row (one ---| per column), and the header, the
+# delimiter and every row have the same number of cells.
+function(check_markdown_tables text what expected)
+  string(REPLACE ";" "," text "${text}")
+  string(REPLACE "\n" ";" lines "${text}")
+  set(block)
+  set(tables 0)
+  foreach(line IN LISTS lines ITEMS "")
+    if(line MATCHES "^\\|")
+      list(APPEND block "${line}")
+      continue()
+    endif()
+    if(block)
+      math(EXPR tables "${tables} + 1")
+      list(GET block 0 header)
+      string(REGEX MATCHALL "\\|" bars "${header}")
+      list(LENGTH bars columns)
+      math(EXPR columns "${columns} - 1")
+      list(LENGTH block n)
+      if(n LESS 2)
+        message(FATAL_ERROR "${what}: a table without a delimiter row: ${header}")
+      endif()
+      list(GET block 1 delimiter)
+      string(STRIP "${delimiter}" delimiter)
+      if(NOT delimiter MATCHES "^\\|( *:?-+:? *\\|)+$")
+        message(FATAL_ERROR "${what}: '${delimiter}' is not a delimiter row (under '${header}')")
+      endif()
+      foreach(row IN LISTS block)
+        string(REGEX MATCHALL "\\|" bars "${row}")
+        list(LENGTH bars cells)
+        math(EXPR cells "${cells} - 1")
+        if(NOT cells EQUAL columns)
+          message(FATAL_ERROR "${what}: '${row}' has ${cells} cells, the header '${header}' ${columns}")
+        endif()
+      endforeach()
+      set(block)
+    endif()
+  endforeach()
+  if(NOT tables EQUAL expected)
+    message(FATAL_ERROR "${what}: ${tables} tables found, expected ${expected}")
+  endif()
+  message(STATUS "${what}: ${tables} Markdown tables checked")
+endfunction()
+# report.md: Tables I and II, the identification, the abstractions, the stage times; stdout:
+# the first three.
+check_markdown_tables("${md}" "report.md" 5)
+check_markdown_tables("${out}" "stdout" 3)
