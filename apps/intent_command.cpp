@@ -175,7 +175,8 @@ void IntentCommand::addModelOptions(CLI::App& sub) {
   addTimeLimitOption(sub, o.milp_time_limit,
                      "seconds per MILP, for each of the searches' MILPs (a limit gives 'unknown', never a "
                      "proof, and exit 3; default: none)");
-  sub.add_option("--export-mps", o.export_mps_dir, "write every MILP as MPS into this folder");
+  sub.add_option("--export-mps", o.export_mps_dir,
+                 "write the detection MILPs at T and T - 1 of every pair and N as MPS, with answers.csv, into this folder");
   addThreadsOption(sub, o.threads, "worker threads");
 }
 
@@ -234,6 +235,8 @@ int IntentCommand::run() {
   const intent::ReportSummary s = intent::writeIntentReport(run);
   int rc = milpExitCode(run);
   std::string skipped;
+  for (const std::string& f : s.failures)
+    std::fprintf(stderr, "discern intent: error: %s\n", core::printableText(f).c_str());
   if (!run.figure_error.empty()) {
     if (gnuplotAvailable()) {
       std::fprintf(stderr, "discern intent: error: %s\n", core::printableText(run.figure_error).c_str());
