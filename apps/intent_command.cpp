@@ -71,7 +71,8 @@ nlohmann::json summaryJson(const intent::IntentRun& run, const intent::ReportSum
                                              intent::intentModel(static_cast<intent::Intent>(p.b)))},
                         {"regions", o.regions[n]}, {"detected", d.detected},
                         {"T", d.detected ? nlohmann::json(d.T) : nlohmann::json(nullptr)},
-                        {"minimal", d.minimal}, {"transit_steps", t.T}, {"transit_bounded", t.bounded},
+                        {"minimal", d.minimal}, {"vacuous", dd::vacuousDetection(d, t)}, {"transit_steps", t.T},
+                        {"transit_bounded", t.bounded}, {"transit_exact", t.exact},
                         {"cpu_seconds", d.seconds}});
     }
   for (const intent::OnlineTrace& tr : run.online)
@@ -91,7 +92,10 @@ nlohmann::json summaryJson(const intent::IntentRun& run, const intent::ReportSum
           {"regions", o.regions},
           {"table1", table1},
           {"table2", table2},
-          {"identification", {{"correct", sum.correct}, {"ambiguous", sum.ambiguous}, {"wrong", sum.wrong}}},
+          {"identification",
+           {{"correct", sum.correct}, {"ambiguous", sum.ambiguous}, {"outside", sum.outside}, {"wrong", sum.wrong}}},
+          {"failures", sum.failures},
+          {"warnings", sum.warnings},
           {"figures", run.figures},
           {"figures_skipped", figures_skipped.empty() ? nlohmann::json(nullptr) : nlohmann::json(figures_skipped)},
           {"exit_code", rc}};
