@@ -447,6 +447,106 @@ if(TARGET discern AND TARGET discern_discrimination)
     EXPECT_RC 2 STDERR_REGEX "--slice" ABSENT_FILE ${_cli_out}/plot_bad.json)
 endif()
 
+# ---- one command line across the subcommands (tests/cli/command_line, *.sh) -------------------
+# Malformed input with its exit code and message, options checked with the option named and a
+# readable range, warnings for options without effect, sizes refused up front, output files.
+if(TARGET discern AND TARGET discern_discrimination)
+  set(_cl ${CMAKE_CURRENT_SOURCE_DIR}/cli/command_line)
+  set(_pair ${CMAKE_CURRENT_SOURCE_DIR}/cli/discrimination/scalar_pair.json)
+  set(_sin ${CMAKE_CURRENT_SOURCE_DIR}/cli/abstract/sin_noise.csv)
+  discern_cli_test(command_line.unknown_subcommand "bogus" EXPECT_RC 2
+    STDERR_REGEX "unknown subcommand 'bogus'")
+  # A Latin-1 NAME card: the answer is printed (min -x with x <= 3 by its bound and x <= 4 by its
+  # row: objective -3), the name as U+FFFD.
+  discern_cli_test(command_line.latin1_name_json "solve|${_cl}/latin1_name.mps|--json|--verify"
+    EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON" JSON_NEAR "objective=-3"
+    STDOUT_REGEX "\"name\": \"CAF...\"")
+  # Model JSON: each malformed file is refused naming the file and the key (exit 2).
+  foreach(_case IN ITEMS "duplicate_key|models.0..regions.0..beta': duplicate key"
+                         "unknown_key|models.1..state_bound': unknown field"
+                         "unknown_region_key|models.1..regions.0..A_low': unknown field"
+                         "number_out_of_range|number_out_of_range\\.json:10: .*out of the range of a double")
+    discern_unpack("${_case}" _name _regex)  # (regex escapes do not survive the macro: '.')
+    discern_cli_test(command_line.${_name} "detect|${_cl}/${_name}.json|--quiet" EXPECT_RC 2
+      STDERR_REGEX "${_regex}" STDERR_NOT_REGEX "internal error")
+  endforeach()
+  discern_cli_test(command_line.model_is_folder "detect|${_cl}|--quiet" EXPECT_RC 2
+    STDERR_REGEX "command_line: cannot open file: is a directory")
+  # 1e300 next to 0 and 1 makes the Lemma 1 LP numerically hard: exit 4, the row named.
+  discern_cli_test(command_line.csv_numerical
+    "abstract|${_cl}/huge_value.csv|--inputs|x|--output|y|-o|${_cli_out}/huge_value.json"
+    EXPECT_RC 4 STDERR_REGEX "numerical trouble: .*huge_value\\.csv:3: field 'y'"
+    ABSENT_FILE ${_cli_out}/huge_value.json)
+  discern_cli_test(command_line.export_mps_unwritable
+    "detect|${_pair}|--quiet|--export-mps|${_cl}/latin1_name.mps/sub" EXPECT_RC 2
+    STDERR_REGEX "latin1_name\\.mps/sub: field '--export-mps': cannot create folder")
+  # Counts and noise bounds out of range: the option and a readable range.
+  foreach(_case IN ITEMS "vehicles_zero|generate-highway|--vehicles|0|an integer >= 1"
+                         "recordings_negative|generate-highway|--recordings|-1|an integer >= 1"
+                         "pos_noise_negative|generate-highway|--pos-noise|-1|a finite number >= 0"
+                         "threads_negative|detect|--threads|-3|an integer >= 0 .0: all cores., got '-3'"
+                         "threads_huge|invalidate|--threads|1e400|an integer >= 0 .0: all cores., got '1e400'"
+                         "window_zero|invalidate|--window|0|an integer >= 1"
+                         "t_max_zero|intent|--t-max|0|an integer >= 1")
+    discern_unpack("${_case}" _name _sub _option _value _regex)
+    if(_sub STREQUAL "generate-highway")
+      set(_args "generate-highway|-o|${_cli_out}/never_${_name}|${_option}|${_value}")
+    elseif(_sub STREQUAL "invalidate")
+      set(_args "invalidate|${_pair}|${CMAKE_CURRENT_SOURCE_DIR}/cli/discrimination/fast_trajectory.csv|${_option}|${_value}")
+    elseif(_sub STREQUAL "intent")
+      set(_args "intent|-o|${_cli_out}/never_${_name}|${_option}|${_value}")
+    else()
+      set(_args "${_sub}|${_pair}|${_option}|${_value}")
+    endif()
+    discern_cli_test(command_line.${_name} "${_args}" EXPECT_RC 2
+      STDERR_REGEX "${_option}: expected ${_regex}" ABSENT_FILE ${_cli_out}/never_${_name})
+  endforeach()
+  # Sizes that cannot fit, refused before any work with an estimate.
+  discern_cli_test(command_line.highway_too_large
+    "generate-highway|-o|${_cli_out}/never_huge|--vehicles|1e8" EXPECT_RC 2
+    STDERR_REGEX "--vehicles.*100000000 vehicles per recording need about .* GB .*--max-memory"
+    ABSENT_FILE ${_cli_out}/never_huge)
+  discern_cli_test(command_line.resolution_too_fine
+    "abstract|${_sin}|--inputs|x|--output|y|-o|${_cli_out}/never_fine.json|--resolution|1e-7" EXPECT_RC 2
+    STDERR_REGEX "--resolution 1e-07 on 1 inputs needs up to .* grid points .*--max-grid-points"
+    ABSENT_FILE ${_cli_out}/never_fine.json)
+  # Options without effect: a warning, the run unchanged.
+  discern_cli_test(command_line.milp_options_on_lp "solve|${_demo}|--node-limit|5|--gap|0.1|--feasibility|--json"
+    EXPECT_RC 0 JSON_EXPECT "status=optimal" JSON_NEAR "objective=27"
+    STDERR_REGEX "--feasibility has no effect.*--node-limit has no effect.*--gap has no effect")
+  discern_cli_test(command_line.scales_slice_unused
+    "abstract|${_sin}|--inputs|x|--output|y|--eps-p-column|eps_p|-o|${_cli_out}/unused.json|--scales|2|--slice|x=1"
+    EXPECT_RC 0 STDERR_REGEX "--scales has no effect without --scaling user.*--slice has no effect without --plot"
+    FILE ${_cli_out}/unused.json)
+  discern_cli_test(command_line.quiet_silences_warnings
+    "solve|${_demo}|--node-limit|5|--quiet" EXPECT_RC 0 STDERR_NOT_REGEX "warning")
+  # Each subcommand's help lists its own exit codes.
+  discern_cli_test(command_line.detect_help_codes "detect|--help" EXPECT_RC 0
+    STDOUT_REGEX "Exit codes:\n  0  every answer proven" STDOUT_NOT_REGEX "--verify|--feasibility")
+  discern_cli_test(command_line.generate_help_codes "generate-highway|--help" EXPECT_RC 0
+    STDOUT_REGEX "Exit codes:\n  0  the files are written" STDOUT_NOT_REGEX "  3  |  4  ")
+  # abstract --json: one object with the summary.
+  discern_cli_test(command_line.abstract_json
+    "abstract|${_sin}|--inputs|x|--output|y|--eps-p-column|eps_p|--pieces|2|-o|${_cli_out}/abstract_json.json|--json"
+    EXPECT_RC 0 JSON_EXPECT "regions=2|exit_code=0|mode=incremental|norm=inf"
+    JSON_KEYS "lipschitz|theta|sigma|band|soundness|seconds|model|plots" FILE ${_cli_out}/abstract_json.json)
+  # Output files (unique temporary names, an output that is an input), bytes that are not UTF-8,
+  # unknown and duplicate keys in abstraction models, the exit codes of intent.
+  add_test(NAME cli.command_line.output_files
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_files.sh $<TARGET_FILE:discern> ${PROJECT_SOURCE_DIR}
+            ${_cli_out}/output_files)
+  add_test(NAME cli.command_line.raw_bytes
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/raw_bytes.sh $<TARGET_FILE:discern> ${_demo} ${_cli_out}/raw_bytes)
+  add_test(NAME cli.abstract.model_keys
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/abstract/model_keys.sh $<TARGET_FILE:discern> ${_sin}
+            ${CMAKE_CURRENT_SOURCE_DIR}/cli/abstract/sin_points.csv ${_cli_out}/model_keys)
+  add_test(NAME cli.intent.exit_codes
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/intent/intent_exit_codes.sh $<TARGET_FILE:discern>
+            ${_cli_out}/intent_exit_codes)
+  set_tests_properties(cli.command_line.output_files cli.command_line.raw_bytes cli.abstract.model_keys
+    cli.intent.exit_codes PROPERTIES TIMEOUT 300 LABELS cli PASS_REGULAR_EXPRESSION ": ok")
+endif()
+
 # ---- the benchmark runner, on one small problem with the peers --------------------------------
 if(TARGET discern_netlib_bench AND netlib IN_LIST DISCERN_MISSING_DATA_SETS)
   discern_data_skip(bench.netlib netlib)
