@@ -70,7 +70,9 @@ def test_malformed_abstraction_file(tmp_path):
     (tmp_path / "bad.json").write_text(text)
     with pytest.raises(discern.InputError) as error:
         discern.load_abstraction(tmp_path / "bad.json")
-    assert error.value.field == "lipschitz" and "bad.json" in str(error.value)
+    # The renamed key is a key the format does not know, named with its path.
+    assert error.value.field == "parameters.lipschitz_" and "bad.json" in str(error.value)
+    assert "unknown field" in str(error.value)
 
 
 def test_bad_arrays_name_the_argument():

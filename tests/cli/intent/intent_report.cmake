@@ -111,7 +111,7 @@ function(check_markdown_tables text what expected)
   endif()
   message(STATUS "${what}: ${tables} Markdown tables checked")
 endfunction()
-# report.md: Tables I and II, the identification, the abstractions, the stage times; stdout:
-# the first three.
-check_markdown_tables("${md}" "report.md" 5)
-check_markdown_tables("${out}" "stdout" 3)
+# report.md: Tables I and II, the identification, the coverage, the abstractions, the stage
+# times; stdout: the first four.
+check_markdown_tables("${md}" "report.md" 6)
+check_markdown_tables("${out}" "stdout" 4)
