@@ -525,6 +525,16 @@ if(TARGET discern AND TARGET discern_discrimination)
     STDOUT_REGEX "Exit codes:\n  0  every answer proven" STDOUT_NOT_REGEX "--verify|--feasibility")
   discern_cli_test(command_line.generate_help_codes "generate-highway|--help" EXPECT_RC 0
     STDOUT_REGEX "Exit codes:\n  0  the files are written" STDOUT_NOT_REGEX "  3  |  4  ")
+  # Progress lines of a long stage at the default log level (here every millisecond), none with
+  # --quiet.
+  set(_fine "abstract|${_sin}|--inputs|x|--output|y|--eps-p-column|eps_p|--pieces|4|--resolution|0.0005|--progress-seconds|0.001")
+  discern_cli_test(command_line.abstract_progress "${_fine}|-o|${_cli_out}/progress.json" EXPECT_RC 0
+    STDERR_REGEX "\\[abstract +[0-9.]+ s\\] Alg. 3 with Alg. 2 \\(r = 0.0005\\)")
+  discern_cli_test(command_line.abstract_progress_quiet "${_fine}|-o|${_cli_out}/progress_quiet.json|--quiet"
+    EXPECT_RC 0 STDERR_NOT_REGEX "\\[abstract")
+  discern_cli_test(command_line.highway_progress
+    "generate-highway|-o|${_cli_out}/highway_progress|--vehicles|120|--progress-seconds|0.001" EXPECT_RC 0
+    STDERR_REGEX "\\[generate-highway +[0-9.]+ s\\] recording 1")
   # abstract --json: one object with the summary.
   discern_cli_test(command_line.abstract_json
     "abstract|${_sin}|--inputs|x|--output|y|--eps-p-column|eps_p|--pieces|2|-o|${_cli_out}/abstract_json.json|--json"

@@ -2,7 +2,7 @@
 # Exit codes and --json of `discern intent` (tests/CMakeLists.txt, cli.intent.exit_codes), on a
 # small built-in data set:
 #   1. --time-limit 0 stops MILPs at their limit: exit 3 (some answer unknown) with a warning,
-#      and the report is still written;
+#      and the report is still written; the transit times print progress lines;
 #   2. without gnuplot on PATH the figures are skipped: exit 0, a warning naming gnuplot, the
 #      tables written, no picture;
 #   3. --json prints one JSON object whose exit_code, identification counts and tables agree
@@ -16,11 +16,12 @@ fail() { echo "FAIL: $*"; exit 1; }
 common=(intent --data "$work/data" --regions 2 --t-max 8)
 
 # 1.
-"$exe" "${common[@]}" -o "$work/limit" --no-figures --time-limit 0 >"$work/out.txt" 2>"$work/err.txt"
+"$exe" "${common[@]}" -o "$work/limit" --no-figures --time-limit 0 --progress-seconds 0.001 >"$work/out.txt" 2>"$work/err.txt"
 rc=$?
 [[ $rc == 3 ]] || fail "--time-limit 0: exit $rc, expected 3: $(tail -3 "$work/err.txt")"
 grep -q "warning: some MILP stopped at --time-limit" "$work/err.txt" || fail "no limit warning: $(tail -3 "$work/err.txt")"
 [[ -s "$work/limit/report.md" ]] || fail "no report.md after a limit"
+grep -q '^\[intent  *[0-9.]* s\] transit: N=2' "$work/err.txt" || fail "no progress line of the transit times"
 
 # 2.
 env PATH=/nonexistent "$exe" "${common[@]}" -o "$work/nognuplot" >"$work/out.txt" 2>"$work/err.txt"
