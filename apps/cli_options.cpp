@@ -76,7 +76,9 @@ CLI::Validator integerAtLeast(std::int64_t min, std::int64_t max, const std::str
 
 CLI::Validator numberAtLeast(double min, bool strict, double max) {
   const bool bounded = max < std::numeric_limits<double>::max();
+  const bool any = !bounded && min <= -std::numeric_limits<double>::max();  // every finite number
   const std::string range = bounded ? fmt::format("a number in {}{:g}, {:g}]", strict ? "(" : "[", min, max)
+                            : any   ? std::string("a finite number")
                                     : fmt::format("a finite number {} {:g}", strict ? ">" : ">=", min);
   return CLI::Validator(
       [min, strict, max, range](std::string& text) -> std::string {
@@ -88,6 +90,7 @@ CLI::Validator numberAtLeast(double min, bool strict, double max) {
         return {};
       },
       bounded ? fmt::format("NUMBER in {}{:g},{:g}]", strict ? "(" : "[", min, max)
+      : any   ? std::string("NUMBER")
               : fmt::format("NUMBER{}{:g}", strict ? ">" : ">=", min));
 }
 

@@ -45,7 +45,8 @@ namespace discern::apps {
 /// explains a special value, e.g. "0: all cores".
 CLI::Validator integerAtLeast(std::int64_t min, std::int64_t max = std::numeric_limits<int>::max(),
                               const std::string& note = {});
-/// A finite number >= min (or > min when `strict`), at most `max`.
+/// A finite number >= min (or > min when `strict`), at most `max`; with min = -max double, any
+/// finite number.
 CLI::Validator numberAtLeast(double min, bool strict = false,
                              double max = std::numeric_limits<double>::max());
 

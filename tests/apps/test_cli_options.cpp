@@ -74,6 +74,10 @@ TEST_CASE("cli options: finite numbers", "[apps][cli]") {
   }
   CHECK(parseWith<double>(numberAtLeast(0.0, true), "0") == "--n: expected a finite number > 0, got '0'");
   CHECK(parseWith<double>(numberAtLeast(0.0, true, 1.0), "1.5") == "--n: expected a number in (0, 1], got '1.5'");
+  // Every finite number (intent --w-pos): the range reads "a finite number", not -1.79769e+308.
+  const CLI::Validator any = numberAtLeast(-std::numeric_limits<double>::max());
+  CHECK(parseWith<double>(any, "-2") == "ok -2");
+  CHECK(parseWith<double>(any, "-inf") == "--n: expected a finite number, got '-inf'");
 }
 
 TEST_CASE("cli options: time limits, threads, the log options", "[apps][cli]") {
