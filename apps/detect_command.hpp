@@ -1,7 +1,8 @@
 #pragma once
 /// \file detect_command.hpp
 /// `discern detect MODELS.json [--pair I,J] [--formulation sos1|bigm|hull|auto] [--t-max N]
-///  [--search bisect|linear] [--threads K] [--time-limit S] [--json] [--export-mps DIR] [--no-transit] [--quiet]`:
+///  [--search bisect|linear] [--threads K] [--time-limit S] [--json] [--export-mps DIR]
+///  [--no-transit] [--log-level L | --quiet]`:
 /// the smallest T of Theorem 1 for each pair of models (discrimination/detectability.hpp), with
 /// the table of every T tried, and beside T the domain transit time of each model
 /// (detectability.hpp): a T above the shorter one is marked vacuous ("domain exhausted"), since
@@ -10,10 +11,12 @@
 /// 4 on numerical trouble, 2 on bad input.
 #include <string>
 
+#include "apps/cli_options.hpp"
 #include "core/model.hpp"
 
 namespace CLI {
 class App;
+class Option;
 }
 
 namespace discern::apps {
@@ -21,15 +24,15 @@ namespace discern::apps {
 struct DetectSettings {
   std::string models;
   std::string pair;  ///< "I,J" (0-based) or "" for all pairs
-  std::string formulation = "auto";
-  int t_max = 256;
+  std::string formulation = kDefaultFormulation;
+  int t_max = kDefaultTMax;
   std::string search = "bisect";
   int threads = 0;
   double time_limit = core::kInf;  ///< seconds per MILP; +infinity: none
   bool json = false;
   std::string export_mps;
   bool no_transit = false;  ///< skip the domain transit times (T then not checked for vacuity)
-  bool quiet = false;
+  LogSettings log;  ///< --log-level, --quiet
 };
 
 class DetectCommand {
@@ -39,6 +42,7 @@ class DetectCommand {
 
  private:
   DetectSettings settings_;
+  const CLI::Option* threads_option_ = nullptr;
 };
 
 }  // namespace discern::apps
