@@ -180,8 +180,13 @@ OnlineResult runOnline(const std::vector<InclusionModel>& models, const Matrix& 
         res.reason[l] = res.verdicts[l][t];
       }
     if (opt.progress) {
-      std::string line = "t=" + std::to_string(t) + " flags=";
-      for (int l = 0; l < L; ++l) line += (l ? "," : "") + std::to_string(res.flags[l][t]);
+      std::string line = "t=";
+      line += std::to_string(t);
+      line += " flags=";
+      for (int l = 0; l < L; ++l) {
+        if (l) line += ',';
+        line += std::to_string(res.flags[l][t]);
+      }
       opt.progress(line);
     }
   }
