@@ -29,7 +29,7 @@
 #include "core/model.hpp"
 #include "core/mps.hpp"
 #include "lp/solver.hpp"
-#include "milp/branch_and_bound.hpp"
+#include "milp/solver.hpp"
 
 #if __has_include("core/lp_format_reader.hpp")
 #include "core/lp_format_reader.hpp"

@@ -9,7 +9,7 @@
 #include "core/mps.hpp"
 #include "discrimination/horizon_builder.hpp"
 #include "discrimination/region_rows.hpp"
-#include "milp/branch_and_bound.hpp"
+#include "milp/solver.hpp"
 
 namespace discern::discrimination {
 

@@ -27,9 +27,8 @@
 ///
 /// The pump has an LP of its own (the model's rows, without the tree's cuts), so the search's
 /// LP keeps its basis and costs. Its first solve is cold (presolve, dual simplex): the distance
-/// objective is far from the root LP's, and from the root's optimal basis the primal (or the
-/// dual after its phase 1) took 2.6 times the iterations of a fresh start on the 2-region
-/// T=400 detection LP. Later passes change only the costs and go on warm in the primal.
+/// objective is far from the root LP's, so the root's optimal basis is no better a start
+/// than the slack basis for it. Later passes change only the costs and go on warm in the primal.
 #include <cstdint>
 #include <optional>
 #include <vector>

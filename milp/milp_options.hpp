@@ -106,9 +106,9 @@ struct Options {
   /// propagation reads (DomainPropagator::work), the LP's is its simplex iterations, each
   /// weighed as lp_iteration_work + lp_iteration_nonzero_work * nnz(A) coefficient reads.
   double probing_node_work_share = 0.2;
-  /// Calibration (session 9, this machine): a coefficient read in propagation took 12-21 ns,
-  /// a node LP iteration 20-24 us on MIPLIB models with 400-2,000 nonzeros and 400 us on a
-  /// detection MILP with 108,460; 1,000 + nnz / 4 reads of 15 ns match these within 1.5x.
+  /// A simplex iteration costs a fixed part (pricing, the ratio test, the update of a few
+  /// vectors) and a part that grows with the LP's nonzeros (FTRAN, BTRAN, the pivot row); the
+  /// two weights express both in propagation's unit, one coefficient read.
   double lp_iteration_work = 1000.0;
   double lp_iteration_nonzero_work = 0.25;
   bool gomory_cuts = true;          ///< Gomory mixed-integer cuts from the tableau (gomory_cuts.hpp)
@@ -135,8 +135,8 @@ struct Options {
   /// Round-and-resolve (round_and_resolve.hpp) at the root until there is an incumbent.
   bool round_and_resolve = true;
   /// Budget of its one-at-a-time roundings in propagation work (DomainPropagator::work,
-  /// coefficients read), so that it ends the same on every run: 3e8 reads are about 5 s here
-  /// (12-21 ns each).
+  /// coefficients read), so that it ends the same on every run; the budget lets it round a
+  /// few thousand columns of a large model with many propagation passes each.
   double round_and_resolve_work = 3e8;
   /// Its LP may take this many times the root LP's iterations so far (at least dive_iterations):
   /// with every integer fixed it is a re-solve about as hard as the root's.
@@ -157,10 +157,9 @@ struct Options {
   double pump_delay = 1.0;
   int pump_max_passes = 30;
   /// Simplex iterations of the pump: this many times the root's LP iterations (at least
-  /// dive_iterations). Each pass re-solves an LP about as large as the root's, so a factor of
-  /// 1 allowed one pass: the 2-region T = 800 detection MILPs at length 1200 (seeds 1-3) stayed
-  /// without a point for 60 s; with 10 (and the delay 1 instead of 3) the pump finds one after
-  /// 5 passes and the solves end in 8.5-11.6 s (CBC: 86 s on seed 1; README, session 13).
+  /// dive_iterations). Each pass re-solves an LP about as large as the root's, so the factor is
+  /// the number of passes the pump may take at the root's cost: large zero-objective
+  /// feasibility MILPs need several passes before a rounding has a continuous completion.
   double pump_iteration_factor = 10.0;
   /// Re-solve the final incumbent's continuous part exactly (final_lp_polish.hpp).
   bool final_lp_polish = true;

@@ -37,8 +37,8 @@
 #include "core/model.hpp"
 #include "core/mps.hpp"
 #include "lp/solver.hpp"
-#include "milp/branch_and_bound.hpp"
 #include "milp/incumbent_check.hpp"
+#include "milp/solver.hpp"
 
 namespace {
 

@@ -21,7 +21,7 @@
 #include "benchmarks/netlib/process_runner.hpp"
 #include "core/mps.hpp"
 #include "discrimination/discrimination.hpp"
-#include "milp/branch_and_bound.hpp"
+#include "milp/solver.hpp"
 
 namespace dd = discern::discrimination;
 using dd::Box;

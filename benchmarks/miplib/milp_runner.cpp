@@ -23,7 +23,7 @@
 #include "benchmarks/miplib/mip_peers.hpp"
 #include "benchmarks/netlib/process_runner.hpp"
 #include "core/mps.hpp"
-#include "milp/branch_and_bound.hpp"
+#include "milp/solver.hpp"
 
 using namespace discern;
 

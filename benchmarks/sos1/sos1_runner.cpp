@@ -20,7 +20,7 @@
 #include "benchmarks/netlib/process_runner.hpp"
 #include "benchmarks/sos1/pwa_feasibility.hpp"
 #include "core/mps.hpp"
-#include "milp/branch_and_bound.hpp"
+#include "milp/solver.hpp"
 
 using namespace discern;
 

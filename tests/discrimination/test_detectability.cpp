@@ -10,7 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/mps.hpp"
-#include "milp/branch_and_bound.hpp"
+#include "milp/solver.hpp"
 #include "test_models.hpp"
 
 using namespace discern;

@@ -18,7 +18,7 @@
 #include "core/model.hpp"
 #include "core/mps.hpp"
 #include "lp/solver.hpp"
-#include "milp/branch_and_bound.hpp"
+#include "milp/solver.hpp"
 
 namespace {
 

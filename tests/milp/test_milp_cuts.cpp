@@ -18,12 +18,12 @@
 #include "core/model.hpp"
 #include "core/mps.hpp"
 #include "lp/solver.hpp"
-#include "milp/branch_and_bound.hpp"
 #include "milp/cut_pool.hpp"
 #include "milp/cut_rows.hpp"
 #include "milp/gomory_cuts.hpp"
 #include "milp/incumbent_check.hpp"
 #include "milp/mir_cuts.hpp"
+#include "milp/solver.hpp"
 
 using namespace discern;
 using core::kInf;

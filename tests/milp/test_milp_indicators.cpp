@@ -13,9 +13,9 @@
 
 #include "core/model.hpp"
 #include "lp/solver.hpp"
-#include "milp/branch_and_bound.hpp"
 #include "milp/incumbent_check.hpp"
 #include "milp/indicator_reformulation.hpp"
+#include "milp/solver.hpp"
 
 using namespace discern;
 using core::kInf;

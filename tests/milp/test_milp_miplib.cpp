@@ -10,8 +10,8 @@
 #include <string>
 
 #include "core/mps.hpp"
-#include "milp/branch_and_bound.hpp"
 #include "milp/incumbent_check.hpp"
+#include "milp/solver.hpp"
 
 using namespace discern;
 

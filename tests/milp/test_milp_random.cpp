@@ -11,8 +11,8 @@
 
 #include "brute_force_milp.hpp"
 #include "core/model.hpp"
-#include "milp/branch_and_bound.hpp"
 #include "milp/incumbent_check.hpp"
+#include "milp/solver.hpp"
 
 using namespace discern;
 using core::kInf;

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "core/model.hpp"
-#include "milp/branch_and_bound.hpp"
 #include "milp/incumbent_check.hpp"
+#include "milp/solver.hpp"
 #include "../lp/random_lp.hpp"
 
 using namespace discern;

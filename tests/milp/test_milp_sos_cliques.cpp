@@ -14,8 +14,8 @@
 #include "brute_force_milp.hpp"
 #include "core/lp_format_reader.hpp"
 #include "core/model.hpp"
-#include "milp/branch_and_bound.hpp"
 #include "milp/incumbent_check.hpp"
+#include "milp/solver.hpp"
 #include "milp/sos_clique_cuts.hpp"
 
 using namespace discern;

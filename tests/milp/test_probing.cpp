@@ -13,9 +13,9 @@
 #include "brute_force_milp.hpp"
 #include "core/model.hpp"
 #include "lp/solver.hpp"
-#include "milp/branch_and_bound.hpp"
 #include "milp/domain_propagation.hpp"
 #include "milp/probing.hpp"
+#include "milp/solver.hpp"
 
 using namespace discern;
 using core::kInf;

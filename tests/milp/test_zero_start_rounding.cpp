@@ -13,7 +13,7 @@
 #include <string>
 
 #include "core/model.hpp"
-#include "milp/branch_and_bound.hpp"
+#include "milp/solver.hpp"
 
 using namespace discern;
 
