@@ -8,3 +8,6 @@ target_include_directories(discern_discrimination_bench PRIVATE ${PROJECT_SOURCE
 target_link_libraries(discern_discrimination_bench PRIVATE discern_discrimination discern_milp
   discern_lp discern_core fmt::fmt CLI11::CLI11)
 target_compile_options(discern_discrimination_bench PRIVATE -Wall -Wextra)
+# --peers highs runs the shared HiGHS build.
+target_compile_definitions(discern_discrimination_bench PRIVATE
+  DISCERN_HIGHS_PATH="${PROJECT_SOURCE_DIR}/../shared/peers/highs/bin/highs")

@@ -5,11 +5,16 @@
 // MPS file and solves it (discern: forked, feasibility mode); the build time of the model
 // (propagation and rows) is a column of its own. Prints one row per instance and formulation, then shifted
 // geometric means and ratios discern / CBC; then full T searches per pair (discern only).
+// `--peers cbc,highs` chooses the peers (default CBC): HiGHS (`--highs PATH`, default the
+// shared peer build) runs on the same file with `mip_rel_gap = 1e-6`, and on no file with an
+// SOS section (it rejects those: the sos1 formulation is CBC's alone).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -29,6 +34,10 @@ using dd::InclusionModel;
 using dd::Matrix;
 using dd::Vector;
 
+#ifndef DISCERN_HIGHS_PATH
+#define DISCERN_HIGHS_PATH "highs"
+#endif
+
 namespace {
 
 struct Settings {
@@ -39,8 +48,8 @@ struct Settings {
   /// discern's LU update (lp::BasisUpdate): "forrest-tomlin" (the default) or "product-form"
   std::string basis_update = "forrest-tomlin";
   unsigned seed = 1;
-  bool cbc = true;
-  bool search = true;
+  std::vector<std::string> peers{"cbc"};  ///< of cbc, highs; those found on this machine
+  std::string highs = DISCERN_HIGHS_PATH;
   std::string dir = "discrimination_bench_mps";
   std::string search_formulation = "hull";
   /// +- lateral acceleration of the two intents, one model pair per value: 0.05 keeps the pair
@@ -122,8 +131,16 @@ struct Row {
   int regions, T;
   std::string form;
   dd::SolveRecord rec;
-  discern::bench::MipRun cbc;
+  std::map<std::string, discern::bench::MipRun> peers;  ///< by name; absent: not run
 };
+
+/// Runs a peer on the MPS file; HiGHS only on files without SOS sets.
+std::optional<discern::bench::MipRun> runPeer(const Settings& s, const std::string& peer,
+                                              const std::string& file, bool has_sos) {
+  if (peer == "cbc") return discern::bench::runCbc(file, s.time_limit, false, 10.0);
+  if (has_sos) return std::nullopt;
+  return discern::bench::runHighs(s.highs, file, s.time_limit, 10.0);
+}
 
 /// `discern`'s MILP engine on an MPS file in a forked child (reading included, as for CBC):
 /// status (feasible / infeasible / a limit), nodes, wall-clock seconds of the child.
@@ -172,100 +189,92 @@ std::string discernStatus(const dd::SolveRecord& r) {
   return dd::toString(r.answer);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  Settings s;
-  CLI::App app{"discern_discrimination_bench: detection MILPs vs T, regions, formulation; CBC"};
-  app.add_option("--regions", s.regions, "regions per model (list)")->delimiter(',');
-  app.add_option("--T", s.horizons, "horizons (list)")->delimiter(',');
-  app.add_option("--formulations", s.formulations, "sos1,bigm,hull")->delimiter(',');
-  app.add_option("--time-limit", s.time_limit, "seconds per solve (discern and CBC)");
-  app.add_option("--seed", s.seed, "generator seed");
-  app.add_option("--basis-update", s.basis_update, "discern's LU update between refactorizations")
-      ->check(CLI::IsMember({"forrest-tomlin", "product-form"}));
-  app.add_option("--dir", s.dir, "directory for the MPS files");
-  app.add_option("--length", s.length, "p_x domain length");
-  app.add_option("--search-formulation", s.search_formulation, "formulation of the full searches");
-  app.add_option("--lateral", s.laterals, "lateral accelerations of the intents (+-), one pair each (list)")
-      ->delimiter(',');
-  app.add_option("--band", s.band, "half width of the acceleration bounds");
-  app.add_option("--repeat", s.repeat,
-                 "runs per solve for runs under 1 s (both solvers); the fastest counts")
-      ->check(CLI::PositiveNumber);
-  bool no_cbc = false, no_search = false;
-  app.add_flag("--no-cbc", no_cbc, "skip CBC");
-  app.add_flag("--no-search", no_search, "skip the full T searches");
-  CLI11_PARSE(app, argc, argv);
-  s.cbc = !no_cbc && discern::bench::programExists("cbc");
-  s.search = !no_search;
-  std::filesystem::create_directories(s.dir);
-
-  fmt::print("detection MILPs of seeded vehicle-like pairs (4 states, regions along p_x in [0, {}], "
-             "dt {}), seed {}, time limit {} s, fastest of {} run(s) below {} s, discern's LU update {}\n",
-             s.length, s.dt, s.seed, s.time_limit, s.repeat, kRepeatBelow, s.basis_update);
-  fmt::print("{:>5} {:>3} {:>5} {:>5} {:>7} {:>7} {:>6} {:>6} {:>7} | {:>12} {:>8} {:>8} | {:>12} {:>8} {:>8} | {:>7}\n",
-             "lat", "R", "T", "form", "rows", "cols", "bin", "fixed", "build s", "discern", "nodes", "time s",
-             "cbc", "nodes", "time s", "ratio");
+/// Builds, exports and solves every instance (discern and the peers), one table row each.
+std::vector<Row> runInstances(const Settings& s) {
+  fmt::print("{:>5} {:>3} {:>5} {:>5} {:>7} {:>7} {:>6} {:>6} {:>7} | {:>12} {:>8} {:>8}", "lat",
+             "R", "T", "form", "rows", "cols", "bin", "fixed", "build s", "discern", "nodes",
+             "time s");
+  for (const std::string& peer : s.peers)
+    fmt::print(" | {:>12} {:>8} {:>8} {:>7}", peer, "nodes", "time s", "ratio");
+  fmt::print("\n");
   std::vector<Row> rows;
   for (const double lat : s.laterals)
-  for (int R : s.regions) {
-    const InclusionModel a = vehicleLike("left", R, lat, s.seed * 100 + R, s);
-    const InclusionModel b = vehicleLike("right", R, -lat, s.seed * 100 + R + 50, s);
-    for (int T : s.horizons)
-      for (const std::string& f : s.formulations) {
-        dd::HorizonOptions h;
-        h.formulation = dd::parseFormulation(f);
-        h.time_limit = s.time_limit;
-        Row row{lat, R, T, f, {}, {}};
-        const discern::core::Model model = dd::buildDetectionMilp(a, b, T, h, &row.rec);
-        if (!row.rec.by_propagation) {
-          const std::string file = fmt::format("{}/L{}_R{}_T{}_{}.mps", s.dir, lat, R, T, f);
-          discern::core::writeMps(model, file);
-          // discern on the file CBC reads, timed the same way: a process of its own (forked)
-          // that reads the MPS file and solves it in feasibility mode.
-          const discern::bench::MipRun d =
-              fastestOf(s.repeat, [&] { return solveFileForked(file, s.time_limit, s.basis_update); });
-          row.rec.solve_seconds = d.seconds;
-          row.rec.nodes = d.nodes;
-          row.rec.answer = d.status == "infeasible" ? dd::Feasibility::Infeasible
-                           : d.status == "feasible" || d.status == "optimal" ? dd::Feasibility::Feasible
-                                                                             : dd::Feasibility::Unknown;
-          if (s.cbc)
-            row.cbc = fastestOf(s.repeat, [&] {
-              return discern::bench::runCbc(file, s.time_limit, false, 10.0);
-            });
+    for (int R : s.regions) {
+      const InclusionModel a = vehicleLike("left", R, lat, s.seed * 100 + R, s);
+      const InclusionModel b = vehicleLike("right", R, -lat, s.seed * 100 + R + 50, s);
+      for (int T : s.horizons)
+        for (const std::string& f : s.formulations) {
+          dd::HorizonOptions h;
+          h.formulation = dd::parseFormulation(f);
+          h.time_limit = s.time_limit;
+          Row row{lat, R, T, f, {}, {}};
+          const discern::core::Model model = dd::buildDetectionMilp(a, b, T, h, &row.rec);
+          if (!row.rec.by_propagation) {
+            const std::string file = fmt::format("{}/L{}_R{}_T{}_{}.mps", s.dir, lat, R, T, f);
+            discern::core::writeMps(model, file);
+            // discern on the file the peers read, timed the same way: a process of its own
+            // (forked) that reads the MPS file and solves it in feasibility mode.
+            const discern::bench::MipRun d = fastestOf(
+                s.repeat, [&] { return solveFileForked(file, s.time_limit, s.basis_update); });
+            row.rec.solve_seconds = d.seconds;
+            row.rec.nodes = d.nodes;
+            row.rec.answer = d.status == "infeasible" ? dd::Feasibility::Infeasible
+                             : d.status == "feasible" || d.status == "optimal"
+                                 ? dd::Feasibility::Feasible
+                                 : dd::Feasibility::Unknown;
+            const bool has_sos = !model.sosSets().empty();
+            for (const std::string& peer : s.peers) {
+              if (!runPeer(s, peer, file, has_sos)) continue;
+              row.peers[peer] = fastestOf(s.repeat, [&] { return *runPeer(s, peer, file, has_sos); });
+            }
+          }
+          const double t_discern = row.rec.solve_seconds;
+          fmt::print("{:>5} {:>3} {:>5} {:>5} {:>7} {:>7} {:>6} {:>6} {:>7.3f} | {:>12} {:>8} {:>8.3f}",
+                     lat, R, T, f, row.rec.rows, row.rec.cols, row.rec.binaries,
+                     row.rec.binaries_fixed, row.rec.build_seconds, discernStatus(row.rec),
+                     row.rec.nodes, t_discern);
+          for (const std::string& peer : s.peers) {
+            const auto it = row.peers.find(peer);
+            if (it == row.peers.end()) {
+              fmt::print(" | {:>12} {:>8} {:>8} {:>7}", "-", "-", "-", "-");
+              continue;
+            }
+            const discern::bench::MipRun& p = it->second;
+            const std::string ratio =
+                p.seconds > 0 ? fmt::format("{:.3f}", t_discern / p.seconds) : "-";
+            fmt::print(" | {:>12} {:>8} {:>8.3f} {:>7}", p.status, p.nodes, p.seconds, ratio);
+          }
+          fmt::print("\n");
+          std::fflush(stdout);
+          rows.push_back(row);
         }
-        const double t_discern = row.rec.solve_seconds;
-        const std::string ratio = row.cbc.seconds > 0 ? fmt::format("{:.3f}", t_discern / row.cbc.seconds) : "-";
-        fmt::print("{:>5} {:>3} {:>5} {:>5} {:>7} {:>7} {:>6} {:>6} {:>7.3f} | {:>12} {:>8} {:>8.3f} | {:>12} {:>8} {:>8.3f} | {:>7}\n",
-                   lat, R, T, f, row.rec.rows, row.rec.cols, row.rec.binaries, row.rec.binaries_fixed,
-                   row.rec.build_seconds,
-                   discernStatus(row.rec), row.rec.nodes, t_discern, row.cbc.status, row.cbc.nodes,
-                   row.cbc.seconds, ratio);
-        std::fflush(stdout);
-        rows.push_back(row);
-      }
-  }
-  // Summary per formulation, over all pairs and per pair: instances with a MILP, shifted
-  // geometric means (shift 1 s) of the time with an unsolved run counted at the time limit, and
-  // the largest per-instance ratio among the instances with R >= 2 that both solved.
+    }
+  return rows;
+}
+
+/// Per formulation and peer, over all pairs and per pair: instances with a MILP, shifted
+/// geometric means (shift 1 s) of the time with an unsolved run counted at the time limit, and
+/// the largest per-instance ratio among the instances with R >= 2 that both solved.
+void printSummary(const Settings& s, const std::vector<Row>& rows) {
   const double shift = 1.0;
   fmt::print("\nsummary (shifted geometric mean of seconds, shift {} s; unsolved = time limit; "
              "max R>=2 = largest per-instance ratio with 2+ regions, both solved)\n", shift);
-  fmt::print("{:>6} {:>5} {:>10} {:>10} {:>10} {:>10} {:>10} {:>12} {:>10}\n", "form", "lat",
-             "instances", "discern", "cbc", "ratio", "solved d/c", "ratio R>=2", "max R>=2");
-  auto summarize = [&](const std::string& f, const std::string& label, auto&& selected) {
+  fmt::print("{:>6} {:>6} {:>5} {:>10} {:>10} {:>10} {:>10} {:>10} {:>12} {:>10}\n", "form",
+             "peer", "lat", "instances", "discern", "peer", "ratio", "solved d/p", "ratio R>=2",
+             "max R>=2");
+  auto summarize = [&](const std::string& f, const std::string& peer, const std::string& label,
+                       auto&& selected) {
     std::vector<double> td, tc, td2, tc2;
     int solved_d = 0, solved_c = 0;
     double worst = 0.0;
     for (const Row& r : rows) {
-      if (r.form != f || r.rec.by_propagation || !s.cbc || !selected(r)) continue;
-      const bool ok_d = r.rec.answer != dd::Feasibility::Unknown, ok_c = proven(r.cbc.status);
+      const auto it = r.peers.find(peer);
+      if (r.form != f || r.rec.by_propagation || it == r.peers.end() || !selected(r)) continue;
+      const bool ok_d = r.rec.answer != dd::Feasibility::Unknown, ok_c = proven(it->second.status);
       solved_d += ok_d;
       solved_c += ok_c;
       const double d = ok_d ? r.rec.solve_seconds : s.time_limit;
-      const double c = ok_c ? r.cbc.seconds : s.time_limit;
+      const double c = ok_c ? it->second.seconds : s.time_limit;
       td.push_back(d);
       tc.push_back(c);
       if (r.regions >= 2) {
@@ -277,32 +286,48 @@ int main(int argc, char** argv) {
     if (td.empty()) return;
     const double gd = shiftedGeomean(td, shift), gc = shiftedGeomean(tc, shift);
     const double r2 = td2.empty() ? 0.0 : shiftedGeomean(td2, shift) / shiftedGeomean(tc2, shift);
-    fmt::print("{:>6} {:>5} {:>10} {:>10.3f} {:>10.3f} {:>10.3f} {:>5}/{:<4} {:>12.3f} {:>10.3f}\n", f,
-               label, td.size(), gd, gc, gd / gc, solved_d, solved_c, r2, worst);
+    fmt::print("{:>6} {:>6} {:>5} {:>10} {:>10.3f} {:>10.3f} {:>10.3f} {:>5}/{:<4} {:>12.3f} {:>10.3f}\n",
+               f, peer, label, td.size(), gd, gc, gd / gc, solved_d, solved_c, r2, worst);
   };
-  for (const std::string& f : s.formulations) {
-    summarize(f, "all", [](const Row&) { return true; });
-    if (s.laterals.size() < 2) continue;
-    for (const double lat : s.laterals)
-      summarize(f, fmt::format("{}", lat), [lat](const Row& r) { return r.lateral == lat; });
-  }
-  // Consistency: every proven discern answer agrees with a proven CBC answer.
-  int disagree = 0;
-  for (const Row& r : rows) {
-    if (r.rec.by_propagation || !proven(r.cbc.status) || r.rec.answer == dd::Feasibility::Unknown) continue;
-    const bool d_inf = r.rec.answer == dd::Feasibility::Infeasible, c_inf = r.cbc.status == "infeasible";
-    if (d_inf != c_inf) {
-      ++disagree;
-      fmt::print("DISAGREEMENT lat={} R={} T={} {}: discern {} cbc {}\n", r.lateral, r.regions, r.T, r.form,
-                 dd::toString(r.rec.answer), r.cbc.status);
+  for (const std::string& peer : s.peers)
+    for (const std::string& f : s.formulations) {
+      summarize(f, peer, "all", [](const Row&) { return true; });
+      if (s.laterals.size() < 2) continue;
+      for (const double lat : s.laterals)
+        summarize(f, peer, fmt::format("{}", lat), [lat](const Row& r) { return r.lateral == lat; });
     }
-  }
-  fmt::print("answers discern vs CBC: {} disagreements\n", disagree);
+}
 
-  if (s.search) {
-    fmt::print("\nfull detection-time searches (doubling + bisection, {}, discern only)\n", s.search_formulation);
-    fmt::print("{:>5} {:>3} {:>6} {:>8} {:>7} {:>10}\n", "lat", "R", "T", "minimal", "tries", "time s");
-    for (const double lat : s.laterals)
+/// Every proven discern answer against every proven peer answer; the number that differ.
+int printAgreement(const std::vector<Row>& rows, const std::vector<std::string>& peers) {
+  int disagree = 0;
+  for (const std::string& peer : peers) {
+    int compared = 0, differ = 0;
+    for (const Row& r : rows) {
+      const auto it = r.peers.find(peer);
+      if (r.rec.by_propagation || it == r.peers.end() || !proven(it->second.status) ||
+          r.rec.answer == dd::Feasibility::Unknown)
+        continue;
+      ++compared;
+      const bool d_inf = r.rec.answer == dd::Feasibility::Infeasible;
+      if (d_inf != (it->second.status == "infeasible")) {
+        ++differ;
+        fmt::print("DISAGREEMENT lat={} R={} T={} {}: discern {} {} {}\n", r.lateral, r.regions,
+                   r.T, r.form, dd::toString(r.rec.answer), peer, it->second.status);
+      }
+    }
+    fmt::print("answers discern vs {}: {} compared, {} disagreements\n", peer, compared, differ);
+    disagree += differ;
+  }
+  return disagree;
+}
+
+/// Full detection-time searches per pair (doubling + bisection, discern only).
+void runSearches(const Settings& s) {
+  fmt::print("\nfull detection-time searches (doubling + bisection, {}, discern only)\n",
+             s.search_formulation);
+  fmt::print("{:>5} {:>3} {:>6} {:>8} {:>7} {:>10}\n", "lat", "R", "T", "minimal", "tries", "time s");
+  for (const double lat : s.laterals)
     for (int R : s.regions) {
       const InclusionModel a = vehicleLike("left", R, lat, s.seed * 100 + R, s);
       const InclusionModel b = vehicleLike("right", R, -lat, s.seed * 100 + R + 50, s);
@@ -311,14 +336,65 @@ int main(int argc, char** argv) {
       o.horizon.formulation = dd::parseFormulation(s.search_formulation);
       o.horizon.time_limit = s.time_limit;
       const dd::PairResult p = dd::detectionTime(a, b, o);
-      fmt::print("{:>5} {:>3} {:>6} {:>8} {:>7} {:>10.3f}\n", lat, R, p.detected ? std::to_string(p.T) : "none",
-                 p.minimal ? "yes" : "no", p.tries.size(), p.seconds);
+      fmt::print("{:>5} {:>3} {:>6} {:>8} {:>7} {:>10.3f}\n", lat, R,
+                 p.detected ? std::to_string(p.T) : "none", p.minimal ? "yes" : "no",
+                 p.tries.size(), p.seconds);
       std::string tries = "      tries (T:answer:binaries:nodes:seconds):";
       for (const dd::SolveRecord& r : p.tries)
-        tries += fmt::format(" {}:{}:{}:{}:{:.2f}", r.T, r.by_propagation ? "prop" : dd::toString(r.answer),
-                             r.binaries, r.nodes, r.build_seconds + r.solve_seconds);
+        tries += fmt::format(" {}:{}:{}:{}:{:.2f}", r.T,
+                             r.by_propagation ? "prop" : dd::toString(r.answer), r.binaries,
+                             r.nodes, r.build_seconds + r.solve_seconds);
       fmt::print("{}\n", tries);
     }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Settings s;
+  CLI::App app{"discern_discrimination_bench: detection MILPs vs T, regions, formulation; peers"};
+  app.add_option("--regions", s.regions, "regions per model (list)")->delimiter(',');
+  app.add_option("--T", s.horizons, "horizons (list)")->delimiter(',');
+  app.add_option("--formulations", s.formulations, "sos1,bigm,hull,auto")->delimiter(',');
+  app.add_option("--time-limit", s.time_limit, "seconds per solve (discern and each peer)");
+  app.add_option("--seed", s.seed, "generator seed");
+  app.add_option("--basis-update", s.basis_update, "discern's LU update between refactorizations")
+      ->check(CLI::IsMember({"forrest-tomlin", "product-form"}));
+  app.add_option("--dir", s.dir, "directory for the MPS files");
+  app.add_option("--length", s.length, "p_x domain length");
+  app.add_option("--search-formulation", s.search_formulation, "formulation of the full searches");
+  app.add_option("--lateral", s.laterals, "lateral accelerations of the intents (+-), one pair each (list)")
+      ->delimiter(',');
+  app.add_option("--band", s.band, "half width of the acceleration bounds");
+  app.add_option("--repeat", s.repeat,
+                 "runs per solve for runs under 1 s (every solver); the fastest counts")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--peers", s.peers, "peer solvers (list of cbc, highs; default cbc)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"cbc", "highs"}));
+  app.add_option("--highs", s.highs, "the HiGHS program");
+  bool no_cbc = false, no_search = false;
+  app.add_flag("--no-cbc", no_cbc, "skip CBC");
+  app.add_flag("--no-search", no_search, "skip the full T searches");
+  CLI11_PARSE(app, argc, argv);
+  std::vector<std::string> peers;
+  for (const std::string& peer : s.peers) {
+    if (peer == "cbc" && (no_cbc || !discern::bench::programExists("cbc"))) continue;
+    if (peer == "highs" && !std::ifstream(s.highs).good()) {
+      fmt::print("# {} not found: HiGHS skipped\n", s.highs);
+      continue;
+    }
+    peers.push_back(peer);
   }
+  s.peers = peers;
+  std::filesystem::create_directories(s.dir);
+
+  fmt::print("detection MILPs of seeded vehicle-like pairs (4 states, regions along p_x in [0, {}], "
+             "dt {}), seed {}, time limit {} s, fastest of {} run(s) below {} s, discern's LU update {}\n",
+             s.length, s.dt, s.seed, s.time_limit, s.repeat, kRepeatBelow, s.basis_update);
+  const std::vector<Row> rows = runInstances(s);
+  printSummary(s, rows);
+  printAgreement(rows, s.peers);
+  if (!no_search) runSearches(s);
   return 0;
 }

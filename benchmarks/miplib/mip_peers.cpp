@@ -1,5 +1,8 @@
 #include "benchmarks/miplib/mip_peers.hpp"
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <vector>
 
@@ -97,6 +100,67 @@ MipRun runGlpk(const std::string& file, double time_limit, bool maximize, double
     p = runProgram(argv, time_limit + grace);
   }
   return finish(parseGlpkOutput(p.output), p);
+}
+
+MipRun parseHighsOutput(const std::string& output) {
+  MipRun r;
+  r.status = "failed";
+  std::istringstream in(output);
+  bool report = false;  // inside the MIP "Solving report"
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("Solving report", 0) == 0) report = true;
+    const auto first = line.find_first_not_of(' ');
+    const std::string body = first == std::string::npos ? std::string() : line.substr(first);
+    std::string status;
+    if (report && body.rfind("Status ", 0) == 0) status = body.substr(7);
+    if (body.rfind("Model status", 0) == 0 && r.status == "failed") {
+      const auto colon = body.find(':');
+      if (colon != std::string::npos) status = body.substr(colon + 1);
+    }
+    if (!status.empty()) {
+      status.erase(0, status.find_first_not_of(' '));
+      if (status.rfind("Optimal", 0) == 0) r.status = "optimal";
+      else if (status.rfind("Infeasible", 0) == 0) r.status = "infeasible";
+      else if (status.rfind("Time limit", 0) == 0) r.status = "time_limit";
+      else if (status.find("nbounded") != std::string::npos) r.status = "unbounded";
+      else r.status = "stopped";
+    }
+    if (report && body.rfind("Primal bound", 0) == 0) {
+      try {
+        r.objective = std::stod(body.substr(12));
+      } catch (...) {  // "inf": no point
+      }
+    }
+    if (!report && body.rfind("Objective value", 0) == 0) {
+      const auto colon = body.find(':');
+      if (colon != std::string::npos) r.objective = numberAfter(body, ":");
+    }
+    if (report && body.rfind("Nodes ", 0) == 0)
+      if (auto v = numberAfter(body, "Nodes")) r.nodes = static_cast<long long>(*v);
+  }
+  return r;
+}
+
+MipRun runHighs(const std::string& highs, const std::string& file, double time_limit,
+                double grace) {
+  // A directory of its own for Highs.log and the options file.
+  std::string dir_template =
+      (std::filesystem::temp_directory_path() / "discern_highs_XXXXXX").string();
+  if (mkdtemp(dir_template.data()) == nullptr) {
+    MipRun r;
+    r.status = "failed";
+    return r;
+  }
+  const std::filesystem::path dir = dir_template;
+  std::ofstream(dir / "options.txt") << "mip_rel_gap = 1e-6\n";
+  const std::string path = std::filesystem::absolute(file).string();
+  const std::string command = "cd '" + dir.string() + "' && exec '" + highs + "' --model_file '" +
+                              path + "' --time_limit " + std::to_string(time_limit) +
+                              " --options_file options.txt";
+  const ProcessResult p = runProgram({"sh", "-c", command}, time_limit + grace);
+  std::error_code ignored;
+  std::filesystem::remove_all(dir, ignored);
+  return finish(parseHighsOutput(p.output), p);
 }
 
 }  // namespace discern::bench

@@ -8,6 +8,11 @@
 ///         file as fixed MPS; that run counts); parses the final "INTEGER OPTIMAL SOLUTION
 ///         FOUND" / "TIME LIMIT EXCEEDED" / "PROBLEM HAS NO ... FEASIBLE SOLUTION", the last
 ///         incumbent ("mip = X" or ">>>>> X") and the node counts "(active; done)".
+///   HiGHS `highs --model_file FILE --time_limit T --options_file O`, run in a directory of its
+///         own (it writes Highs.log into the current one); O sets `mip_rel_gap = 1e-6`, the
+///         stopping rule of discern (HiGHS's default is 1e-4); parses its "Solving report"
+///         ("Status", "Primal bound", "Nodes") or, for an LP, "Model status" and "Objective
+///         value". HiGHS rejects MPS files with an SOS section: give it the big-M form.
 /// The time is the wall-clock time of the whole process (reading included).
 #include <optional>
 #include <string>
@@ -25,9 +30,13 @@ struct MipRun {
 MipRun parseCbcOutput(const std::string& output);
 /// Parses glpsol's terminal output.
 MipRun parseGlpkOutput(const std::string& output);
+/// Parses the HiGHS program's terminal output.
+MipRun parseHighsOutput(const std::string& output);
 
 /// Runs the program on `file` with the time limit (killed after limit + grace seconds).
 MipRun runCbc(const std::string& file, double time_limit, bool maximize, double grace);
 MipRun runGlpk(const std::string& file, double time_limit, bool maximize, double grace);
+/// `highs` is the program's path; the model's own sense is used (HiGHS reads OBJSENSE).
+MipRun runHighs(const std::string& highs, const std::string& file, double time_limit, double grace);
 
 }  // namespace discern::bench
