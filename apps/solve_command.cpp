@@ -378,8 +378,12 @@ int runMilp(const SolveSettings& s, const core::Model& model, Clock::time_point 
   options.lp.basis_update = lpBasisUpdate(s.basis_update);
   options.lp.pricing = lpPricing(s.pricing);
   // milp prints a progress line every few seconds (nodes, open nodes, incumbent, bound, time)
-  // and each new incumbent on stderr; off with --log-level quiet or error.
-  options.verbosity = core::logEnabled(core::LogLevel::Warning) ? 1 : 0;
+  // and each new incumbent on stderr (off with --log-level quiet or error); info adds the
+  // root's rounds, probing and heuristics, debug each branching.
+  options.verbosity = core::logEnabled(core::LogLevel::Debug)     ? 3
+                      : core::logEnabled(core::LogLevel::Info)    ? 2
+                      : core::logEnabled(core::LogLevel::Warning) ? 1
+                                                                  : 0;
   options.interrupt = &g_interrupted;
 
   const auto t1 = Clock::now();

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
+#include <span>
 
 #include "milp/coefficient_tightening.hpp"
 #include "milp/node_processor.hpp"
@@ -60,11 +61,14 @@ BranchAndBound::BranchAndBound(const core::Model& model, const Options& options)
       root_lo_(model.colLower()),
       root_up_(model.colUpper()),
       prop_(work_, options),
-      pc_(n_),
+      pc_(n_, options.branch_conflict_weight, options.branch_inference_weight),
       rounding_(work_),
       covers_(work_),
       cliques_(work_, options.sos_clique_max_set),
       prober_(prop_, is_int_, options.min_continuous_tightening),
+      conflicts_(n_, options.conflict_analysis ? options.conflict_pool_size : 0),
+      conflict_analysis_(n_, options),
+      cut_rows_(std::in_place, work_),
       lp_(work_, nodeLpOptions(options)),
       mark_(n_, 0),
       dmin_(n_, 0.0) {
@@ -74,6 +78,48 @@ BranchAndBound::BranchAndBound(const core::Model& model, const Options& options)
   tol_.feasibility = opt_.feasibility_tol;
   tol_.integrality = opt_.integrality_tol;
   tol_.sos_zero = opt_.sos_zero_tol;
+  if (opt_.conflict_analysis) prop_.attachConflicts(&conflicts_);
+}
+
+void BranchAndBound::learnConflict(const std::vector<double>& farkas) {
+  if (!opt_.conflict_analysis || farkas.empty()) return;
+  auto c = conflict_analysis_.dualProof(*cut_rows_, farkas, lo_, up_, root_lo_, root_up_);
+  if (!c) return;
+  ++res_.conflicts;
+  // A positive coefficient's term is bounded by the upper bound the node lowered.
+  for (std::size_t k = 0; k < c->cols.size(); ++k) pc_.addConflict(c->cols[k], c->values[k] < 0);
+  if (opt_.keep_conflicts) {
+    Cut row{c->cols, c->values, -c->lower};  // a x >= lower as -a x <= -lower
+    for (double& v : row.values) v = -v;
+    res_.conflict_rows.push_back(std::move(row));
+  }
+  conflicts_.add(std::move(c->cols), std::move(c->values), c->lower);
+}
+
+void BranchAndBound::scorePropagationConflict() {
+  std::span<const int> cols;
+  std::span<const double> values;
+  double sign = 1.0;  // +1: a row of the form a x >= l (conflicts); the model's rows: by side
+  if (prop_.failedConflict() >= 0) {
+    cols = conflicts_.cols(prop_.failedConflict());
+    values = conflicts_.values(prop_.failedConflict());
+  } else if (prop_.failedRow() >= 0) {
+    cols = cut_rows_->cols(prop_.failedRow());
+    values = cut_rows_->values(prop_.failedRow());
+    // The side the node violated: the minimal activity above the upper bound, or else the
+    // maximal activity below the lower bound.
+    double minact = 0.0;
+    for (std::size_t k = 0; k < cols.size(); ++k)
+      minact += values[k] * (values[k] > 0 ? lo_[cols[k]] : up_[cols[k]]);
+    if (minact > cut_rows_->upper(prop_.failedRow())) sign = -1.0;
+  } else {
+    return;
+  }
+  for (std::size_t k = 0; k < cols.size(); ++k) {
+    const int j = cols[k];
+    const double a = sign * values[k];  // the row as a x >= l: a > 0 needs x_j large
+    if (a > 0 ? up_[j] < root_up_[j] : lo_[j] > root_lo_[j]) pc_.addConflict(j, a < 0);
+  }
 }
 
 double BranchAndBound::pruneThreshold() const {
@@ -130,7 +176,7 @@ BranchAndBound::Candidate BranchAndBound::offer(const std::vector<double>& x, bo
     c = checkIncumbent(model_, x, tol_);
     if (!c.ok) {
       ++res_.solutions_rejected;
-      if (opt_.verbosity > 0) std::fprintf(stderr, "milp: candidate rejected: %s\n", c.message.c_str());
+      if (opt_.verbosity > 1) std::fprintf(stderr, "milp: candidate rejected: %s\n", c.message.c_str());
       return Candidate::Rejected;
     }
     p = x;
@@ -223,13 +269,15 @@ lp::Result BranchAndBound::solveNodeLp() {
   return r;
 }
 
-void BranchAndBound::progress(bool force) {
+void BranchAndBound::progress(bool force, const std::optional<Node>& current) {
   if (opt_.verbosity <= 0) return;
   const double t = elapsed();
-  if (!force && t - last_log_ < 5.0) return;
+  if (!force && t - last_log_ < opt_.progress_interval) return;
   last_log_ = t;
-  // The same gap as the result's: |incumbent - bound| / max(1, |incumbent|).
-  const double bound = std::min({queue_.bestBound(), gap_pruned_min_, has_inc_ ? inc_ : kInf});
+  // The same bound and gap as the result's: |incumbent - bound| / max(1, |incumbent|).
+  double bound = std::min({queue_.bestBound(), gap_pruned_min_, unfinished_bound_,
+                           has_inc_ ? inc_ : kInf});
+  if (current) bound = std::min(bound, current->bound);
   const double gap = has_inc_ && std::isfinite(bound)
                          ? std::abs(inc_ - bound) / std::max(1.0, std::abs(inc_))
                          : std::numeric_limits<double>::infinity();
@@ -278,9 +326,9 @@ Result BranchAndBound::run() {
     NodeProcessor(*this, std::move(node)).run(current);
     if (opt_.feasibility_mode && has_inc_) stop_ = true;
     if (current && stop_) queue_.push(std::move(*current)), current.reset();
-    progress(false);
+    progress(false, current);
   }
-  progress(true);
+  progress(true, current);
 
   finish();
   return res_;
@@ -300,10 +348,10 @@ void BranchAndBound::finish() {
     bound = -kInf;
   } else if (stop_ && stop_status_ != core::Status::NotSolved) {
     res_.status = stop_status_;
-    bound = std::min({queue_.bestBound(), gap_pruned_min_, inc_});
+    bound = std::min({queue_.bestBound(), gap_pruned_min_, unfinished_bound_, inc_});
   } else if (opt_.feasibility_mode && has_inc_) {
     res_.status = core::Status::Feasible;
-    bound = std::min({queue_.bestBound(), gap_pruned_min_, inc_});
+    bound = std::min({queue_.bestBound(), gap_pruned_min_, unfinished_bound_, inc_});
   } else if (res_.undecided_nodes > 0) {
     res_.status = core::Status::NumericalTrouble;
     bound = -kInf;

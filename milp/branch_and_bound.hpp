@@ -35,6 +35,8 @@
 
 #include "core/model.hpp"
 #include "milp/branching.hpp"
+#include "milp/conflict_analysis.hpp"
+#include "milp/conflict_pool.hpp"
 #include "milp/cover_cuts.hpp"
 #include "milp/cut_pool.hpp"
 #include "milp/cut_rows.hpp"
@@ -119,6 +121,14 @@ class BranchAndBound {
   /// Probing at the root: its fixings and tightenings hold globally.
   bool probeRoot(const lp::Result& r);
 
+  // ---- conflicts (branch_and_bound.cpp) --------------------------------------------------
+  /// The node LP at [lo_, up_] was infeasible with the Farkas multipliers `farkas`: its dual
+  /// proof joins the conflict pool, and its columns' conflict scores grow.
+  void learnConflict(const std::vector<double>& farkas);
+  /// Propagation emptied the node at [lo_, up_]: the columns of the row (or conflict) it found
+  /// empty whose bounds the node tightened get conflict scores.
+  void scorePropagationConflict();
+
   // ---- node probing's budget ------------------------------------------------------------
   /// Probing below the root stays on while it pays: while its work is at most
   /// opt_.probing_node_work_share of the work so far (its own plus the LP's, counted as in
@@ -135,7 +145,9 @@ class BranchAndBound {
   // ---- the tree -------------------------------------------------------------------------
   void offerChildren(Node preferred, bool have_pref, Node other, bool have_other,
                      std::optional<Node>& next);
-  void progress(bool force);
+  /// A progress line (Options::verbosity, progress_interval); `current` is the node the search
+  /// plunges into next, in no queue.
+  void progress(bool force, const std::optional<Node>& current);
   /// The node LP; after numerical trouble it is solved again from the root's final basis,
   /// then from the slack basis, then without the cuts.
   lp::Result solveNodeLp();
@@ -162,8 +174,10 @@ class BranchAndBound {
   bool root_infeasible_ = false;  ///< probing at the root emptied it
   bool probing_progress_ = false; ///< the last root probing fixed or tightened a column
   int probing_only_rounds_ = 0;   ///< root rounds run on for probing's sake alone
+  ConflictPool conflicts_;
+  ConflictAnalysis conflict_analysis_;
   std::vector<Cut> cuts_;
-  std::optional<CutRows> cut_rows_;  ///< the root LP's rows (model rows, then cuts)
+  std::optional<CutRows> cut_rows_;  ///< the LP's rows (model rows, then the root's cuts)
   CutPool pool_;
   std::vector<double> root_bounds_;  ///< root LP value after each cut round (min form)
   std::shared_ptr<const lp::Basis> root_basis_;  ///< last optimal basis of the root LP
@@ -180,6 +194,9 @@ class BranchAndBound {
   double inc_ = core::kInf;
   std::vector<double> inc_x_;
   double gap_pruned_min_ = core::kInf;
+  /// The smallest bound of the nodes the search stopped in before they were done (feasibility
+  /// mode: the node whose heuristic found the point): with the open nodes', the final bound.
+  double unfinished_bound_ = core::kInf;
   /// simplex iterations of the LPs of their own: the feasibility pump's and the zero start's
   std::int64_t pump_iterations_ = 0;
   double pump_seconds_ = 0.0;

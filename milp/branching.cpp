@@ -102,7 +102,7 @@ BranchDecision selectByPseudocosts(std::vector<BranchCandidate>& cands, NodeLp& 
       else d.fixings.push_back({c.col, lo, down_ub});
       continue;
     }
-    const double s = Pseudocosts::productScore(gain[0], gain[1]);
+    const double s = pc.score(c.col, gain[0], gain[1]);
     score[k] = s;
     if (s > best_score) {
       best_score = s;

@@ -31,6 +31,14 @@ DomainPropagator::DomainPropagator(const core::Model& model, const Options& opti
   sos_work_.reserve(model.sosSets().size());
 }
 
+void DomainPropagator::attachConflicts(ConflictPool* pool) {
+  pool_ = pool;
+  const std::size_t slots = pool ? static_cast<std::size_t>(pool->capacity()) : 0;
+  conflict_dirty_.assign(slots, 0);
+  conflict_queue_.reserve(slots);
+  conflict_work_.reserve(slots);
+}
+
 void DomainPropagator::markColumn(int col) {
   for (int k = cols_.start[col]; k < cols_.start[col + 1]; ++k) {
     const int i = cols_.index[k];
@@ -44,6 +52,12 @@ void DomainPropagator::markColumn(int col) {
       sos_dirty_[s] = 1;
       sos_queue_.push_back(s);
     }
+  if (pool_)
+    for (int c : pool_->conflictsOfColumn(col))
+      if (!conflict_dirty_[c]) {
+        conflict_dirty_[c] = 1;
+        conflict_queue_.push_back(c);
+      }
 }
 
 bool DomainPropagator::tightenUpper(int j, double v, std::vector<double>& lo,
@@ -86,32 +100,34 @@ bool DomainPropagator::tightenLower(int j, double v, std::vector<double>& lo,
   return true;
 }
 
-// One pass over row i: the activity bounds, the infeasibility test, then the tightening of
-// every column of the row (formulas in the header).
-bool DomainPropagator::propagateRow(int i, std::vector<double>& lo, std::vector<double>& up,
-                                    std::vector<int>& changed) {
-  const int begin = rows_.start[i], end = rows_.start[i + 1];
-  work_ += end - begin;
-  double minact = 0.0, maxact = 0.0;
+// One pass over a row: the activity bounds, the infeasibility test, then the tightening of
+// every column of the row (formulas in the header), skipped for a side whose slack exceeds the
+// largest |a_j| (u_j - l_j): from that side no column can move.
+bool DomainPropagator::propagateLinear(std::span<const int> cols, std::span<const double> vals,
+                                       double rl, double ru, std::vector<double>& lo,
+                                       std::vector<double>& up, std::vector<int>& changed) {
+  const std::size_t len = cols.size();
+  work_ += static_cast<std::int64_t>(len);
+  double minact = 0.0, maxact = 0.0, capacity = 0.0;
   int mininf = 0, maxinf = 0;
-  for (int k = begin; k < end; ++k) {
-    const int j = rows_.index[k];
-    const double a = rows_.value[k];
+  for (std::size_t k = 0; k < len; ++k) {
+    const int j = cols[k];
+    const double a = vals[k];
     const double lmin = a > 0 ? lo[j] : up[j];  // the bound giving the smallest a * x_j
     const double lmax = a > 0 ? up[j] : lo[j];
     if (std::isfinite(lmin)) minact += a * lmin; else ++mininf;
     if (std::isfinite(lmax)) maxact += a * lmax; else ++maxinf;
+    capacity = std::max(capacity, std::abs(a) * (up[j] - lo[j]));
   }
-  const double ru = row_upper_[i], rl = row_lower_[i];
   const double ftol = options_.feasibility_tol;
   if (mininf == 0 && std::isfinite(ru) && minact > ru + ftol * (1.0 + std::abs(ru))) return false;
   if (maxinf == 0 && std::isfinite(rl) && maxact < rl - ftol * (1.0 + std::abs(rl))) return false;
-  const bool use_up = std::isfinite(ru) && mininf <= 1;
-  const bool use_lo = std::isfinite(rl) && maxinf <= 1;
+  const bool use_up = std::isfinite(ru) && (mininf == 1 || (mininf == 0 && ru - minact < capacity));
+  const bool use_lo = std::isfinite(rl) && (maxinf == 1 || (maxinf == 0 && maxact - rl < capacity));
   if (!use_up && !use_lo) return true;
-  for (int k = begin; k < end; ++k) {
-    const int j = rows_.index[k];
-    const double a = rows_.value[k];
+  for (std::size_t k = 0; k < len; ++k) {
+    const int j = cols[k];
+    const double a = vals[k];
     const double lmin = a > 0 ? lo[j] : up[j];
     const double lmax = a > 0 ? up[j] : lo[j];
     if (use_up) {
@@ -137,6 +153,27 @@ bool DomainPropagator::propagateRow(int i, std::vector<double>& lo, std::vector<
     }
   }
   return true;
+}
+
+bool DomainPropagator::propagateRow(int i, std::vector<double>& lo, std::vector<double>& up,
+                                    std::vector<int>& changed) {
+  const int begin = rows_.start[i], end = rows_.start[i + 1];
+  const std::span<const int> cols(rows_.index.data() + begin, static_cast<std::size_t>(end - begin));
+  const std::span<const double> vals(rows_.value.data() + begin, cols.size());
+  if (propagateLinear(cols, vals, row_lower_[i], row_upper_[i], lo, up, changed)) return true;
+  failed_row_ = i;
+  return false;
+}
+
+bool DomainPropagator::propagateConflict(int slot, std::vector<double>& lo,
+                                         std::vector<double>& up, std::vector<int>& changed) {
+  if (!pool_->active(slot)) return true;
+  const std::size_t before = changed.size();
+  const bool ok = propagateLinear(pool_->cols(slot), pool_->values(slot), pool_->lower(slot),
+                                  core::kInf, lo, up, changed);
+  if (!ok || changed.size() > before) pool_->markUsed(slot);
+  if (!ok) failed_conflict_ = slot;
+  return ok;
 }
 
 DomainPropagator::Outcome DomainPropagator::propagateSos(int s, std::vector<double>& lo,
@@ -177,52 +214,63 @@ DomainPropagator::Outcome DomainPropagator::propagateSos(int s, std::vector<doub
   return Outcome::Feasible;
 }
 
+void DomainPropagator::clearQueues() {
+  for (int i : row_queue_) row_dirty_[i] = 0;
+  for (int s : sos_queue_) sos_dirty_[s] = 0;
+  for (int c : conflict_queue_) conflict_dirty_[c] = 0;
+  row_queue_.clear();
+  sos_queue_.clear();
+  conflict_queue_.clear();
+}
+
 DomainPropagator::Outcome DomainPropagator::propagate(std::vector<double>& lo,
                                                       std::vector<double>& up,
                                                       std::span<const int> seeds, bool all,
                                                       std::vector<int>& changed) {
-  row_queue_.clear();
-  sos_queue_.clear();
-  std::fill(row_dirty_.begin(), row_dirty_.end(), 0);
-  std::fill(sos_dirty_.begin(), sos_dirty_.end(), 0);
+  failed_row_ = failed_conflict_ = -1;
   if (all) {
-    for (int i = 0; i < static_cast<int>(row_dirty_.size()); ++i) {
-      row_dirty_[i] = 1;
-      row_queue_.push_back(i);
-    }
-    for (int s = 0; s < static_cast<int>(sos_dirty_.size()); ++s) {
-      sos_dirty_[s] = 1;
-      sos_queue_.push_back(s);
-    }
+    for (int i = 0; i < static_cast<int>(row_dirty_.size()); ++i)
+      if (!row_dirty_[i]) row_dirty_[i] = 1, row_queue_.push_back(i);
+    for (int s = 0; s < static_cast<int>(sos_dirty_.size()); ++s)
+      if (!sos_dirty_[s]) sos_dirty_[s] = 1, sos_queue_.push_back(s);
+    for (int c = 0; c < static_cast<int>(conflict_dirty_.size()); ++c)
+      if (!conflict_dirty_[c] && pool_->active(c)) conflict_dirty_[c] = 1, conflict_queue_.push_back(c);
   } else {
     for (int j : seeds) markColumn(j);
   }
   Outcome outcome = Outcome::Feasible;
-  for (int round = 0; round < options_.propagation_rounds; ++round) {
-    if (row_queue_.empty() && sos_queue_.empty()) break;
+  for (int round = 0; round < options_.propagation_rounds && outcome == Outcome::Feasible; ++round) {
+    if (row_queue_.empty() && sos_queue_.empty() && conflict_queue_.empty()) break;
     // SOS sets first: their fixings are exact and cheap. The queues are swapped with work
     // buffers of the same capacity, so nothing is allocated per round.
     sos_work_.clear();
     sos_work_.swap(sos_queue_);
     for (int s : sos_work_) sos_dirty_[s] = 0;
-    for (int s : sos_work_) {
+    for (int s : sos_work_)
       if (propagateSos(s, lo, up, changed) != Outcome::Feasible) {
         outcome = Outcome::InfeasibleSos;
         break;
       }
-    }
     if (outcome != Outcome::Feasible) break;
     row_work_.clear();
     row_work_.swap(row_queue_);
     for (int i : row_work_) row_dirty_[i] = 0;
-    for (int i : row_work_) {
+    for (int i : row_work_)
       if (!propagateRow(i, lo, up, changed)) {
         outcome = Outcome::Infeasible;
         break;
       }
-    }
     if (outcome != Outcome::Feasible) break;
+    conflict_work_.clear();
+    conflict_work_.swap(conflict_queue_);
+    for (int c : conflict_work_) conflict_dirty_[c] = 0;
+    for (int c : conflict_work_)
+      if (!propagateConflict(c, lo, up, changed)) {
+        outcome = Outcome::Infeasible;
+        break;
+      }
   }
+  clearQueues();
   return outcome;
 }
 

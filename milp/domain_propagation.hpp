@@ -13,14 +13,19 @@
 ///  2. SOS fixing (Beale & Tomlin 1970): a member forced nonzero (l_j > 0 or u_j < 0) fixes
 ///     every other member of an SOS-1 to [0, 0], every member of an SOS-2 that is not adjacent
 ///     to it; two forced members of an SOS-1 (or non-adjacent ones of an SOS-2) empty the node.
-/// Tightenings feed back: a column whose bounds moved makes its rows (and sets) dirty again.
-/// Work arrays are sized once at construction.
+///  3. the conflict constraints of a ConflictPool (conflict_pool.hpp), attached with
+///     attachConflicts: rows  a x >= lower  propagated as in 1.
+/// Tightenings feed back: a column whose bounds moved makes its rows (sets, conflicts) dirty
+/// again. A row whose slack to a side exceeds the largest |a_ij| (u_j - l_j) of its columns
+/// tightens nothing from that side, and its columns are not visited. Work arrays are sized
+/// once at construction (and when a pool is attached).
 #include <cstdint>
 #include <span>
 #include <vector>
 
 #include "core/model.hpp"
 #include "core/sparse_matrix.hpp"
+#include "milp/conflict_pool.hpp"
 #include "milp/milp_options.hpp"
 
 namespace discern::milp {
@@ -31,21 +36,35 @@ class DomainPropagator {
 
   DomainPropagator(const core::Model& model, const Options& options);
 
+  /// Propagates the pool's conflicts too (the pool must outlive the propagator's use).
+  void attachConflicts(ConflictPool* pool);
+
   /// Propagates starting from the rows and SOS sets of the `seeds` columns (or from everything
   /// if `all` is set). Tightened columns are appended to `changed` (possibly repeated).
   Outcome propagate(std::vector<double>& lo, std::vector<double>& up, std::span<const int> seeds,
                     bool all, std::vector<int>& changed);
 
-  /// The work done so far, deterministic: the coefficients read by all row passes plus the
-  /// members read by all SOS passes. The search weighs node probing against the LP with it.
+  /// After an Infeasible outcome: the model row (or the conflict slot) found empty, else -1.
+  int failedRow() const { return failed_row_; }
+  int failedConflict() const { return failed_conflict_; }
+
+  /// The work done so far, deterministic: the lengths of all row passes (rows and conflicts)
+  /// plus the members read by all SOS passes. The search weighs node probing against the LP with it.
   std::int64_t work() const { return work_; }
 
  private:
+  /// One pass over the row rl <= sum_k vals[k] x_{cols[k]} <= ru; false if it is empty.
+  bool propagateLinear(std::span<const int> cols, std::span<const double> vals, double rl,
+                       double ru, std::vector<double>& lo, std::vector<double>& up,
+                       std::vector<int>& changed);
   bool propagateRow(int row, std::vector<double>& lo, std::vector<double>& up,
                     std::vector<int>& changed);
+  bool propagateConflict(int slot, std::vector<double>& lo, std::vector<double>& up,
+                         std::vector<int>& changed);
   Outcome propagateSos(int set, std::vector<double>& lo, std::vector<double>& up,
                        std::vector<int>& changed);
   void markColumn(int col);
+  void clearQueues();
   /// Sets a tighter bound; returns false if the domain becomes empty.
   bool tightenUpper(int col, double value, std::vector<double>& lo, std::vector<double>& up,
                     std::vector<int>& changed);
@@ -60,9 +79,10 @@ class DomainPropagator {
   std::vector<core::SosType> sos_type_;
   std::vector<std::vector<int>> sos_members_;  ///< in weight order
   std::vector<std::vector<int>> col_sos_;      ///< sets containing each column
-  std::vector<char> row_dirty_, sos_dirty_;
-  std::vector<int> row_queue_, sos_queue_, row_work_, sos_work_;
-  bool failed_ = false;
+  ConflictPool* pool_ = nullptr;
+  std::vector<char> row_dirty_, sos_dirty_, conflict_dirty_;
+  std::vector<int> row_queue_, sos_queue_, conflict_queue_, row_work_, sos_work_, conflict_work_;
+  int failed_row_ = -1, failed_conflict_ = -1;
   std::int64_t work_ = 0;
 };
 

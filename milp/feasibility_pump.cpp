@@ -56,7 +56,7 @@ class Pump {
   lp::Result solveWithin(std::int64_t budget, PumpStats& st);
   /// 1-cycle: moves the TT free columns farthest from x toward x; false if none differs.
   bool flip(Rounding& r, const std::vector<double>& x);
-  /// verbosity > 1: one line per pass (fractional columns, their summed distance to integrality).
+  /// verbosity > 2: one line per pass (fractional columns, their summed distance to integrality).
   void reportPass(int pass, const std::vector<double>& x, std::int64_t iterations) const;
   /// Longer cycle: random perturbation of the rounding.
   void perturb(Rounding& r, const std::vector<double>& x);
@@ -105,9 +105,13 @@ Rounding Pump::round(const std::vector<double>& x) const {
   for (std::size_t k = 0; k < free_.size(); ++k)
     order.push_back({std::abs(x[free_[k]] - r.value[k]), static_cast<int>(k)});
   std::sort(order.begin(), order.end());
+  // Past its work budget or the deadline, the remaining columns keep their nearest values.
   std::vector<double> lo = lo_, up = up_;
   PropagatedRounding rounding(*ctx_.propagator, lo, up);
+  const std::int64_t work_end =
+      ctx_.propagator->work() + static_cast<std::int64_t>(ctx_.options.pump_rounding_work);
   for (const auto& [dist, k] : order) {
+    if (ctx_.propagator->work() >= work_end || std::chrono::steady_clock::now() >= deadline_) break;
     const int j = free_[k];
     if (lo[j] == up[j]) r.value[k] = lo[j];
     else r.value[k] = rounding.fix(j, x[j]).value_or(PropagatedRounding::nearest(x[j], lo[j], up[j]));
@@ -219,7 +223,7 @@ std::optional<std::vector<double>> Pump::run(std::vector<double> x, std::int64_t
     ++st.passes;
     if (res.status != core::Status::Optimal) break;
     x = res.x;
-    if (ctx_.options.verbosity > 1) reportPass(pass, x, res.iterations);
+    if (ctx_.options.verbosity > 2) reportPass(pass, x, res.iterations);
     if (integral(x)) {
       found = x;
       break;
@@ -239,7 +243,7 @@ std::optional<std::vector<double>> Pump::run(std::vector<double> x, std::int64_t
     // let the LP keep binaries a little off 0 or 1 at no cost.
     if ((found = solveFixed(r, budget, st))) break;
   }
-  if (ctx_.options.verbosity > 0)
+  if (ctx_.options.verbosity > 1)
     std::fprintf(stderr, "milp: feasibility pump: %s after %d passes (%d flips, %d restarts, "
                  "%d fixed LPs, %lld iterations)\n", found ? "a point" : "nothing", st.passes,
                  st.flips, st.restarts, st.fixed_solves, static_cast<long long>(st.iterations));

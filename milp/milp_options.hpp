@@ -74,6 +74,28 @@ struct Options {
   int strong_branch_max_depth = 1000000;       ///< no strong branching below this depth
   int sos_strong_candidates = 2;  ///< violated sets probed by strong branching (0: off)
 
+  /// Weights of the conflict and inference histories, which decide between branching
+  /// candidates of the same predicted gain (pseudocosts.hpp): conflicts first, as in hybrid
+  /// branching (Achterberg & Berthold 2009: weights 0.01 and 0.0001 beside the pseudocosts).
+  double branch_conflict_weight = 1.0;
+  double branch_inference_weight = 1e-2;
+
+  // ---- conflict analysis (conflict_analysis.hpp, conflict_pool.hpp) ----------------------
+  bool conflict_analysis = true;  ///< dual proofs of infeasible node LPs become conflicts
+  int conflict_pool_size = 5000;  ///< conflicts kept; the least recently used one gives way
+  /// A multiplier (or aggregated coefficient) below this times the largest counts as zero.
+  double conflict_multiplier_zero = 1e-9;
+  /// The conflict's right-hand side is lowered by this times (1 + sum |terms|): the rounding
+  /// error of the aggregation.
+  double conflict_safety = 1e-9;
+  /// The node must violate the reduced conflict by this times (1 + |rhs|), else it is dropped.
+  double conflict_min_violation = 1e-6;
+  /// A conflict keeps at most this fraction of the columns plus conflict_extra_columns: a
+  /// denser one costs more to propagate than it prunes.
+  double conflict_max_density = 0.2;
+  int conflict_extra_columns = 20;
+  bool keep_conflicts = false;  ///< copy every conflict learnt into Result::conflict_rows
+
   // ---- node selection -------------------------------------------------------------------
   /// While plunging, a child is kept only if its bound is at most
   ///   best_open_bound + plunge_quot * (incumbent - best_open_bound)
@@ -161,6 +183,10 @@ struct Options {
   /// the number of passes the pump may take at the root's cost: large zero-objective
   /// feasibility MILPs need several passes before a rounding has a continuous completion.
   double pump_iteration_factor = 10.0;
+  /// Propagation work (coefficients read) of one pump rounding; past it, the remaining
+  /// columns take their nearest values unpropagated. A rounding propagates every column it
+  /// fixes, which on models with long rows costs a row's length per fix.
+  double pump_rounding_work = 1e8;
   /// Re-solve the final incumbent's continuous part exactly (final_lp_polish.hpp).
   bool final_lp_polish = true;
   bool diving = true;         ///< fractional diving at the root and every dive_frequency nodes
@@ -178,7 +204,11 @@ struct Options {
   lp::Options lp;
 
   // ---- output ---------------------------------------------------------------------------
-  int verbosity = 0;  ///< 0 silent; 1 a progress line every few seconds (stderr); 2 also each branching
+  /// What the search writes to stderr: 0 nothing; 1 a progress line every progress_interval
+  /// seconds, one per new incumbent and the warnings (an undecided node LP); 2 also the root's
+  /// rounds, probing and heuristics; 3 also each branching and each pump pass.
+  int verbosity = 0;
+  double progress_interval = 5.0;  ///< seconds between progress lines
 };
 
 }  // namespace discern::milp

@@ -50,6 +50,9 @@ struct Result {
   double time_in_propagation = 0.0;
   double time_in_node_probing = 0.0;  ///< seconds of probing below the root
   std::int64_t node_probing_work = 0;  ///< its work: coefficients read by its propagation
+  std::int64_t conflicts = 0;            ///< conflicts learnt from infeasible node LPs
+  /// With Options::keep_conflicts: each conflict learnt, as a cut  values . x[cols] <= upper.
+  std::vector<Cut> conflict_rows;
   std::int64_t pruned_infeasible = 0;   ///< node LP infeasible
   std::int64_t pruned_bound = 0;        ///< node bound not better than the incumbent / cutoff
   std::int64_t pruned_propagation = 0;  ///< domain propagation proved the node empty

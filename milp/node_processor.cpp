@@ -42,6 +42,12 @@ void NodeProcessor::run(std::optional<Node>& next) {
   branch(next);
 }
 
+NodeProcessor::Step NodeProcessor::stopHere() {
+  s_.stop_ = true;
+  s_.unfinished_bound_ = std::min(s_.unfinished_bound_, node_.bound);
+  return Step::Done;
+}
+
 bool NodeProcessor::propagate() {
   BranchAndBound& s = s_;
   s.lo_ = s.root_lo_;
@@ -60,7 +66,13 @@ bool NodeProcessor::propagate() {
     const auto outcome = s.prop_.propagate(s.lo_, s.up_, s.seeds_, !node_.path, s.changed_);
     s.res_.time_in_propagation +=
         std::chrono::duration<double>(BranchAndBound::Clock::now() - t0).count();
-    if (outcome == DomainPropagator::Outcome::Infeasible) { ++s.res_.pruned_propagation; return false; }
+    if (node_.branch_col >= 0)
+      s.pc_.addInferences(node_.branch_col, node_.branch_up, static_cast<int>(s.changed_.size()));
+    if (outcome == DomainPropagator::Outcome::Infeasible) {
+      ++s.res_.pruned_propagation;
+      s.scorePropagationConflict();
+      return false;
+    }
     if (outcome == DomainPropagator::Outcome::InfeasibleSos) { ++s.res_.pruned_sos; return false; }
   }
   s.lp_.syncBounds(s.lo_, s.up_);
@@ -103,6 +115,7 @@ NodeProcessor::Step NodeProcessor::lpNotOptimal() {
   BranchAndBound& s = s_;
   if (r_.status == core::Status::Infeasible) {
     ++s.res_.pruned_infeasible;
+    s.learnConflict(r_.farkas_row);
     return Step::Done;
   }
   if (core::isLimit(r_.status)) {
@@ -188,10 +201,7 @@ NodeProcessor::Step NodeProcessor::rootRound() {
   if (cut_round_ == 0 && !s.has_inc_) {
     s.tryRoundAndResolve(r_);
     s.tryZeroStartRounding();
-    if (o.feasibility_mode && s.has_inc_) {
-      s.stop_ = true;
-      return Step::Done;
-    }
+    if (o.feasibility_mode && s.has_inc_) return stopHere();
   }
   // Root cutting planes: rounds of cover, SOS-1 clique, Gomory and c-MIR cuts until none is
   // violated, the bound stalls or the cut budget is spent (also when only an SOS is violated:
@@ -234,10 +244,7 @@ NodeProcessor::Step NodeProcessor::heuristics() {
   if (o.diving && (node_.depth == 0 || s.res_.nodes % o.dive_frequency == 0)) s.tryDive(r_);
   if (node_.depth == 0) s.rememberRootForPump(r_);
   else if (s.pumpDue()) s.tryFeasibilityPump();
-  if (o.feasibility_mode && s.has_inc_) {
-    s.stop_ = true;
-    return Step::Done;
-  }
+  if (o.feasibility_mode && s.has_inc_) return stopHere();
   if (z_ >= s.pruneThreshold()) {
     s.pruneByBound(z_);
     return Step::Done;
@@ -350,7 +357,7 @@ void NodeProcessor::branch(std::optional<Node>& next) {
   }
   const int j = decision_.col;
   const double v = decision_.value, f = v - std::floor(v);
-  if (s.opt_.verbosity > 1)
+  if (s.opt_.verbosity > 2)
     std::fprintf(stderr, "milp: node %lld depth %d z %.10g branch x%d = %.12g in [%g, %g]\n",
                  static_cast<long long>(s.res_.nodes), node_.depth, s.sigma_ * z_, j, v,
                  s.lo_[j], s.up_[j]);
@@ -375,7 +382,7 @@ void NodeProcessor::branch(std::optional<Node>& next) {
 void NodeProcessor::branchSos(std::optional<Node>& next, std::shared_ptr<const NodeData> processed,
                               Node& down, Node& up) {
   BranchAndBound& s = s_;
-  if (s.opt_.verbosity > 1)
+  if (s.opt_.verbosity > 2)
     std::fprintf(stderr, "milp: node %lld depth %d z %.10g SOS branch on set %d\n",
                  static_cast<long long>(s.res_.nodes), node_.depth, s.sigma_ * z_,
                  sos_branch_.set);

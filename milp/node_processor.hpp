@@ -43,6 +43,9 @@ class NodeProcessor {
     Done,      ///< pruned, a leaf, or the search stops
   };
 
+  /// The search stops in this node (feasibility mode: a point was found); its bound stays
+  /// part of the search's bound.
+  Step stopHere();
   /// The node's box and domain propagation; false if the node is empty.
   bool propagate();
   Step solveAndPrune(int pass);

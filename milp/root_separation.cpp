@@ -19,7 +19,7 @@ bool BranchAndBound::probeRoot(const lp::Result& r) {
   const ProbingOutcome o = prober_.probe(lo_, up_, cols, &r.x, opt_.cut_min_violation, &cuts_);
   ++res_.probing_rounds;
   res_.probing_fixed += o.fixed;
-  if (opt_.verbosity > 0)
+  if (opt_.verbosity > 1)
     std::fprintf(stderr, "milp: probing: %d binaries, %d fixed, %d bounds, %d cuts%s\n", o.probed,
                  o.fixed, o.tightened, o.cuts, o.infeasible ? ", root infeasible" : "");
   if (o.infeasible) {
@@ -35,7 +35,6 @@ bool BranchAndBound::probeRoot(const lp::Result& r) {
 }
 
 bool BranchAndBound::separateRootCuts(const lp::Result& r) {
-  if (!cut_rows_) cut_rows_.emplace(work_);
   const std::int64_t budget = opt_.max_root_cuts +
       static_cast<std::int64_t>(opt_.cut_rows_factor * work_.numRows()) - res_.cuts_added;
   if (budget <= 0) return false;
@@ -66,7 +65,7 @@ bool BranchAndBound::separateRootCuts(const lp::Result& r) {
   }
   lp_.addRows(rows);
   res_.cuts_added += static_cast<std::int64_t>(chosen.size());
-  if (opt_.verbosity > 0)
+  if (opt_.verbosity > 1)
     std::fprintf(stderr, "milp: root round %zu: z %.10g, %zu cuts (pool %zu)\n",
                  root_bounds_.size(), sigma_ * root_bounds_.back(), chosen.size(), pool_.size());
   return true;

@@ -61,7 +61,7 @@ std::optional<std::vector<double>> roundAndResolve(DiveContext& ctx, std::vector
     if ((step & 63) == 63 && overBudget()) return std::nullopt;
     if (lo[j] == up[j]) continue;  // fixed by the propagation of earlier roundings
     if (!rounding.fix(j, x[j])) {
-      if (ctx.options.verbosity > 0)
+      if (ctx.options.verbosity > 1)
         std::fprintf(stderr, "milp: round-and-resolve: no value of column %d propagates\n", j);
       return std::nullopt;
     }
@@ -79,7 +79,7 @@ std::optional<std::vector<double>> roundAndResolve(DiveContext& ctx, std::vector
     return std::nullopt;
   ctx.lp.syncBounds(lo, up);
   const lp::Result r = ctx.lp.solve(ctx.time_left, iteration_limit);
-  if (ctx.options.verbosity > 0)
+  if (ctx.options.verbosity > 1)
     std::fprintf(stderr, "milp: round-and-resolve: LP over the continuous columns %s\n",
                  std::string(core::toString(r.status)).c_str());
   if (r.status != core::Status::Optimal) return std::nullopt;

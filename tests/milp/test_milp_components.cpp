@@ -124,7 +124,7 @@ TEST_CASE("domain propagation: activity bounds, integer rounding, SOS fixing", "
 }
 
 TEST_CASE("pseudocosts and the node queue", "[milp]") {
-  milp::Pseudocosts pc(3);
+  milp::Pseudocosts pc(3, 1.0, 0.01);
   CHECK(pc.value(0, true) == 1.0);  // nothing observed: 1
   pc.update(0, true, 4.0);
   pc.update(0, false, 2.0);
@@ -132,6 +132,19 @@ TEST_CASE("pseudocosts and the node queue", "[milp]") {
   CHECK(pc.value(0, true) == 4.0);
   CHECK(pc.value(2, true) == 3.0);  // average of the observed
   CHECK(pc.score(0, 0.5) == Approx(2.0 * 1.0));
+  // conflicts decide between columns of the same gains (2 has 0's pseudocosts), and only there
+  pc.update(2, true, 4.0);
+  pc.update(2, false, 2.0);
+  for (int k = 0; k < 3; ++k) {
+    pc.addConflict(2, true);
+    pc.addConflict(2, false);
+    pc.addConflict(1, true);
+    pc.addConflict(1, false);
+  }
+  CHECK(pc.score(2, 0.5) > pc.score(0, 0.5));
+  CHECK(pc.score(2, 0.5) == Approx(pc.score(0, 0.5)).epsilon(1e-5));
+  CHECK(pc.score(1, 0.5) < pc.score(0, 0.5));  // (0.5 * 2) * (0.5 * 2) = 1 < 2
+
   CHECK_FALSE(pc.reliable(0, 2));
   milp::NodeQueue q;
   for (double b : {3.0, 1.0, 2.0, 1.0}) {
