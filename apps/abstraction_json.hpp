@@ -1,9 +1,9 @@
 #pragma once
 /// \file abstraction_json.hpp
-/// JSON save/load of a piecewise-affine abstraction (issue 4; the design keeps JSON in apps/).
-/// The file holds every parameter that produced the abstraction (norm, L, epsilons, delta_q,
-/// r, pieces, scales), per region S, beta, planes, sigma, theta and band statistics, and the
-/// pre-processed samples (scaled inputs) so that `discern abstract eval` can recompute the
+/// JSON save/load of a piecewise-affine abstraction (JSON stays in apps/: the libraries know no
+/// file format). The file holds every parameter that produced the abstraction (norm, L, epsilons,
+/// delta_q, r, pieces, scales), per region S, beta, planes, sigma, theta and band statistics, and
+/// the pre-processed samples (scaled inputs) so that `discern abstract eval` can recompute the
 /// data-driven bounds. Doubles are written with round-trip precision: load(save(x)) == x.
 ///
 /// \code
@@ -16,6 +16,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "abstraction/csv.hpp"
 #include "abstraction/pwa_abstraction.hpp"
 #include "abstraction/sample_set.hpp"
 
@@ -24,11 +25,9 @@ namespace discern::apps {
 struct AbstractionModel {
   abstraction::PwaAbstraction pwa;
   abstraction::SampleSet samples;       ///< pre-processed samples, scaled inputs
-  std::vector<std::string> input_names; ///< CSV input columns, in the order of q
-  std::string output_name;
-  double eps_q = 0.0;                   ///< noise bounds given for the raw samples (constant ones)
-  double eps_p = 0.0;
-  std::string eps_q_column, eps_p_column;  ///< per-point noise columns ("" = none)
+  /// The CSV columns of the raw samples (inputs in the order of q, output) and their noise
+  /// bounds: constant ones, or the per-point columns ("" = none).
+  abstraction::CsvColumns columns;
   std::string source;                   ///< the sample file
 };
 

@@ -1,23 +1,19 @@
 #include "discrimination/detectability.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cctype>
 #include <cstdio>
 #include <mutex>
 
-#include "abstraction/parallel.hpp"
 #include "core/error.hpp"
+#include "core/parallel.hpp"
+#include "core/stopwatch.hpp"
 #include "discrimination/horizon_builder.hpp"
 #include "discrimination/t_search.hpp"
 
 namespace discern::discrimination {
 
 namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 /// A file-name-safe version of a model name.
 std::string stem(const std::string& name) {
@@ -72,6 +68,17 @@ Search parseSearch(const std::string& text) {
   throw core::InputError({}, 0, "search", "unknown search '" + text + "' (bisect|linear)");
 }
 
+std::string detectionTag(const InclusionModel& a, const InclusionModel& b, const HorizonOptions& opt) {
+  if (!opt.export_tag.empty()) return stem(opt.export_tag);
+  std::string tag = "N" + std::to_string(a.regions.size());
+  if (a.regions.size() != b.regions.size()) tag += "-" + std::to_string(b.regions.size());
+  return tag;
+}
+
+std::string detectionStem(const InclusionModel& a, const InclusionModel& b, int T, const HorizonOptions& opt) {
+  return "detect_" + stem(a.name) + "_" + stem(b.name) + "_" + detectionTag(a, b, opt) + "_T" + std::to_string(T);
+}
+
 core::Model buildDetectionMilp(const InclusionModel& a, const InclusionModel& b, int T,
                                const HorizonOptions& opt, SolveRecord* record) {
   checkPair(a, b);
@@ -79,12 +86,12 @@ core::Model buildDetectionMilp(const InclusionModel& a, const InclusionModel& b,
   SolveRecord local;
   SolveRecord& rec = record ? *record : local;
   rec.T = T;
-  const auto start = std::chrono::steady_clock::now();
-  const std::string name = "detect_" + stem(a.name) + "_" + stem(b.name) + "_T" + std::to_string(T);
+  const core::Stopwatch watch;
+  const std::string name = detectionStem(a, b, T, opt);
   auto [ba, bb] = tightenPair(a, b, T, opt.tightening);
   if (ba.empty || bb.empty) {
     markPropagationInfeasible(rec);
-    rec.build_seconds = secondsSince(start);
+    rec.build_seconds = watch.seconds();
     return infeasiblePlaceholder(name);
   }
   HorizonBuilder builder(opt, rec, name);
@@ -92,16 +99,33 @@ core::Model buildDetectionMilp(const InclusionModel& a, const InclusionModel& b,
   const StateColumns xb = builder.addCopy(b, bb, "B");
   builder.addCoupling(a, xa, b, xb);
   core::Model m = builder.finish();
-  rec.build_seconds = secondsSince(start);
+  rec.build_seconds = watch.seconds();
   return m;
 }
 
 SolveRecord checkDistinguishable(const InclusionModel& a, const InclusionModel& b, int T,
                                  const HorizonOptions& opt) {
-  const std::string name = "detect_" + stem(a.name) + "_" + stem(b.name) + "_T" + std::to_string(T);
+  const std::string name = detectionStem(a, b, T, opt);
   return buildAndSolve(
       [&](const HorizonOptions& o, SolveRecord& rec) { return buildDetectionMilp(a, b, T, o, &rec); },
       opt, name);
+}
+
+SolveRecord exportDetectionMilp(const InclusionModel& a, const InclusionModel& b, int T,
+                                const HorizonOptions& opt) {
+  if (opt.export_mps_dir.empty()) throw core::InputError({}, 0, "export_mps_dir", "no folder to export to");
+  HorizonOptions o = opt;
+  if (o.formulation == Formulation::Auto) o.formulation = Formulation::BigM;
+  SolveRecord rec;
+  rec.formulation = o.formulation;
+  core::Model model = buildDetectionMilp(a, b, T, o, &rec);
+  if (rec.by_propagation) {  // the MILP before propagation, which an outside solver can confirm
+    o.tightening.enabled = false;
+    SolveRecord scratch;
+    model = buildDetectionMilp(a, b, T, o, &scratch);
+  }
+  rec.mps_file = exportMps(model, o.export_mps_dir, detectionStem(a, b, T, o) + "_" + toString(o.formulation));
+  return rec;
 }
 
 core::Model buildBehaviourMilp(const InclusionModel& m, int T, const HorizonOptions& opt,
@@ -110,18 +134,18 @@ core::Model buildBehaviourMilp(const InclusionModel& m, int T, const HorizonOpti
   SolveRecord local;
   SolveRecord& rec = record ? *record : local;
   rec.T = T;
-  const auto start = std::chrono::steady_clock::now();
+  const core::Stopwatch watch;
   const std::string name = "behaviour_" + stem(m.name) + "_T" + std::to_string(T);
   const HorizonBoxes boxes = tightenSingle(m, T, nullptr, opt.tightening);
   if (boxes.empty) {
     markPropagationInfeasible(rec);
-    rec.build_seconds = secondsSince(start);
+    rec.build_seconds = watch.seconds();
     return infeasiblePlaceholder(name);
   }
   HorizonBuilder builder(opt, rec, name);
   builder.addCopy(m, boxes, "A");
   core::Model model = builder.finish();
-  rec.build_seconds = secondsSince(start);
+  rec.build_seconds = watch.seconds();
   return model;
 }
 
@@ -135,7 +159,7 @@ SolveRecord checkBehaviour(const InclusionModel& m, int T, const HorizonOptions&
 
 PairResult detectionTimeWith(const InclusionModel& a, const InclusionModel& b,
                              const DetectOptions& opt, Progress& progress) {
-  const auto start = std::chrono::steady_clock::now();
+  const core::Stopwatch watch;
   const std::string names = a.name + "/" + b.name;
   auto solve = [&](int T) {
     SolveRecord r = checkDistinguishable(a, b, T, opt.horizon);
@@ -151,7 +175,7 @@ PairResult detectionTimeWith(const InclusionModel& a, const InclusionModel& b,
   res.minimal = s.minimal;
   res.t_max = opt.t_max;
   res.tries = std::move(s.tries);
-  res.seconds = secondsSince(start);
+  res.seconds = watch.seconds();
   return res;
 }
 }  // namespace
@@ -178,7 +202,7 @@ std::vector<PairResult> detectPairs(const std::vector<InclusionModel>& models,
   }
   std::vector<PairResult> results(pairs.size());
   Progress progress(opt.progress);
-  abstraction::parallelForEach(static_cast<int>(pairs.size()), opt.threads, [&](int k) {
+  core::parallelForEach(static_cast<int>(pairs.size()), opt.threads, [&](int k) {
     results[k] = detectionTimeWith(models[pairs[k].first], models[pairs[k].second], opt, progress);
     results[k].a = pairs[k].first;
     results[k].b = pairs[k].second;
@@ -196,7 +220,7 @@ std::vector<PairResult> detectAllPairs(const std::vector<InclusionModel>& models
 
 TransitResult domainTransitTime(const InclusionModel& m, const DetectOptions& opt) {
   checkT(opt.t_max);
-  const auto start = std::chrono::steady_clock::now();
+  const core::Stopwatch watch;
   Progress progress(opt.progress);
   auto solve = [&](int T) {
     SolveRecord r = checkBehaviour(m, T, opt.horizon);
@@ -210,18 +234,27 @@ TransitResult domainTransitTime(const InclusionModel& m, const DetectOptions& op
   res.T = s.found ? s.first_infeasible - 1 : s.last_feasible;
   res.exact = s.found && s.minimal;
   res.tries = std::move(s.tries);
-  res.seconds = secondsSince(start);
+  res.seconds = watch.seconds();
   return res;
+}
+
+TransitResult shorterTransit(const TransitResult& ta, const TransitResult& tb) {
+  // An unbounded one (no empty T up to t_max) counts as longer than any bounded one.
+  const bool a_smaller = ta.bounded && (!tb.bounded || ta.T <= tb.T);
+  TransitResult res = a_smaller ? ta : tb;
+  if (!ta.bounded && !tb.bounded) res.T = std::min(ta.T, tb.T);
+  return res;
+}
+
+bool vacuousDetection(const PairResult& p, const TransitResult& pair_transit) {
+  return p.detected && pair_transit.bounded && p.T > pair_transit.T;
 }
 
 TransitResult pairTransitTime(const InclusionModel& a, const InclusionModel& b,
                               const DetectOptions& opt) {
   TransitResult ta = domainTransitTime(a, opt);
   TransitResult tb = domainTransitTime(b, opt);
-  // An unbounded one (no empty T up to t_max) counts as longer than any bounded one.
-  const bool a_smaller = ta.bounded && (!tb.bounded || ta.T <= tb.T);
-  TransitResult res = a_smaller ? ta : tb;
-  if (!ta.bounded && !tb.bounded) res.T = std::min(ta.T, tb.T);
+  TransitResult res = shorterTransit(ta, tb);
   res.tries = ta.tries;
   res.tries.insert(res.tries.end(), tb.tries.begin(), tb.tries.end());
   res.seconds = ta.seconds + tb.seconds;

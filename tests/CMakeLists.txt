@@ -6,7 +6,40 @@ include(Catch)
 add_library(discern_catch_main STATIC catch_main.cpp)
 target_link_libraries(discern_catch_main PUBLIC Catch2::Catch2)
 
+# ---- the shared test sets ----------------------------------------------------------------------
+# A test case that reads a set carries its tag ([netlib-data], [miplib3-data], [sos-data];
+# tests/support/test_data.hpp). The cases of a set run only when its folder is there at configure
+# time; for a missing set each program that has such cases gets one ctest entry instead, reported
+# as skipped with the reason, so no case passes without its data.
 set(DISCERN_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Shared test data (netlib, miplib3, sos)")
+set(DISCERN_MISSING_DATA_SETS)
+foreach(_set netlib miplib3 sos)
+  if(NOT EXISTS ${DISCERN_DATA_DIR}/${_set}/OPTIMA.txt)
+    list(APPEND DISCERN_MISSING_DATA_SETS ${_set})
+  endif()
+endforeach()
+if(DISCERN_MISSING_DATA_SETS)
+  message(STATUS "Test data not found in ${DISCERN_DATA_DIR}: ${DISCERN_MISSING_DATA_SETS} "
+                 "(their tests are skipped)")
+endif()
+
+# discern_data_skip(NAME SET): a ctest entry NAME that reports SET missing and counts as skipped.
+function(discern_data_skip name set)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo "SKIP: ${DISCERN_DATA_DIR}/${set} not found"
+    "(configure with -DDISCERN_DATA_DIR=<folder with ${set}/>)")
+  set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: " LABELS data)
+endfunction()
+
+# discern_unpack(TEXT VAR...): the fields of TEXT, separated by '|', into VAR... in order.
+macro(discern_unpack text)
+  string(REPLACE "|" ";" _fields "${text}")
+  set(_field 0)
+  foreach(_var ${ARGN})
+    list(GET _fields ${_field} ${_var})
+    math(EXPR _field "${_field} + 1")
+  endforeach()
+endmacro()
+
 file(GLOB_RECURSE DISCERN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src IN LISTS DISCERN_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
@@ -20,7 +53,20 @@ foreach(src IN LISTS DISCERN_TEST_SOURCES)
   target_compile_definitions(${name} PRIVATE
     DISCERN_DATA_DIR="${DISCERN_DATA_DIR}"
     DISCERN_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  catch_discover_tests(${name} TEST_PREFIX "${name}:")
+  # The cases of missing sets are left out of the discovered tests (Catch2 test spec ~[tag]).
+  set(_spec "")
+  foreach(_set IN LISTS DISCERN_MISSING_DATA_SETS)
+    file(STRINGS ${src} _tagged REGEX "\\[${_set}-data\\]")
+    if(_tagged)
+      string(APPEND _spec "~[${_set}-data]")
+      discern_data_skip("${name}:[${_set}-data]" ${_set})
+    endif()
+  endforeach()
+  if(_spec)
+    catch_discover_tests(${name} TEST_PREFIX "${name}:" TEST_SPEC "${_spec}")
+  else()
+    catch_discover_tests(${name} TEST_PREFIX "${name}:")
+  endif()
 endforeach()
 
 # Tests of apps/ code (JSON formats, readers of the intent pipeline, report writers) link the
@@ -35,7 +81,7 @@ if(TARGET discern_apps)
 endif()
 
 # LibLip (Debian liblip-dev) computes the Lipschitz interpolation of Prop. 1 independently; the
-# oracle test links its static library when it is installed (../shared/notes/liblip.md).
+# oracle test links its static library when it is installed.
 find_library(DISCERN_LIBLIP NAMES liblip.a lip PATHS /usr/lib/lip)
 if(DISCERN_LIBLIP AND TARGET test_liblip_oracle)
   target_link_libraries(test_liblip_oracle PRIVATE ${DISCERN_LIBLIP})
@@ -65,7 +111,13 @@ if(TARGET discern)
   discern_cli_test(version "--version" EXPECT_RC 0 STDOUT_REGEX "${PROJECT_VERSION}")
   discern_cli_test(no_subcommand "" EXPECT_RC 2)
   discern_cli_test(unknown_option "solve|${_demo}|--frobnicate" EXPECT_RC 2)
-  discern_cli_test(negative_time_limit "solve|${_demo}|--time-limit|-1" EXPECT_RC 2)
+  discern_cli_test(negative_time_limit "solve|${_demo}|--time-limit|-1" EXPECT_RC 2
+    STDERR_REGEX "--time-limit")
+  # No limit is +infinity: "inf" is accepted, NaN is an error naming the option.
+  discern_cli_test(nan_time_limit "solve|${_demo}|--time-limit|nan" EXPECT_RC 2
+    STDERR_REGEX "--time-limit")
+  discern_cli_test(inf_time_limit "solve|${_demo}|--time-limit|inf|--json" EXPECT_RC 0
+    JSON_EXPECT "status=optimal")
   discern_cli_test(bad_log_level "solve|${_demo}|--log-level|loud" EXPECT_RC 2)
   discern_cli_test(missing_file "solve|${_cli_out}/no_such_file.mps"
     EXPECT_RC 2 STDERR_REGEX "no_such_file\\.mps")
@@ -78,6 +130,19 @@ if(TARGET discern)
     get_filename_component(_name ${_fixture} NAME_WE)
     discern_cli_test(malformed.${_name} "solve|${_fixture}|--solution|${_cli_out}/${_name}.sol"
       EXPECT_RC 2 FIXTURE ${_fixture} ABSENT_FILE ${_cli_out}/${_name}.sol)
+  endforeach()
+  # Malformed CPLEX LP-format files: the same checks ("\* expect-error:" in each fixture).
+  file(GLOB _malformed_lp CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/malformed/*.lp)
+  foreach(_fixture IN LISTS _malformed_lp)
+    get_filename_component(_name ${_fixture} NAME_WE)
+    discern_cli_test(malformed_lp.${_name} "solve|${_fixture}|--solution|${_cli_out}/${_name}_lp.sol"
+      EXPECT_RC 2 FIXTURE ${_fixture} ABSENT_FILE ${_cli_out}/${_name}_lp.sol)
+  endforeach()
+  # Fixed MPS with blanks in names and blank set names, and its free-MPS twin: the same verified
+  # optimum, 6 by hand (min X + 2 Y + 3 with Y >= 1, 0 <= X - Y <= 2, X <= 3: X = Y = 1).
+  foreach(_twin fixed_spaces fixed_spaces_free)
+    discern_cli_test(${_twin} "solve|${CMAKE_CURRENT_SOURCE_DIR}/core/data/${_twin}.mps|--verify|--json"
+      EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON|rows=3|columns=2" JSON_NEAR "objective=6")
   endforeach()
   # The same through gzip (files made at configure time).
   file(ARCHIVE_CREATE OUTPUT ${_cli_out}/bad_number.mps.gz
@@ -134,12 +199,14 @@ if(TARGET discern)
   endif()
   discern_cli_test(unwritable_solution "solve|${_demo}|--solution|${_cli_out}/no_dir/x.sol"
     EXPECT_RC 1 STDERR_REGEX "no_dir/x\\.sol" ABSENT_FILE ${_cli_out}/no_dir/x.sol)
-  if(EXISTS ${DISCERN_DATA_DIR}/netlib/afiro.mps.gz)
+  if(NOT netlib IN_LIST DISCERN_MISSING_DATA_SETS)
     discern_cli_test(netlib_afiro_gz "solve|${DISCERN_DATA_DIR}/netlib/afiro.mps.gz|--verify|--json"
       EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON|rows=27|columns=32"
       JSON_NEAR "objective=-464.753142857")
     discern_cli_test(time_limit_hit "solve|${DISCERN_DATA_DIR}/netlib/dfl001.mps.gz|--time-limit|0.001|--json|--solution|${_cli_out}/dfl001.sol"
       EXPECT_RC 3 JSON_EXPECT "status=time_limit|exit_code=3|objective=null" ABSENT_FILE ${_cli_out}/dfl001.sol)
+  else()
+    discern_data_skip(cli.netlib netlib)
   endif()
   # MILP through `discern solve` (integer columns or SOS sets in the file select milp::solve).
   set(_knap ${CMAKE_CURRENT_SOURCE_DIR}/cli/knapsack.mps)
@@ -157,15 +224,23 @@ if(TARGET discern)
     ABSENT_FILE ${_cli_out}/parity.sol)
   discern_cli_test(milp_infeasible_feasibility "solve|${CMAKE_CURRENT_SOURCE_DIR}/cli/infeasible_parity.mps|--feasibility|--json"
     EXPECT_RC 0 JSON_EXPECT "status=infeasible|exit_code=0")
+  # Indicator constraints: --verify checks them on the original model (milp/point_check.hpp)
+  # and its summary counts them; by hand the optimum is 18 with the indicator "off" active.
+  discern_cli_test(milp_indicator_verify "solve|${CMAKE_CURRENT_SOURCE_DIR}/cli/indicator.lp|--verify"
+    EXPECT_RC 0 STDOUT_REGEX "objective +18\n.*verified +yes .*2 indicators hold \\(1 active")
+  discern_cli_test(milp_indicator_json "solve|${CMAKE_CURRENT_SOURCE_DIR}/cli/indicator.lp|--verify|--json"
+    EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON|indicators=2" JSON_NEAR "objective=18")
   discern_cli_test(milp_bad_gap "solve|${_knap}|--gap|-1" EXPECT_RC 2)
   discern_cli_test(milp_bad_node_limit "solve|${_knap}|--node-limit|x" EXPECT_RC 2)
   discern_cli_test(milp_help "solve|--help" EXPECT_RC 0
     STDOUT_REGEX "--feasibility.*--node-limit.*--gap.*Exit codes")
-  if(EXISTS ${DISCERN_DATA_DIR}/sos/sos1a.mps)
+  if(NOT sos IN_LIST DISCERN_MISSING_DATA_SETS)
     discern_cli_test(milp_sos1a "solve|${DISCERN_DATA_DIR}/sos/sos1a.mps|--verify|--json"
       EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON|sos_sets=1" JSON_NEAR "objective=0.72")
+  else()
+    discern_data_skip(cli.sos sos)
   endif()
-  if(EXISTS ${DISCERN_DATA_DIR}/miplib3/p0201.mps.gz)
+  if(NOT miplib3 IN_LIST DISCERN_MISSING_DATA_SETS)
     # p0201 is not solved at the root (428 nodes): one node stops at the limit, with an incumbent
     # that is still checked.
     discern_cli_test(milp_node_limit "solve|${DISCERN_DATA_DIR}/miplib3/p0201.mps.gz|--node-limit|1|--verify|--json"
@@ -174,21 +249,22 @@ if(TARGET discern)
       EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON" JSON_NEAR "objective=7615")
     discern_cli_test(milp_gap "solve|${DISCERN_DATA_DIR}/miplib3/p0201.mps.gz|--gap|0.5|--json"
       EXPECT_RC 0 JSON_EXPECT "status=optimal|exit_code=0" JSON_KEYS "gap|bound")
+  else()
+    discern_data_skip(cli.miplib3 miplib3)
   endif()
-  # SIGINT during a long solve and wall-clock time limits (tests/cli/sigint.sh, issue 3).
+  # SIGINT during a long solve and wall-clock time limits (tests/cli/sigint.sh).
   foreach(_case IN ITEMS "sigint_lp|interrupt|netlib/dfl001.mps.gz|2"
                          "sigint_milp|interrupt|miplib3/markshare1.mps.gz|2"
                          "time_limit_lp|timelimit|netlib/dfl001.mps.gz|1"
                          "time_limit_milp|timelimit|miplib3/markshare1.mps.gz|1")
-    string(REPLACE "|" ";" _c "${_case}")
-    list(GET _c 0 _name)
-    list(GET _c 1 _mode)
-    list(GET _c 2 _file)
-    list(GET _c 3 _arg)
-    if(EXISTS ${DISCERN_DATA_DIR}/${_file})
+    discern_unpack("${_case}" _name _mode _file _arg)
+    string(REGEX REPLACE "/.*" "" _set "${_file}")
+    if(NOT _set IN_LIST DISCERN_MISSING_DATA_SETS)
       add_test(NAME cli.${_name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sigint.sh ${_mode}
                $<TARGET_FILE:discern> ${DISCERN_DATA_DIR}/${_file} ${_cli_out}/${_name} ${_arg})
       set_tests_properties(cli.${_name} PROPERTIES TIMEOUT 120 LABELS cli)
+    else()
+      discern_data_skip(cli.${_name} ${_set})
     endif()
   endforeach()
 endif()
@@ -199,9 +275,7 @@ if(TARGET discern AND TARGET discern_abstraction)
   # y = sin(x) + noise (|noise| <= 0.05, the eps_p column), 200 rows: abstract with 4 pieces,
   # evaluate on a grid, and check f_lo_pwa <= f_lo_d <= f_up_d <= f_up_pwa on every row.
   foreach(_variant IN ITEMS "inf|incremental" "2|one-shot" "1|incremental")
-    string(REPLACE "|" ";" _v "${_variant}")
-    list(GET _v 0 _norm)
-    list(GET _v 1 _mode)
+    discern_unpack("${_variant}" _norm _mode)
     add_test(NAME cli.abstract.sin_${_norm}_${_mode}
       COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:discern> -DSAMPLES=${_abs}/sin_noise.csv
         -DPOINTS=${_abs}/sin_points.csv -DWORK=${_cli_out}/abstract_${_norm}_${_mode}
@@ -219,15 +293,19 @@ if(TARGET discern AND TARGET discern_abstraction)
       -P ${_abs}/abstract_eval.cmake)
   set_tests_properties(cli.abstract.xcosy PROPERTIES TIMEOUT 180 LABELS cli)
   # Malformed CSV: exit 2, the message names file, line and column; no model is written.
-  discern_cli_test(abstract.bad_number
-    "abstract|${_abs}/bad_number.csv|--inputs|x|--output|y|-o|${_cli_out}/bad_number.json"
-    EXPECT_RC 2 STDERR_REGEX "bad_number\\.csv:4: .*y" ABSENT_FILE ${_cli_out}/bad_number.json)
-  discern_cli_test(abstract.nan_value
-    "abstract|${_abs}/nan_value.csv|--inputs|x|--output|y|-o|${_cli_out}/nan_value.json"
-    EXPECT_RC 2 STDERR_REGEX "nan_value\\.csv:3: .*y" ABSENT_FILE ${_cli_out}/nan_value.json)
-  discern_cli_test(abstract.missing_column
-    "abstract|${_abs}/missing_column.csv|--inputs|x|--output|y|-o|${_cli_out}/missing_column.json"
-    EXPECT_RC 2 STDERR_REGEX "missing_column\\.csv:1: .*y" ABSENT_FILE ${_cli_out}/missing_column.json)
+  foreach(_case IN ITEMS "bad_number|4" "nan_value|3" "missing_column|1")
+    discern_unpack("${_case}" _csv _line)
+    discern_cli_test(abstract.${_csv}
+      "abstract|${_abs}/${_csv}.csv|--inputs|x|--output|y|-o|${_cli_out}/${_csv}.json"
+      EXPECT_RC 2 STDERR_REGEX "${_csv}\\.csv:${_line}: .*y" ABSENT_FILE ${_cli_out}/${_csv}.json)
+  endforeach()
+  discern_cli_test(abstract.duplicate_column
+    "abstract|${_abs}/duplicate_column.csv|--inputs|x|--output|y|-o|${_cli_out}/duplicate_column.json"
+    EXPECT_RC 2 STDERR_REGEX "duplicate_column\\.csv:1: field 'x'" ABSENT_FILE ${_cli_out}/duplicate_column.json)
+  # A UTF-8 byte order mark before the header (as some spreadsheet programs write it) is dropped.
+  discern_cli_test(abstract.bom_header
+    "abstract|${_abs}/bom_header.csv|--inputs|x|--output|y|-o|${_cli_out}/bom_header.json"
+    EXPECT_RC 0 STDOUT_REGEX "samples +.*bom_header\\.csv: 4 points, 1 inputs" FILE ${_cli_out}/bom_header.json FILE_REGEX "regions")
   discern_cli_test(abstract.missing_file
     "abstract|${_abs}/no_such.csv|--inputs|x|--output|y|-o|${_cli_out}/no_such.json"
     EXPECT_RC 2 STDERR_REGEX "no_such\\.csv" ABSENT_FILE ${_cli_out}/no_such.json)
@@ -243,15 +321,23 @@ if(TARGET discern AND TARGET discern_discrimination)
   # scalar_pair.json: x+ = x + 1 (two regions) and x+ = x + 2, |w| <= 0.1, |v| <= 0.5: a common
   # behaviour of length T needs (T - 1)(1 - 0.2) <= 2, so T = 4 (by hand) for every option.
   foreach(_variant IN ITEMS "hull|bisect" "sos1|linear" "bigm|bisect")
-    string(REPLACE "|" ";" _v "${_variant}")
-    list(GET _v 0 _form)
-    list(GET _v 1 _search)
+    discern_unpack("${_variant}" _form _search)
     discern_cli_test(detect.scalar_${_form}_${_search}
       "detect|${_dis}/scalar_pair.json|--formulation|${_form}|--search|${_search}|--quiet"
       EXPECT_RC 0 STDOUT_REGEX "pair slow / fast: T = 4\n")
   endforeach()
   discern_cli_test(detect.json "detect|${_dis}/scalar_pair.json|--pair|0,1|--json|--quiet"
-    EXPECT_RC 0 JSON_EXPECT "exit_code=0" STDOUT_REGEX "\"T\": 4,.*\"detected\": true")
+    EXPECT_RC 0 JSON_EXPECT "exit_code=0" STDOUT_REGEX "\"T\": 4,.*\"detected\": true.*\"vacuous\": false")
+  # Beside T, the longest behaviour of each model inside its domain, by hand: slow (T - 1) 0.9
+  # <= 100 gives 112 steps, fast (T - 1) 1.9 <= 100 gives 53; T = 4 is below: not vacuous.
+  discern_cli_test(detect.scalar_transit "detect|${_dis}/scalar_pair.json|--quiet"
+    EXPECT_RC 0 STDOUT_REGEX "pair slow / fast: T = 4\n  domain transit time [^\n]*: slow 112 steps, fast 53 steps\n")
+  # identical_pair.json: x+ = x + 1 on [0, 100] twice: every T <= 112 has a common behaviour,
+  # T = 113 exceeds both transit times (112): vacuous, the domain alone separates them.
+  discern_cli_test(detect.identical_vacuous "detect|${_dis}/identical_pair.json|--quiet"
+    EXPECT_RC 0 STDOUT_REGEX "pair one / other: T = 113 \\(vacuous: domain exhausted\\)\n")
+  discern_cli_test(detect.identical_vacuous_json "detect|${_dis}/identical_pair.json|--json|--quiet"
+    EXPECT_RC 0 JSON_EXPECT "exit_code=0" STDOUT_REGEX "\"T\": 113,.*\"vacuous\": true")
   discern_cli_test(detect.t_max_too_small "detect|${_dis}/scalar_pair.json|--t-max|3|--quiet"
     EXPECT_RC 0 STDOUT_REGEX "not distinguishable up to T_max = 3")
   discern_cli_test(detect.progress "detect|${_dis}/scalar_pair.json"
@@ -259,13 +345,32 @@ if(TARGET discern AND TARGET discern_discrimination)
   # Every MILP written as MPS; `discern solve` on the T = 4 file agrees (infeasible), T = 3 feasible.
   discern_cli_test(detect.export_mps
     "detect|${_dis}/scalar_pair.json|--formulation|sos1|--export-mps|${_cli_out}/detect_mps|--quiet"
-    EXPECT_RC 0 FILE ${_cli_out}/detect_mps/detect_slow_fast_T4_sos1.mps FILE_REGEX "SOS")
+    EXPECT_RC 0 FILE ${_cli_out}/detect_mps/detect_slow_fast_N2-1_T4_sos1.mps FILE_REGEX "SOS")
+  discern_cli_test(detect.export_answers
+    "detect|${_dis}/scalar_pair.json|--formulation|bigm|--export-mps|${_cli_out}/detect_answers|--quiet"
+    EXPECT_RC 0 FILE ${_cli_out}/detect_answers/answers.csv
+    FILE_REGEX "file,pair,tag,T,formulation,answer,by_propagation\ndetect_slow_fast_N2-1_T1_bigm\\.mps,slow/fast,N2-1,1,bigm,feasible,0\n")
+  set_tests_properties(cli.detect.export_answers PROPERTIES FIXTURES_SETUP detect_answers)
+  # The exported big-M MILPs solved by HiGHS and CBC (benchmarks/confirm): T = 4 infeasible,
+  # T = 3 feasible with a point checked on the model. Without HiGHS the entry reports a skip.
+  set(DISCERN_HIGHS "${PROJECT_SOURCE_DIR}/../shared/peers/highs/bin/highs" CACHE FILEPATH
+      "The HiGHS program, a peer for the confirmation of exported MILPs")
+  if(TARGET discern_confirm_exported AND EXISTS ${DISCERN_HIGHS})
+    add_test(NAME bench.confirm_exported
+      COMMAND discern_confirm_exported ${_cli_out}/detect_answers --highs ${DISCERN_HIGHS} --time-limit 60)
+    set_tests_properties(bench.confirm_exported PROPERTIES FIXTURES_REQUIRED detect_answers LABELS bench
+      PASS_REGULAR_EXPRESSION "T =   4: HiGHS infeasible at T, feasible at T - 1  \\(confirmed\\).*answers of discern refuted: 0")
+  else()
+    add_test(NAME bench.confirm_exported
+      COMMAND ${CMAKE_COMMAND} -E echo "SKIP: HiGHS not found at ${DISCERN_HIGHS} (configure with -DDISCERN_HIGHS=<program>)")
+    set_tests_properties(bench.confirm_exported PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: " LABELS bench)
+  endif()
   set_tests_properties(cli.detect.export_mps PROPERTIES FIXTURES_SETUP detect_mps)
   discern_cli_test(detect.solve_exported_T4
-    "solve|${_cli_out}/detect_mps/detect_slow_fast_T4_sos1.mps|--json"
+    "solve|${_cli_out}/detect_mps/detect_slow_fast_N2-1_T4_sos1.mps|--json"
     EXPECT_RC 0 JSON_EXPECT "status=infeasible")
   discern_cli_test(detect.solve_exported_T3
-    "solve|${_cli_out}/detect_mps/detect_slow_fast_T3_sos1.mps|--feasibility|--verify|--json"
+    "solve|${_cli_out}/detect_mps/detect_slow_fast_N2-1_T3_sos1.mps|--feasibility|--verify|--json"
     EXPECT_RC 0 JSON_EXPECT "status=feasible|verified=ON")
   set_tests_properties(cli.detect.solve_exported_T4 cli.detect.solve_exported_T3
     PROPERTIES FIXTURES_REQUIRED detect_mps)
@@ -275,8 +380,18 @@ if(TARGET discern AND TARGET discern_discrimination)
     string(REPLACE "|" "_" _name "${_mode}")
     discern_cli_test(invalidate.scalar${_name}
       "invalidate|${_dis}/scalar_pair.json|${_dis}/fast_trajectory.csv|${_mode}|--quiet"
-      EXPECT_RC 0 STDOUT_REGEX "slow: invalidated at t_max = 2\nfast: never invalidated")
+      EXPECT_RC 0 STDOUT_REGEX "slow: invalidated at t_max = 2: inconsistent dynamics\nfast: never invalidated")
   endforeach()
+  # leaving_trajectory.csv: y_t = 95 + t leaves [0, 100] (|v| <= 0.5): steps 0-4 inside, 5 at the
+  # edge, 6-7 outside. slow follows it and is dropped only as outside its domain (t = 6); fast
+  # contradicts it inside the domain (t = 2, as for slow above).
+  discern_cli_test(invalidate.leaving_domain
+    "invalidate|${_dis}/scalar_pair.json|${_dis}/leaving_trajectory.csv|--all-data|--quiet"
+    EXPECT_RC 0
+    STDOUT_REGEX " 5 +1 +edge +0 dynamics +edge\n +6 +0 domain +outside.*slow: invalidated at t_max = 6: outside its domain\nfast: invalidated at t_max = 2: inconsistent dynamics")
+  discern_cli_test(invalidate.leaving_domain_json
+    "invalidate|${_dis}/scalar_pair.json|${_dis}/leaving_trajectory.csv|--json|--quiet"
+    EXPECT_RC 0 JSON_EXPECT "exit_code=0" STDOUT_REGEX "\"reason\": \"domain\".*\"t_max\": 6")
   discern_cli_test(invalidate.json
     "invalidate|${_dis}/scalar_pair.json|${_dis}/fast_trajectory.csv|--json|--quiet"
     EXPECT_RC 0 JSON_EXPECT "exit_code=0|steps=10" STDOUT_REGEX "\"t_max\": 2")
@@ -291,6 +406,11 @@ if(TARGET discern AND TARGET discern_discrimination)
     EXPECT_RC 2 STDERR_REGEX "syntax_error\\.json:4:")
   discern_cli_test(detect.missing_file "detect|${_cli_out}/no_models.json"
     EXPECT_RC 2 STDERR_REGEX "no_models\\.json")
+  discern_cli_test(detect.bad_time_limit "detect|${_dis}/scalar_pair.json|--time-limit|-2"
+    EXPECT_RC 2 STDERR_REGEX "--time-limit")
+  discern_cli_test(invalidate.nan_time_limit
+    "invalidate|${_dis}/scalar_pair.json|${_dis}/fast_trajectory.csv|--time-limit|nan"
+    EXPECT_RC 2 STDERR_REGEX "--time-limit")
   discern_cli_test(detect.bad_pair "detect|${_dis}/scalar_pair.json|--pair|0,5"
     EXPECT_RC 2 STDERR_REGEX "--pair")
   discern_cli_test(invalidate.bad_number
@@ -328,7 +448,9 @@ if(TARGET discern AND TARGET discern_discrimination)
 endif()
 
 # ---- the benchmark runner, on one small problem with the peers --------------------------------
-if(TARGET discern_netlib_bench AND EXISTS ${DISCERN_DATA_DIR}/netlib/afiro.mps.gz)
+if(TARGET discern_netlib_bench AND netlib IN_LIST DISCERN_MISSING_DATA_SETS)
+  discern_data_skip(bench.netlib netlib)
+elseif(TARGET discern_netlib_bench)
   add_test(NAME bench.netlib_afiro
     COMMAND discern_netlib_bench ${DISCERN_DATA_DIR}/netlib --filter "^(afiro|sc50a)$" --peers
             --time-limit 60)
@@ -339,6 +461,60 @@ if(TARGET discern_netlib_bench AND EXISTS ${DISCERN_DATA_DIR}/netlib/afiro.mps.g
             --time-limit 60)
   set_tests_properties(bench.netlib_subprocess PROPERTIES TIMEOUT 300 LABELS bench
     PASS_REGULAR_EXPRESSION "solved \\(rel.err <= 1e-06 and verified\\): 1 / 1")
+endif()
+
+# ---- the Python module: pytest (tests/python) ---------------------------------------------------
+# One ctest entry per test file, run by the interpreter the module was built for (python/
+# CMakeLists.txt), with the module of this build on PYTHONPATH. A sanitizer build has no module
+# (the top-level CMakeLists.txt: an extension under ASan needs libasan preloaded), so these
+# entries are registered only in the other builds. Files that read a shared test set carry its
+# name as a data tag below; a missing set gives the visible skip of discern_data_skip, and a
+# pytest skip (missing matplotlib, say) is reported by ctest as skipped ("SKIP: " reasons).
+if(DISCERN_PYTHON_FOUND AND TARGET discern)
+  set(_py_env "PYTHONPATH=${DISCERN_PYTHON_PATH}" "PYTHONDONTWRITEBYTECODE=1"
+      "DISCERN_EXE=$<TARGET_FILE:discern>" "DISCERN_DATA_DIR=${DISCERN_DATA_DIR}"
+      "DISCERN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  set(_py_data_tags "lp_netlib|netlib")
+  file(GLOB _py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(_file IN LISTS _py_tests)
+    get_filename_component(_stem ${_file} NAME_WE)
+    string(REGEX REPLACE "^test_" "" _name "${_stem}")
+    set(_set "")
+    foreach(_tag IN LISTS _py_data_tags)
+      discern_unpack("${_tag}" _tag_name _tag_set)
+      if(_tag_name STREQUAL _name)
+        set(_set ${_tag_set})
+      endif()
+    endforeach()
+    if(_set AND _set IN_LIST DISCERN_MISSING_DATA_SETS)
+      discern_data_skip(python.${_name} ${_set})
+      continue()
+    endif()
+    add_test(NAME python.${_name}
+      COMMAND ${DISCERN_PYTHON_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${_file})
+    set_tests_properties(python.${_name} PROPERTIES ENVIRONMENT "${_py_env}" TIMEOUT 300 LABELS python
+      SKIP_REGULAR_EXPRESSION "SKIP: ")
+  endforeach()
+  # The README's first Python line, exactly: the module of the build solves afiro.
+  if(netlib IN_LIST DISCERN_MISSING_DATA_SETS)
+    discern_data_skip(python.import_afiro netlib)
+  else()
+    add_test(NAME python.import_afiro
+      COMMAND ${DISCERN_PYTHON_EXECUTABLE} -c
+        "import discern; print(discern.solve('${DISCERN_DATA_DIR}/netlib/afiro.mps.gz').objective)")
+    set_tests_properties(python.import_afiro PROPERTIES ENVIRONMENT "PYTHONPATH=${DISCERN_PYTHON_PATH}"
+      LABELS python PASS_REGULAR_EXPRESSION "^-464\\.7531428")
+  endif()
+  # `cmake --install` puts the package where the interpreter finds it below the prefix.
+  add_test(NAME python.install
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/python_install
+      -DPYTHON=${DISCERN_PYTHON_EXECUTABLE} -DBUILD_TYPE=$<CONFIG>
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/python/install_check.cmake)
+  set_tests_properties(python.install PROPERTIES TIMEOUT 300 LABELS "python;install")
+elseif(TARGET discern)
+  # One visible skip instead: the module is ${DISCERN_PYTHON_REASON}.
+  add_test(NAME python COMMAND ${CMAKE_COMMAND} -E echo "SKIP: the Python module is ${DISCERN_PYTHON_REASON}")
+  set_tests_properties(python PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: " LABELS python)
 endif()
 
 # ---- install + find_package(discern) from a downstream project --------------------------------

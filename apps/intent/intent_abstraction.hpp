@@ -1,19 +1,28 @@
 #pragma once
 /// \file intent_abstraction.hpp
 /// The abstraction stage of the intent pipeline: for one intent's samples of f^x, f^y (inputs
-/// [p_x, v_x, p_y, v_y]) and f^c (inputs [p_x, v_x, v_y]): input scaling (each input to [0, 1]
-/// over the training data), Algorithm 1 (delta_q), the Lipschitz constant (eq. (3)), the
-/// data-driven bounds (Prop. 1), then for each number of regions N the piecewise-affine
-/// abstraction (Alg. 3 with Alg. 2) with N pieces along the split state dimensions (default
-/// p_x; NOTES.md: the paper leaves this open) and its soundness check (15).
+/// [p_x, v_x, p_y, v_y]) and f^c (inputs [p_x, v_x, v_y]), the pipeline of
+/// abstraction/abstraction_builder.hpp: input scaling (each input to [0, 1] over the training
+/// data), Algorithm 1 (delta_q), the Lipschitz constant (eq. (3)), the data-driven bounds
+/// (Prop. 1) once (`buildFunctionData`), then for each number of regions N the piecewise-affine
+/// abstraction (Alg. 3 with Alg. 2) with N pieces along the split state dimensions and its
+/// soundness check (15) (`addPwa`). The split dimensions are an open choice of the paper
+/// (docs/paper-notes.md, Alg. 3); the default is p_x.
 ///
-/// Noise: the raw per-input noise bounds n_k (intent_samples.hpp) become, in scaled inputs,
-/// eps_q = ||(n_k / scale_k)_k|| in the chosen norm (exact for the norm, instead of the
-/// conservative 1/min scale of InputScaling::apply).
+/// Noise: the raw per-input noise bounds n_k (intent_samples.hpp) are a box for every sample,
+/// so in scaled inputs eps_q = ||(n_k / scale_k)_k|| in the chosen norm (exact for the norm,
+/// instead of the conservative 1/min scale of per-sample noise).
+///
+/// \code
+///   FunctionModel f = buildFunctionData("a_x", kFxInputs, samples.fx, noise_x, options);
+///   for (int n : {2, 3, 4}) addPwa(f, n, options);   // f.pwa[i], f.soundness[i] per N
+/// \endcode
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "abstraction/abstraction_builder.hpp"
 #include "abstraction/data_driven_bounds.hpp"
 #include "abstraction/norm.hpp"
 #include "abstraction/pwa_abstraction.hpp"
@@ -26,7 +35,9 @@ struct AbstractionStageOptions {
   abstraction::Norm norm = abstraction::Norm::Inf;
   double delta_q = 0.03;       ///< Alg. 1 merge radius (scaled inputs)
   double resolution = 0.25;    ///< Alg. 2 grid resolution r (scaled inputs)
-  double margin = 0.25;        ///< region margin around the data (scaled), also added to the bound box
+  /// Region margin around the data (scaled), also added to the bound box. The margin used is
+  /// at least the data's own (FunctionModel::margin_data).
+  double margin = 0.25;
   double lipschitz_factor = 1.0;  ///< L used = factor * estimate (3)
   std::vector<int> split_states = {0};  ///< state indices split into N pieces (0 p_x)
   int threads = 0;
@@ -37,18 +48,32 @@ struct FunctionModel {
   std::string name;                     ///< "a_x", "a_y", "p_y"
   std::vector<int> state_of_input;      ///< state index of each input
   abstraction::SampleSet raw;           ///< training samples, raw units
-  abstraction::InputScaling scaling;
-  std::size_t merged_points = 0;
-  double lipschitz_estimate = 0.0;      ///< eq. (3) on the merged samples (scaled inputs)
-  double lipschitz = 0.0;               ///< used: factor * estimate
-  double eps_q_scaled = 0.0;
-  std::shared_ptr<abstraction::DataDrivenBounds> bounds;  ///< scaled inputs
+  /// The data side (abstraction::buildBounds): scaling, points after Alg. 1, the estimate (3),
+  /// the L used (factor * estimate), the scaled input noise, the bounds of Prop. 1.
+  abstraction::Abstraction data;
+  /// The domain margin grounded in the data (scaled inputs): the largest eps_q of the points
+  /// after Alg. 1, the input noise plus the spread of a merged cluster (docs/paper-notes.md,
+  /// (16)), so that the true inputs of every training sample lie inside the regions.
+  double margin_data = 0.0;
+  double margin_used = 0.0;  ///< max(--margin, margin_data): the regions' margin
   std::vector<abstraction::PwaAbstraction> pwa;           ///< per number of regions
   std::vector<abstraction::SoundnessReport> soundness;    ///< per number of regions
   std::vector<double> band_mean, band_max;                ///< at the raw training points, per N
   std::vector<std::size_t> outside;                       ///< training points outside the domain, per N
   double seconds_data = 0.0;                              ///< scaling + Alg. 1 + (3) + index
   std::vector<double> seconds_pwa;                        ///< per N (abstraction + check)
+};
+
+/// The three unknown functions of one intent's vehicle model (Sec. V): the accelerations
+/// f^x = a_x(p_x, v_x, p_y, v_y), f^y = a_y(p_x, v_x, p_y, v_y) and the lateral position
+/// f^c = p_y(p_x, v_x, v_y).
+struct IntentFunctions {
+  FunctionModel a_x;  ///< f^x
+  FunctionModel a_y;  ///< f^y
+  FunctionModel p_y;  ///< f^c
+  /// The three in the paper's order f^x, f^y, f^c.
+  std::array<const FunctionModel*, 3> all() const { return {&a_x, &a_y, &p_y}; }
+  std::array<FunctionModel*, 3> all() { return {&a_x, &a_y, &p_y}; }
 };
 
 /// Data side of one function: scaling, Alg. 1, (3), Prop. 1 bounds.

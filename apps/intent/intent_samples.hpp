@@ -1,7 +1,7 @@
 #pragma once
 /// \file intent_samples.hpp
-/// The sample sets of one intent (Sec. II-C, eqs. (6)-(9) corrected in NOTES.md) and the
-/// train/test split by vehicle.
+/// The sample sets of one intent (Sec. II-C, eqs. (6)-(9) with (6) corrected as in
+/// docs/paper-notes.md, (6)) and the train/test split by vehicle.
 ///
 /// From every step t of a window (state x_t = [p_x, v_x, p_y, v_y]):
 ///   f^x: q = x_t, p = (v_x(t+1) - v_x(t)) / dt     (t < last step)
@@ -24,15 +24,20 @@ namespace discern::apps::intent {
 struct NoiseBounds {
   double pos = 0.02;  ///< |recorded - true| position bound (m)
   double vel = 0.01;  ///< velocity bound (m/s)
-  /// Relation half-widths (issue 6 soundness, docs/intent.md): naturalistic data are not a
+  /// Relation half-widths (for soundness, docs/intent.md): naturalistic data are not a
   /// function of the state; p_y is taken to lie within `py_relation` of an L-Lipschitz function
   /// g^c(z), and the accelerations within `a_relation` of L-Lipschitz g^x, g^y. The samples carry
   /// these in eps_p (so Prop. 1 bounds g), and the model adds them back: the f^c band is widened
   /// by py_relation, the process noise W_v gets a_relation * dt.
   double py_relation = 0.0;
   double a_relation = 0.0;
-  /// Per state [p_x, v_x, p_y, v_y].
-  std::array<double, 4> state() const { return {pos, vel, pos, vel}; }
+  /// Per state component, by StateIndex.
+  State state() const {
+    State n{};
+    n[kPx] = n[kPy] = pos;
+    n[kVx] = n[kVy] = vel;
+    return n;
+  }
 };
 
 struct IntentSamples {
@@ -42,9 +47,10 @@ struct IntentSamples {
   std::size_t windows = 0;
 };
 
-/// Index maps from the abstraction inputs to the state (0 p_x, 1 v_x, 2 p_y, 3 v_y).
-inline const std::vector<int> kFxInputs = {0, 1, 2, 3};
-inline const std::vector<int> kFcInputs = {0, 1, 3};
+/// Index maps from the abstraction inputs to the state: f^x, f^y take the whole state, f^c
+/// the state without p_y.
+inline const std::vector<int> kFxInputs = {kPx, kVx, kPy, kVy};
+inline const std::vector<int> kFcInputs = {kPx, kVx, kVy};
 
 /// Samples of the windows (all of one intent). eps_q is left 0 in the sets: the per-input noise
 /// is in q_noise_* (the abstraction stage scales it per input); eps_p as above.

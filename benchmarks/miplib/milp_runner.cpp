@@ -22,19 +22,19 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
-
-#include <algorithm>
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
 #include "benchmarks/miplib/mip_peers.hpp"
 #include "benchmarks/netlib/process_runner.hpp"
+#include "benchmarks/support/forked_milp_run.hpp"
+#include "benchmarks/support/shifted_geomean.hpp"
 #include "core/mps.hpp"
 #include "milp/solver.hpp"
+#include "tests/support/reference_optima.hpp"
 
 using namespace discern;
 
@@ -50,63 +50,24 @@ constexpr double kShift = 1.0;        ///< shifted geometric mean shift (seconds
 #define DISCERN_CLI_PATH "discern"
 #endif
 
-/// Runs milp::solve in a forked child; the child prints "status objective nodes".
-bench::MipRun runDiscern(const std::string& file, double time_limit) {
-  const bench::ProcessResult p = bench::runForked(
-      [&]() {
-        const core::Model m = core::readMps(file);
-        milp::Options o;
-        o.time_limit = time_limit;
-        o.verbosity = std::getenv("MILP_VERBOSE") ? 1 : 0;
-        if (std::getenv("MILP_NO_GOMORY")) o.gomory_cuts = false;
-        if (std::getenv("MILP_NO_MIR")) o.mir_cuts = false;
-        if (std::getenv("MILP_NO_CUTS")) o.gomory_cuts = o.mir_cuts = o.cover_cuts = false;
-        const milp::Result r = milp::solve(m, o);
-        std::printf("%s %.17g %lld\n", std::string(core::toString(r.status)).c_str(),
-                    r.has_solution ? r.objective : NAN, static_cast<long long>(r.nodes));
-        std::fflush(stdout);
-      },
-      time_limit + kGrace);
-  bench::MipRun run;
-  run.seconds = p.seconds;
-  if (p.timed_out) { run.status = "killed"; return run; }
-  std::istringstream in(p.output);
-  std::string status, obj;
-  long long nodes = -1;
-  if (!(in >> status >> obj >> nodes) || p.exit_code != 0) { run.status = "failed"; return run; }
-  run.status = status;
-  run.nodes = nodes;
-  try {
-    const double v = std::stod(obj);
-    if (!std::isnan(v)) run.objective = v;
-  } catch (...) {
-  }
-  return run;
-}
-
-std::map<std::string, double> readOptima(const std::string& path) {
-  std::map<std::string, double> out;
-  std::ifstream in(path);
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ss(line);
-    std::string name, st, opt;
-    ss >> name >> st >> opt;
-    try { out[name] = std::stod(opt); } catch (...) { out[name] = NAN; }
-  }
-  return out;
+/// discern's options of the run: the time limit, and the switches of the environment.
+milp::Options discernOptions(double time_limit) {
+  milp::Options o;
+  o.time_limit = time_limit;
+  o.verbosity = std::getenv("MILP_VERBOSE") ? 1 : 0;
+  if (std::getenv("MILP_NO_GOMORY")) o.gomory_cuts = false;
+  if (std::getenv("MILP_NO_MIR")) o.mir_cuts = false;
+  if (std::getenv("MILP_NO_CUTS")) o.gomory_cuts = o.mir_cuts = o.cover_cuts = false;
+  return o;
 }
 
 struct Tally {
   int solved = 0;
-  double log_sum = 0.0;
-  int count = 0;
-  void add(bool ok, double seconds, double time_limit) {
+  bench::ShiftedGeometricMean seconds{kShift};  ///< an unsolved instance counts the time limit
+  void add(bool ok, double t, double time_limit) {
     solved += ok;
-    log_sum += std::log((ok ? std::min(seconds, time_limit) : time_limit) + kShift);
-    ++count;
+    seconds.add(ok ? std::min(t, time_limit) : time_limit);
   }
-  double sgm() const { return count ? std::exp(log_sum / count) - kShift : 0.0; }
 };
 
 struct Settings {
@@ -140,14 +101,14 @@ std::vector<std::string> chosenSolvers(const Settings& s) {
 
 bench::MipRun runSolver(const Settings& s, const std::string& solver, const std::string& file,
                         bool maximize) {
-  if (solver == "discern") return runDiscern(file, s.time_limit);
+  if (solver == "discern") return bench::runMilpForked(file, discernOptions(s.time_limit), kGrace);
   if (solver == "cbc") return bench::runCbc(file, s.time_limit, maximize, kGrace);
   if (solver == "glpk") return bench::runGlpk(file, s.time_limit, maximize, kGrace);
   return bench::runHighs(s.highs, file, s.time_limit, kGrace);
 }
 
 /// One row per instance and solver, then the summary.
-void compare(const Settings& s, const std::map<std::string, double>& optima) {
+void compare(const Settings& s, const test::OptimaTable& optima) {
   const std::vector<std::string> which = chosenSolvers(s);
   std::map<std::string, Tally> tally;
   fmt::print("# time limit {} s per instance and solver; err = |obj - ref| / max(1, |ref|); "
@@ -163,13 +124,11 @@ void compare(const Settings& s, const std::map<std::string, double>& optima) {
       fmt::print("{:<10} unreadable: {}\n", name, e.what());
       continue;
     }
-    const double ref = optima.count(name) ? optima.at(name) : NAN;
+    const double ref = optima.count(name) ? optima.at(name).value : NAN;
     double discern_seconds = NAN;
     for (const std::string& solver : which) {
       const bench::MipRun r = runSolver(s, solver, file, maximize);
-      const double err = r.objective && std::isfinite(ref)
-                             ? std::abs(*r.objective - ref) / std::max(1.0, std::abs(ref))
-                             : NAN;
+      const double err = r.objective && std::isfinite(ref) ? test::relativeError(*r.objective, ref) : NAN;
       const bool ok = r.status == "optimal" && err <= kOptimumTol;
       tally[solver].add(ok, r.seconds, s.time_limit);
       if (solver == "discern") discern_seconds = r.seconds;
@@ -188,11 +147,12 @@ void compare(const Settings& s, const std::map<std::string, double>& optima) {
              s.names.size(), kOptimumTol, kShift);
   for (const std::string& solver : which)
     fmt::print("{:<8} solved {:>3} / {:<3}  sgm {:8.2f} s{}\n", solver, tally[solver].solved,
-               tally[solver].count, tally[solver].sgm(),
+               tally[solver].seconds.count(), tally[solver].seconds.value(),
                solver == "discern" || !tally.count("discern")
                    ? std::string()
                    : fmt::format("   discern/{} = {:.2f}", solver,
-                                 (tally["discern"].sgm() + kShift) / (tally[solver].sgm() + kShift)));
+                                 (tally["discern"].seconds.value() + kShift) /
+                                     (tally[solver].seconds.value() + kShift)));
 }
 
 /// `discern solve FILE --time-limit S` as a process per instance: its wall-clock time against
@@ -244,7 +204,7 @@ int main(int argc, char** argv) {
                "time `discern solve --time-limit` as a process against its promise");
   CLI11_PARSE(app, argc, argv);
 
-  const auto optima = readOptima(s.dir + "/OPTIMA.txt");
+  const test::OptimaTable optima = test::readMiplibOptima(s.dir + "/OPTIMA.txt");
   if (s.limit_check) {
     if (s.names.empty()) s.names = {"nw04", "air04", "dano3mip", "fast0507", "mod011", "seymour"};
     return limitCheck(s);

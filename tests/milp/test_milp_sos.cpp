@@ -1,10 +1,9 @@
 // SOS-1 and SOS-2 handled natively: hand-made sets checked against enumeration of their
 // supports (brute_force_milp.hpp), members with negative lower bounds and members that cannot
-// be zero, and the SCIP SOS instances of ../shared/data/sos/ against OPTIMA.txt.
+// be zero, and the SCIP SOS instances of the shared sos/ set against its OPTIMA.txt.
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <filesystem>
 #include <string>
 
 #include "brute_force_milp.hpp"
@@ -13,6 +12,8 @@
 #include "core/mps.hpp"
 #include "milp/incumbent_check.hpp"
 #include "milp/solver.hpp"
+#include "tests/support/milp_checks.hpp"
+#include "tests/support/test_data.hpp"
 
 using namespace discern;
 using core::kInf;
@@ -20,30 +21,34 @@ using core::Status;
 
 namespace {
 
-void requireVerified(const core::Model& m, const milp::Result& r) {
-  REQUIRE(r.has_solution);
-  const milp::IncumbentCheck c = milp::checkIncumbent(m, r.x);
-  INFO(c.message);
-  REQUIRE(c.ok);
-}
-
 void requireMatchesEnumeration(const core::Model& m) {
-  const testing::BruteForce ref = testing::bruteForceMilp(m);
+  const test::BruteForce ref = test::bruteForceMilp(m);
   for (auto rule : {milp::BranchingRule::MostFractional, milp::BranchingRule::Reliability}) {
     milp::Options o;
     o.branching = rule;
-    const milp::Result r = milp::solve(m, o);
-    if (!ref.feasible) {
-      REQUIRE(r.status == Status::Infeasible);
-      continue;
-    }
-    REQUIRE(r.status == Status::Optimal);
-    requireVerified(m, r);
-    REQUIRE(r.objective == Approx(ref.objective).margin(1e-6));
+    test::requireAgreesWithEnumeration(m, milp::solve(m, o), ref.feasible, ref.objective);
   }
 }
 
-std::string sosFile(const std::string& name) { return std::string(DISCERN_DATA_DIR) + "/sos/" + name; }
+/// Columns x, y in [-box, box] with costs (cx, cy) and three modes k: a selector a_k in {0, 1}
+/// and a slack s_k in [0, slack_max] in an SOS-1 set {a_k, s_k}, so that where a_k = 1 the
+/// slack is 0 and mode row k (added by the test, with s_k in it) holds as written.
+struct ModePairs {
+  core::Model m;
+  int x, y, a[3], s[3];
+};
+ModePairs modePairs(double box, double cx, double cy, double slack_max) {
+  ModePairs p;
+  p.x = p.m.addColumn("x", -box, box, cx);
+  p.y = p.m.addColumn("y", -box, box, cy);
+  for (int k = 0; k < 3; ++k) {
+    p.a[k] = p.m.addColumn("a" + std::to_string(k), 0, 1, 0, core::VarType::Integer);
+    p.s[k] = p.m.addColumn("s" + std::to_string(k), 0, slack_max, 0);
+  }
+  for (int k = 0; k < 3; ++k)
+    p.m.addSos(core::SosType::One, "p" + std::to_string(k), {p.a[k], p.s[k]}, {1, 2});
+  return p;
+}
 
 }  // namespace
 
@@ -97,29 +102,16 @@ TEST_CASE("SOS-1 with a member that cannot be zero forces the others to zero", "
 }
 
 TEST_CASE("two-member SOS-1 pairs (a, s) with binaries: indicator-like switching", "[milp][sos]") {
-  // mode selectors a_k in {0,1}, slacks s_k >= 0, SOS1 {a_k, s_k}: when a_k = 1, row k holds
-  // exactly (s_k = 0). Rows: x - y + s_0 >= 1 ... choose at least 2 of 3 modes.
-  core::Model m;
-  const int x = m.addColumn("x", -5, 5, 1);
-  const int y = m.addColumn("y", -5, 5, 2);
-  int a[3], s[3];
-  for (int k = 0; k < 3; ++k) {
-    a[k] = m.addColumn("a" + std::to_string(k), 0, 1, 0, core::VarType::Integer);
-    s[k] = m.addColumn("s" + std::to_string(k), 0, 20, 0);
-  }
-  m.addRow("m0", 1, kInf, {x, y, s[0]}, {1, -1, 1});    // x - y >= 1   (if a0)
-  m.addRow("m1", 2, kInf, {x, y, s[1]}, {1, 1, 1});     // x + y >= 2   (if a1)
-  m.addRow("m2", 3, kInf, {y, s[2]}, {1, 1});           // y >= 3       (if a2)
-  m.addRow("two", 2, kInf, {a[0], a[1], a[2]}, {1, 1, 1});
-  for (int k = 0; k < 3; ++k) m.addSos(core::SosType::One, "p" + std::to_string(k), {a[k], s[k]}, {1, 2});
+  // Modes: x - y >= 1, x + y >= 2, y >= 3; at least 2 of the 3 hold.
+  ModePairs p = modePairs(5, 1, 2, 20);
+  const int x = p.x, y = p.y;
+  core::Model& m = p.m;
+  m.addRow("m0", 1, kInf, {x, y, p.s[0]}, {1, -1, 1});  // x - y >= 1   (if a0)
+  m.addRow("m1", 2, kInf, {x, y, p.s[1]}, {1, 1, 1});   // x + y >= 2   (if a1)
+  m.addRow("m2", 3, kInf, {y, p.s[2]}, {1, 1});         // y >= 3       (if a2)
+  m.addRow("two", 2, kInf, {p.a[0], p.a[1], p.a[2]}, {1, 1, 1});
   requireMatchesEnumeration(m);
-  SECTION("feasibility mode finds a verified point") {
-    milp::Options o;
-    o.feasibility_mode = true;
-    const milp::Result r = milp::solve(m, o);
-    REQUIRE(r.status == Status::Feasible);
-    requireVerified(m, r);
-  }
+  SECTION("feasibility mode finds a verified point") { test::requireFeasibilityModePoint(m); }
 }
 
 TEST_CASE("SOS-2: piecewise-linear approximation, enumeration decides", "[milp][sos]") {
@@ -140,66 +132,45 @@ TEST_CASE("SOS-2: piecewise-linear approximation, enumeration decides", "[milp][
   REQUIRE(r.objective == Approx(-0.6));
 }
 
-TEST_CASE("SCIP SOS instances (MPS): sos1a, sos2a", "[milp][sos]") {
-  struct Case { const char* file; double optimum; };
-  for (Case c : {Case{"sos1a.mps", 0.72}, Case{"sos2a.mps", 0.1}}) {
-    INFO(c.file);
-    const core::Model m = core::readMps(sosFile(c.file));
-    REQUIRE_FALSE(m.sosSets().empty());
-    const milp::Result r = milp::solve(m);
-    REQUIRE(r.status == Status::Optimal);
-    requireVerified(m, r);
-    REQUIRE(r.objective == Approx(c.optimum).epsilon(1e-6));
-  }
-}
-
 namespace {
-struct LpCase {
-  const char* file;
-  double optimum;
-};
-void solveLpCase(LpCase c) {
-  INFO(c.file);
-  const core::Model m = core::readLp(sosFile(c.file));
+
+/// A SCIP SOS instance of the shared set (MPS or LP format by its suffix) solved to the optimum
+/// of sos/OPTIMA.txt, with a verified point.
+void solveSosInstance(const std::string& file) {
+  const core::Model m = file.ends_with(".lp") ? core::readLp(test::sosFile(file))
+                                              : core::readMps(test::sosFile(file));
   REQUIRE_FALSE(m.sosSets().empty());
   milp::Options o;
   o.time_limit = 60;  // a guard; each takes a few seconds at most
-  const milp::Result r = milp::solve(m, o);
-  INFO("nodes " << r.nodes << " seconds " << r.seconds);
-  REQUIRE(r.status == Status::Optimal);
-  requireVerified(m, r);
-  REQUIRE(r.objective == Approx(c.optimum).epsilon(1e-6));
+  test::checkSolveAtReference(file, m, o, test::sosOptima().at(file));
 }
+
 }  // namespace
 
-TEST_CASE("SCIP SOS instances (LP format): findRoot, pcu_0.1, pcu_0.01", "[milp][sos]") {
-  for (LpCase c : {LpCase{"findRoot.lp", 1.0}, LpCase{"pcu_0.1.lp", 0.185145653},
-                   LpCase{"pcu_0.01.lp", 0.167527525}})
-    solveLpCase(c);
+TEST_CASE("SCIP SOS instances (MPS): sos1a, sos2a", "[milp][sos][sos-data]") {
+  for (const char* file : {"sos1a.mps", "sos2a.mps"}) solveSosInstance(file);
+}
+
+TEST_CASE("SCIP SOS instances (LP format): findRoot, pcu_0.1, pcu_0.01", "[milp][sos][sos-data]") {
+  for (const char* file : {"findRoot.lp", "pcu_0.1.lp", "pcu_0.01.lp"}) solveSosInstance(file);
 }
 
 // 32 SOS-1 pairs {x free, z binary}: about 1e5 nodes, a few seconds.
-TEST_CASE("SCIP SOS instance sparse2.lp (32 SOS-1 pairs)", "[milp][sos]") {
-  solveLpCase({"sparse2.lp", 26.0});
+TEST_CASE("SCIP SOS instance sparse2.lp (32 SOS-1 pairs)", "[milp][sos][sos-data]") {
+  solveSosInstance("sparse2.lp");
 }
 
 TEST_CASE("SOS-1 pairs: an infeasible switching system, LP relaxation feasible", "[milp][sos]") {
-  // all three modes required: x - y >= 1, x + y <= 2, y >= 3 cannot hold together
-  core::Model m;
-  const int x = m.addColumn("x", -10, 10, 0);
-  const int y = m.addColumn("y", -10, 10, 0);
-  int a[3], s[3];
-  for (int k = 0; k < 3; ++k) {
-    a[k] = m.addColumn("a" + std::to_string(k), 0, 1, 0, core::VarType::Integer);
-    s[k] = m.addColumn("s" + std::to_string(k), 0, 30, 0);
-  }
-  m.addRow("m0", 1, kInf, {x, y, s[0]}, {1, -1, 1});
-  m.addRow("m1", -kInf, 2, {x, y, s[1]}, {1, 1, -1});
-  m.addRow("m2", 3, kInf, {y, s[2]}, {1, 1});
-  m.addRow("all", 2.5, kInf, {a[0], a[1], a[2]}, {1, 1, 1});
-  for (int k = 0; k < 3; ++k) m.addSos(core::SosType::One, "p" + std::to_string(k), {a[k], s[k]}, {1, 2});
+  // All three modes required: x - y >= 1, x + y <= 2, y >= 3 cannot hold together.
+  ModePairs p = modePairs(10, 0, 0, 30);
+  const int x = p.x, y = p.y;
+  core::Model& m = p.m;
+  m.addRow("m0", 1, kInf, {x, y, p.s[0]}, {1, -1, 1});
+  m.addRow("m1", -kInf, 2, {x, y, p.s[1]}, {1, 1, -1});
+  m.addRow("m2", 3, kInf, {y, p.s[2]}, {1, 1});
+  m.addRow("all", 2.5, kInf, {p.a[0], p.a[1], p.a[2]}, {1, 1, 1});
   REQUIRE(lp::solve(m).status == Status::Optimal);  // the relaxation is feasible
-  REQUIRE_FALSE(testing::bruteForceMilp(m).feasible);
+  REQUIRE_FALSE(test::bruteForceMilp(m).feasible);
   for (int k : {0, 2}) {
     milp::Options o;
     o.feasibility_mode = true;

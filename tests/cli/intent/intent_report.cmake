@@ -14,8 +14,8 @@ foreach(f 01_tracks.csv 01_tracksMeta.csv 01_recordingMeta.csv)
     message(FATAL_ERROR "missing ${f}")
   endif()
 endforeach()
-# A relative --out, as in the README's first command (the figures once failed on it: gnuplot
-# runs inside the report folder).
+# A relative --out, as in the README's first command (gnuplot runs inside the report folder, so
+# the figures' paths must not depend on the working directory).
 execute_process(COMMAND "${EXE}" intent --data "${WORK}/data" --regions 2 --out report --seed 5
                         --t-max 60 --milp-time-limit 2
   WORKING_DIRECTORY "${WORK}"
@@ -35,7 +35,8 @@ foreach(f report.md table1.csv table2.csv identification.csv parameters.json fig
   endif()
 endforeach()
 file(READ "${WORK}/report/report.md" md)
-foreach(part "## Table I" "## Table II" "## Identification" "## Parameters" "167" "128")
+foreach(part "## Table I" "## Table II" "## Identification" "## Coverage" "## Parameters" "167" "128"
+             "| outside | wrong |" "inside share")
   string(FIND "${md}" "${part}" pos)
   if(pos LESS 0)
     message(FATAL_ERROR "report.md lacks '${part}'")
@@ -49,6 +50,9 @@ if(NOT n1 EQUAL 4 OR NOT n2 EQUAL 4)
   message(FATAL_ERROR "table1.csv has ${n1} lines, table2.csv ${n2} (expected header + 3 each)")
 endif()
 file(READ "${WORK}/report/identification.csv" ids)
+if(NOT ids MATCHES "^vehicle,first_frame,true_model,regions,valid_models,verdict,own_model_reason,steps,")
+  message(FATAL_ERROR "identification.csv has an unexpected header:\n${ids}")
+endif()
 if(ids MATCHES ",wrong,")
   message(FATAL_ERROR "a held-out trajectory was identified wrongly:\n${ids}")
 endif()
