@@ -179,7 +179,7 @@ TEST_CASE("every conflict learnt holds at every feasible point; answers match br
   int checked = 0;
   for (int t = 0; t < 120; ++t) {
     const core::Model m = randomTightMilp(rng);
-    const testing::BruteForce ref = testing::bruteForceMilp(m);
+    const test::BruteForce ref = test::bruteForceMilp(m);
     milp::Options o;
     o.keep_conflicts = true;
     // Without propagation and probing the LPs find the empty nodes.

@@ -141,7 +141,10 @@ void solveSosInstance(const std::string& file) {
                                               : core::readMps(test::sosFile(file));
   REQUIRE_FALSE(m.sosSets().empty());
   milp::Options o;
-  o.time_limit = 60;  // a guard; each takes a few seconds at most
+  // A guard against a search that does not end, counted in nodes rather than seconds so that
+  // the outcome is the same on a fast machine and under sanitizers: every instance here needs
+  // far fewer nodes (sparse2.lp, the largest, about 1e5).
+  o.node_limit = 2'000'000;
   test::checkSolveAtReference(file, m, o, test::sosOptima().at(file));
 }
 

@@ -69,7 +69,7 @@ TEST_CASE("feasibility mode reports a proven bound, not the incumbent", "[milp][
   int early = 0;  // solves whose first point is not proven optimal
   for (int t = 0; t < 60; ++t) {
     const core::Model m = randomKnapsacks(rng);
-    const testing::BruteForce ref = testing::bruteForceMilp(m);
+    const test::BruteForce ref = test::bruteForceMilp(m);
     if (!ref.feasible) continue;
     milp::Options o;
     o.feasibility_mode = true;
@@ -88,7 +88,7 @@ TEST_CASE("a node limit reports a proven bound", "[milp][bound]") {
   std::mt19937 rng(815);
   for (int t = 0; t < 30; ++t) {
     const core::Model m = randomKnapsacks(rng);
-    const testing::BruteForce ref = testing::bruteForceMilp(m);
+    const test::BruteForce ref = test::bruteForceMilp(m);
     if (!ref.feasible) continue;
     milp::Options o;
     o.node_limit = 2;
