@@ -29,7 +29,7 @@
 #include "core/stopwatch.hpp"
 #include "lp/certificate_checker.hpp"
 #include "lp/solver.hpp"
-#include "milp/branch_and_bound.hpp"
+#include "milp/solver.hpp"
 #include "milp/point_check.hpp"
 
 namespace discern::apps {
@@ -117,8 +117,12 @@ milp::Options milpOptions(const SolveSettings& s) {
   o.feasibility_mode = s.feasibility;
   if (s.no_superbasic_start) o.zero_start_rounding = false;
   // milp prints a progress line every few seconds (nodes, open nodes, incumbent, bound, time)
-  // and each new incumbent on stderr; off with --quiet (or --log-level error or quiet).
-  o.verbosity = progressEnabled() ? 1 : 0;
+  // and each new incumbent on stderr (off with --quiet, --log-level quiet or error); info adds
+  // the root's rounds, probing and heuristics, debug each branching.
+  o.verbosity = core::logEnabled(core::LogLevel::Debug)  ? 3
+                : core::logEnabled(core::LogLevel::Info) ? 2
+                : progressEnabled()                      ? 1
+                                                         : 0;
   o.interrupt = &g_interrupted;
   return o;
 }

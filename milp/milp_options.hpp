@@ -74,6 +74,28 @@ struct Options {
   int strong_branch_max_depth = 1000000;       ///< no strong branching below this depth
   int sos_strong_candidates = 2;  ///< violated sets probed by strong branching (0: off)
 
+  /// Weights of the conflict and inference histories, which decide between branching
+  /// candidates of the same predicted gain (pseudocosts.hpp): conflicts first, as in hybrid
+  /// branching (Achterberg & Berthold 2009: weights 0.01 and 0.0001 beside the pseudocosts).
+  double branch_conflict_weight = 1.0;
+  double branch_inference_weight = 1e-2;
+
+  // ---- conflict analysis (conflict_analysis.hpp, conflict_pool.hpp) ----------------------
+  bool conflict_analysis = true;  ///< dual proofs of infeasible node LPs become conflicts
+  int conflict_pool_size = 5000;  ///< conflicts kept; the least recently used one gives way
+  /// A multiplier (or aggregated coefficient) below this times the largest counts as zero.
+  double conflict_multiplier_zero = 1e-9;
+  /// The conflict's right-hand side is lowered by this times (1 + sum |terms|): the rounding
+  /// error of the aggregation.
+  double conflict_safety = 1e-9;
+  /// The node must violate the reduced conflict by this times (1 + |rhs|), else it is dropped.
+  double conflict_min_violation = 1e-6;
+  /// A conflict keeps at most this fraction of the columns plus conflict_extra_columns: a
+  /// denser one costs more to propagate than it prunes.
+  double conflict_max_density = 0.2;
+  int conflict_extra_columns = 20;
+  bool keep_conflicts = false;  ///< copy every conflict learnt into Result::conflict_rows
+
   // ---- node selection -------------------------------------------------------------------
   /// While plunging, a child is kept only if its bound is at most
   ///   best_open_bound + plunge_quot * (incumbent - best_open_bound)
@@ -106,9 +128,9 @@ struct Options {
   /// propagation reads (DomainPropagator::work), the LP's is its simplex iterations, each
   /// weighed as lp_iteration_work + lp_iteration_nonzero_work * nnz(A) coefficient reads.
   double probing_node_work_share = 0.2;
-  /// Calibration (session 9, this machine): a coefficient read in propagation took 12-21 ns,
-  /// a node LP iteration 20-24 us on MIPLIB models with 400-2,000 nonzeros and 400 us on a
-  /// detection MILP with 108,460; 1,000 + nnz / 4 reads of 15 ns match these within 1.5x.
+  /// A simplex iteration costs a fixed part (pricing, the ratio test, the update of a few
+  /// vectors) and a part that grows with the LP's nonzeros (FTRAN, BTRAN, the pivot row); the
+  /// two weights express both in propagation's unit, one coefficient read.
   double lp_iteration_work = 1000.0;
   double lp_iteration_nonzero_work = 0.25;
   bool gomory_cuts = true;          ///< Gomory mixed-integer cuts from the tableau (gomory_cuts.hpp)
@@ -135,8 +157,8 @@ struct Options {
   /// Round-and-resolve (round_and_resolve.hpp) at the root until there is an incumbent.
   bool round_and_resolve = true;
   /// Budget of its one-at-a-time roundings in propagation work (DomainPropagator::work,
-  /// coefficients read), so that it ends the same on every run: 3e8 reads are about 5 s here
-  /// (12-21 ns each).
+  /// coefficients read), so that it ends the same on every run; the budget lets it round a
+  /// few thousand columns of a large model with many propagation passes each.
   double round_and_resolve_work = 3e8;
   /// Its LP may take this many times the root LP's iterations so far (at least dive_iterations):
   /// with every integer fixed it is a re-solve about as hard as the root's.
@@ -157,11 +179,14 @@ struct Options {
   double pump_delay = 1.0;
   int pump_max_passes = 30;
   /// Simplex iterations of the pump: this many times the root's LP iterations (at least
-  /// dive_iterations). Each pass re-solves an LP about as large as the root's, so a factor of
-  /// 1 allowed one pass: the 2-region T = 800 detection MILPs at length 1200 (seeds 1-3) stayed
-  /// without a point for 60 s; with 10 (and the delay 1 instead of 3) the pump finds one after
-  /// 5 passes and the solves end in 8.5-11.6 s (CBC: 86 s on seed 1; README, session 13).
+  /// dive_iterations). Each pass re-solves an LP about as large as the root's, so the factor is
+  /// the number of passes the pump may take at the root's cost: large zero-objective
+  /// feasibility MILPs need several passes before a rounding has a continuous completion.
   double pump_iteration_factor = 10.0;
+  /// Propagation work (coefficients read) of one pump rounding; past it, the remaining
+  /// columns take their nearest values unpropagated. A rounding propagates every column it
+  /// fixes, which on models with long rows costs a row's length per fix.
+  double pump_rounding_work = 1e8;
   /// Re-solve the final incumbent's continuous part exactly (final_lp_polish.hpp).
   bool final_lp_polish = true;
   bool diving = true;         ///< fractional diving at the root and every dive_frequency nodes
@@ -179,7 +204,11 @@ struct Options {
   lp::Options lp;
 
   // ---- output ---------------------------------------------------------------------------
-  int verbosity = 0;  ///< 0 silent; 1 a progress line every few seconds (stderr); 2 also each branching
+  /// What the search writes to stderr: 0 nothing; 1 a progress line every progress_interval
+  /// seconds, one per new incumbent and the warnings (an undecided node LP); 2 also the root's
+  /// rounds, probing and heuristics; 3 also each branching and each pump pass.
+  int verbosity = 0;
+  double progress_interval = 5.0;  ///< seconds between progress lines
 };
 
 }  // namespace discern::milp

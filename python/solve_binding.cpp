@@ -2,7 +2,7 @@
 #include <memory>
 
 #include "lp/solver.hpp"
-#include "milp/branch_and_bound.hpp"
+#include "milp/solver.hpp"
 #include "python/bindings.hpp"
 #include "python/interruptible_call.hpp"
 #include "python/iteration_callback.hpp"

@@ -31,7 +31,7 @@
 #include "core/csv_table.hpp"
 #include "core/mps.hpp"
 #include "discrimination/horizon_milp.hpp"
-#include "milp/branch_and_bound.hpp"
+#include "milp/solver.hpp"
 #include "milp/point_check.hpp"
 
 namespace fs = std::filesystem;

@@ -37,7 +37,7 @@
 #include "core/model.hpp"
 #include "core/mps.hpp"
 #include "lp/solver.hpp"
-#include "milp/branch_and_bound.hpp"
+#include "milp/solver.hpp"
 #include "milp/point_check.hpp"
 
 namespace {

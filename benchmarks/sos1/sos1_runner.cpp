@@ -21,7 +21,7 @@
 #include "benchmarks/support/forked_milp_run.hpp"
 #include "benchmarks/support/shifted_geomean.hpp"
 #include "core/mps.hpp"
-#include "milp/branch_and_bound.hpp"
+#include "milp/solver.hpp"
 
 using namespace discern;
 

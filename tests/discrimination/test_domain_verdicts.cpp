@@ -11,7 +11,7 @@
 #include <unistd.h>
 
 #include "core/mps.hpp"
-#include "milp/branch_and_bound.hpp"
+#include "milp/solver.hpp"
 #include "test_models.hpp"
 
 using namespace discern;

@@ -18,7 +18,7 @@
 #include "core/mps.hpp"
 #include "core/stopwatch.hpp"
 #include "lp/solver.hpp"
-#include "milp/branch_and_bound.hpp"
+#include "milp/solver.hpp"
 #include "tests/support/milp_checks.hpp"
 #include "tests/support/test_data.hpp"
 

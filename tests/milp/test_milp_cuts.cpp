@@ -15,11 +15,11 @@
 #include "core/model.hpp"
 #include "core/mps.hpp"
 #include "lp/solver.hpp"
-#include "milp/branch_and_bound.hpp"
 #include "milp/cut_pool.hpp"
 #include "milp/cut_rows.hpp"
 #include "milp/gomory_cuts.hpp"
 #include "milp/mir_cuts.hpp"
+#include "milp/solver.hpp"
 #include "tests/support/milp_checks.hpp"
 #include "tests/support/test_data.hpp"
 

@@ -7,7 +7,8 @@
 #include <string>
 
 #include "core/mps.hpp"
-#include "milp/branch_and_bound.hpp"
+#include "milp/incumbent_check.hpp"
+#include "milp/solver.hpp"
 #include "tests/support/milp_checks.hpp"
 #include "tests/support/test_data.hpp"
 

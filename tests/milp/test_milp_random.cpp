@@ -11,7 +11,8 @@
 
 #include "brute_force_milp.hpp"
 #include "core/model.hpp"
-#include "milp/branch_and_bound.hpp"
+#include "milp/incumbent_check.hpp"
+#include "milp/solver.hpp"
 #include "tests/support/milp_checks.hpp"
 
 using namespace discern;

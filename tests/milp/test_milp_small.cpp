@@ -10,7 +10,8 @@
 #include <vector>
 
 #include "core/model.hpp"
-#include "milp/branch_and_bound.hpp"
+#include "milp/incumbent_check.hpp"
+#include "milp/solver.hpp"
 #include "tests/support/milp_checks.hpp"
 #include "tests/support/random_lp.hpp"
 

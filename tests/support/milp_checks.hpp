@@ -16,7 +16,7 @@
 #include <string>
 
 #include "core/model.hpp"
-#include "milp/branch_and_bound.hpp"
+#include "milp/solver.hpp"
 #include "milp/point_check.hpp"
 #include "tests/support/test_data.hpp"
 
