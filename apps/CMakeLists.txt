@@ -7,7 +7,7 @@ find_package(fmt REQUIRED CONFIG)
 # Everything but main.cpp is the library discern_apps (subcommands, JSON formats, report
 # writers), so tests can link the same code the program runs. New files join by the glob.
 file(GLOB DISCERN_APPS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/intent/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/intent/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/identify/*.cpp)
 list(REMOVE_ITEM DISCERN_APPS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(discern_apps STATIC ${DISCERN_APPS_SOURCES})
 set(_apps_layers)

@@ -8,6 +8,7 @@
 
 #include "apps/cli_options.hpp"
 #include "apps/exit_codes.hpp"
+#include "apps/identify/model_set.hpp"
 #include "apps/intent/intent_report.hpp"
 #include "core/error.hpp"
 
@@ -68,6 +69,8 @@ CLI::App* IntentCommand::attach(CLI::App& app) {
   sub->add_option("--export-mps", o.export_mps_dir,
                   "write the detection MILPs at T and T - 1 of every pair and N as MPS, with answers.csv, into this folder");
   sub->add_option("--threads", o.threads, "worker threads")->capture_default_str();
+  sub->add_option("--save-models", save_models_,
+                  "write the learned models with their parameters, DIR/models_N<N>.json per N (input of discern identify)");
   sub->add_flag("--no-figures", no_figures_, "skip the gnuplot figures");
   sub->add_flag("--quiet", quiet_, "no progress lines");
   sub->footer(std::string(kExitCodeHelp));
@@ -86,6 +89,8 @@ int IntentCommand::run() {
   if (!quiet_) o.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   intent::IntentRun run = intent::runIntentPipeline(o);
   const intent::ReportSummary s = intent::writeIntentReport(run);
+  if (!save_models_.empty())
+    for (const std::string& f : identify::saveIntentModelSets(save_models_, run)) std::printf("models   %s\n", f.c_str());
   std::printf("%s", s.text.c_str());
   for (const std::string& f : s.failures) std::fprintf(stderr, "discern: error: %s\n", f.c_str());
   if (!run.figure_error.empty()) {

@@ -23,6 +23,7 @@ class IntentCommand {
   std::string formulation_ = "sos1";
   std::string window_ = "all";
   std::string norm_ = "inf";
+  std::string save_models_;  ///< --save-models DIR: the learned models per N (apps/identify/model_set.hpp)
   bool quiet_ = false, no_figures_ = false;
   int vehicles_ = 0;
 };
