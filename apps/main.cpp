@@ -15,6 +15,7 @@
 #include "apps/detect_command.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/generate_command.hpp"
+#include "apps/identify_command.hpp"
 #include "apps/intent_command.hpp"
 #include "apps/invalidate_command.hpp"
 #include "apps/solve_command.hpp"
@@ -41,6 +42,7 @@ int runMain(int argc, char** argv) {
   InvalidateCommand invalidate;
   IntentCommand intent;
   GenerateCommand generate;
+  IdentifyCommand identify;
   // Each subcommand with the function that runs it, in the order of `discern --help`.
   const std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
       {solve.attach(app), [&] { return solve.run(); }},
@@ -49,6 +51,7 @@ int runMain(int argc, char** argv) {
       {invalidate.attach(app), [&] { return invalidate.run(); }},
       {intent.attach(app), [&] { return intent.run(); }},
       {generate.attach(app), [&] { return generate.run(); }},
+      {identify.attach(app), [&] { return identify.run(); }},
   };
 
   try {
