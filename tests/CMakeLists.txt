@@ -437,6 +437,10 @@ if(TARGET discern AND TARGET discern_discrimination)
   discern_cli_test(intent.bad_number "intent|--data|${CMAKE_CURRENT_SOURCE_DIR}/apps/data/highd_bad|--out|${_cli_out}/intent_bad"
     EXPECT_RC 2 STDERR_REGEX "01_tracks\\.csv:3: field 'x'")
   discern_cli_test(intent.bad_regions "intent|--regions|0|--out|${_cli_out}/intent_r0" EXPECT_RC 2)
+  add_test(NAME cli.identify.end_to_end
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:discern> -DWORK=${_cli_out}/identify
+      -DBAD=${CMAKE_CURRENT_SOURCE_DIR}/apps/data/highd_bad -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/identify/identify.cmake)
+  set_tests_properties(cli.identify.end_to_end PROPERTIES TIMEOUT 900 LABELS cli)
   discern_cli_test(generate.no_out "generate-highway" EXPECT_RC 2)
   discern_cli_test(abstract.plot
     "abstract|${CMAKE_CURRENT_SOURCE_DIR}/cli/abstract/sin_noise.csv|--inputs|x|--output|y|--eps-p-column|eps_p|--pieces|4|-o|${_cli_out}/plot_sin.json|--plot|${_cli_out}/plot_sin"
