@@ -23,7 +23,7 @@ CLI::App* IdentifyCommand::attach(CLI::App& app) {
   sub->add_option("--regions", regions_, "N of the models to use when the folder has several (default: the smallest)");
   sub->add_option("--window", window_, "sliding window W in model steps (default: the training window length)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--threads", threads_, "tracks identified in parallel (0 = all cores)")->capture_default_str();
+  sub->add_option("--threads", threads_, "tracks (--follow: vehicles of a frame) identified in parallel (0 = all cores)")->capture_default_str();
   addTimeLimitOption(*sub, milp_time_limit_, "seconds per MILP (a limit gives 'unknown', never an invalidation)",
                      "--milp-time-limit")
       ->capture_default_str();
@@ -83,6 +83,7 @@ int IdentifyCommand::runFollow(const identify::IntentModelSet& set) {
   identify::FollowOptions o;
   o.identify = identifyOptions(window_, milp_time_limit_);
   o.frame_rate = frame_rate_;
+  o.threads = threads_;
   const identify::FollowResult r = identify::followFeed(set, o, std::cin, "<stdin>", [](const std::string& row) {
     std::printf("%s\n", row.c_str());
     std::fflush(stdout);

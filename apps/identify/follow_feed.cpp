@@ -12,6 +12,7 @@
 #include "apps/intent/vehicle_track.hpp"
 #include "core/csv_table.hpp"
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 #include "core/stopwatch.hpp"
 
 namespace discern::apps::identify {
@@ -66,6 +67,7 @@ FollowResult followFeed(const IntentModelSet& set, const FollowOptions& options,
   auto flush = [&]() {
     const core::Stopwatch watch;
     std::sort(pending.begin(), pending.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<Vehicle*> in_frame;
     for (const auto& [id, v] : pending) {
       auto [it, fresh] = vehicles.try_emplace(id);
       Vehicle& veh = it->second;
@@ -74,22 +76,34 @@ FollowResult followFeed(const IntentModelSet& set, const FollowOptions& options,
         veh.identifier = std::make_unique<TrackIdentifier>(set, options.identify, options.frame_rate, frame);
       }
       veh.last_frame = frame;
-      const double xc = v[0] + 0.5 * v[2], yc = v[1] + 0.5 * v[3];
-      intent::State x{};
-      x[intent::kPx] = veh.sign * xc;
-      x[intent::kPy] = -veh.sign * yc;
-      x[intent::kVx] = veh.sign * v[4];
-      x[intent::kVy] = -veh.sign * v[5];
-      const std::optional<StepVerdict> s = veh.identifier->push(frame, x);
-      if (!s) continue;
+      in_frame.push_back(&veh);
+    }
+    std::vector<std::optional<StepVerdict>> out(pending.size());
+    core::parallelFor(pending.size(), options.threads, 1, [&](std::size_t begin, std::size_t end, int) {
+      for (std::size_t k = begin; k < end; ++k) {
+        const std::array<double, 6>& v = pending[k].second;
+        const double sign = in_frame[k]->sign;
+        const double xc = v[0] + 0.5 * v[2], yc = v[1] + 0.5 * v[3];
+        intent::State x{};
+        x[intent::kPx] = sign * xc;
+        x[intent::kPy] = -sign * yc;
+        x[intent::kVx] = sign * v[4];
+        x[intent::kVy] = -sign * v[5];
+        out[k] = in_frame[k]->identifier->push(frame, x);
+      }
+    });
+    for (std::size_t k = 0; k < pending.size(); ++k) {
+      if (!out[k]) continue;
+      const StepVerdict& s = *out[k];
+      Vehicle& veh = *in_frame[k];
       ++res.vehicle_steps;
-      std::string set_list = s->consistentList();
-      if (!veh.any || s->label != veh.last_label || set_list != veh.last_set) {
+      std::string set_list = s.consistentList();
+      if (!veh.any || s.label != veh.last_label || set_list != veh.last_set) {
         ++res.changes;
-        emit(fmt::format("{},{},{},{},{}", options.recording, id, s->frame, set_list, labelName(s->label)));
+        emit(fmt::format("{},{},{},{},{}", options.recording, pending[k].first, s.frame, set_list, labelName(s.label)));
       }
       veh.any = true;
-      veh.last_label = s->label;
+      veh.last_label = s.label;
       veh.last_set = std::move(set_list);
     }
     res.frame_ms.push_back(watch.seconds() * 1e3);

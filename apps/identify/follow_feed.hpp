@@ -7,7 +7,8 @@
 /// the rows of NN_verdicts.csv (identify_run.hpp). Without tracksMeta the driving direction of
 /// a vehicle is the sign of its first xVelocity (highD: direction 2 drives toward +x); the
 /// conversion to the driver's frame is that of highd_reader.hpp. The latency of a frame is the
-/// wall time from its completion to its last verdict.
+/// wall time from its completion to its last verdict. The vehicles of a frame are independent:
+/// `threads` workers share them, and the changes are handed out in vehicle order.
 ///
 /// \code
 ///   FollowOptions o;  o.frame_rate = 25;
@@ -27,6 +28,7 @@ struct FollowOptions {
   IdentifyOptions identify;
   double frame_rate = 25.0;  ///< frames per second of the feed
   int recording = 1;         ///< recording id written in the rows
+  int threads = 1;           ///< the vehicles of a frame in parallel (0 = hardware concurrency)
 };
 
 struct FollowResult {

@@ -82,10 +82,11 @@ StepVerdict TrackIdentifier::judge(int frame) {
   for (int l = 0; l < intent::kIntents; ++l) {
     const dd::InclusionModel& m = set_->models[static_cast<std::size_t>(l)];
     const dd::SolveRecord r = dd::checkConsistent(m, y_, options_.horizon);
-    // The reason of an invalidation needs the domain status of the steps (only then computed).
-    v.verdicts[l] = r.answer == dd::Feasibility::Infeasible
-                        ? dd::verdictOf(r.answer, dd::domainStatus(m, y_, options_.horizon, options_.domain), 0, rows - 1)
-                        : dd::Verdict::Consistent;
+    // The reason of an invalidation needs the domain status of the steps (lazy: only then computed).
+    const bool invalid = r.answer == dd::Feasibility::Infeasible;
+    std::vector<dd::DomainStatus> status;
+    if (invalid || !options_.lazy_domain) status = dd::domainStatus(m, y_, options_.horizon, options_.domain);
+    v.verdicts[l] = invalid ? dd::verdictOf(r.answer, status, 0, rows - 1) : dd::Verdict::Consistent;
   }
   v.label = labelOf(v.verdicts);
   return v;

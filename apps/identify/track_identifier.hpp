@@ -39,6 +39,10 @@ struct IdentifyOptions {
   int window = 0;  ///< W, steps of the sliding window; 0 = the training window (IntentModelSet::windowSteps)
   discrimination::HorizonOptions horizon = defaultHorizon();  ///< limits of the invalidation MILPs
   discrimination::DomainCheckOptions domain;                  ///< the domain status of the steps
+  /// The domain status of a window's steps decides only the reason of an invalidation, so it is
+  /// computed for the invalidated models alone; false computes it for every model at every step
+  /// (as judgeModels does; benchmarks/identify measures the difference). Same verdicts.
+  bool lazy_domain = true;
 
   /// SOS-1 mode selection (as `discern intent`), 5 s per MILP: a limit gives "unknown", which
   /// never invalidates a model.
