@@ -22,6 +22,16 @@ target_link_libraries(discern_apps PUBLIC
 target_include_directories(discern_apps PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(discern_apps PRIVATE DISCERN_VERSION="${PROJECT_VERSION}")
 target_compile_options(discern_apps PRIVATE -Wall -Wextra)
+# MPI (Debian libopenmpi-dev): under mpirun, `discern identify` spreads the tracks over the ranks
+# (apps/identify/track_queue.hpp). Built with it when it is found.
+option(DISCERN_MPI "Build discern identify with MPI when it is found" ON)
+if(DISCERN_MPI)
+  find_package(MPI COMPONENTS C QUIET)
+  if(MPI_C_FOUND)
+    target_link_libraries(discern_apps PUBLIC MPI::MPI_C)
+    target_compile_definitions(discern_apps PUBLIC DISCERN_HAVE_MPI)
+  endif()
+endif()
 
 add_executable(discern main.cpp)
 # The layers are named again here so that the SuiteSparse archives below follow them on the link

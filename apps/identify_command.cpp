@@ -63,12 +63,16 @@ identify::IdentifyOptions identifyOptions(int window, double milp_time_limit) {
 }  // namespace
 
 int IdentifyCommand::runBatch(const identify::IntentModelSet& set) {
+  const identify::MpiSession mpi;  // MPI when launched by mpirun (track_queue.hpp)
   identify::IdentifyRunOptions o;
+  o.mpi = &mpi;
   o.data = data_;
   o.threads = threads_;
   o.identify = identifyOptions(window_, milp_time_limit_);
-  if (!quiet_) o.progress = [](const std::string& line) { std::fprintf(stderr, "[identify] %s\n", line.c_str()); };
+  if (!quiet_ && mpi.rank() == 0)
+    o.progress = [](const std::string& line) { std::fprintf(stderr, "[identify] %s\n", line.c_str()); };
   const identify::IdentifyResult r = identify::identifyHighd(set, o);
+  if (mpi.rank() != 0) return kExitSolved;  // rank 0 writes the outputs
   const identify::IdentifySummary s = identify::summarize(r);
   std::printf("%s", identify::writeIdentifyOutputs(out_, r, s).c_str());
   if (s.wrong() > 0) {

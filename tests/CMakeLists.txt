@@ -441,6 +441,19 @@ if(TARGET discern AND TARGET discern_discrimination)
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:discern> -DWORK=${_cli_out}/identify
       -DBAD=${CMAKE_CURRENT_SOURCE_DIR}/apps/data/highd_bad -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/identify/identify.cmake)
   set_tests_properties(cli.identify.end_to_end PROPERTIES TIMEOUT 900 LABELS cli)
+  # Under mpirun (OpenMPI, when discern is built with it): byte-identical outputs to one process.
+  if(DISCERN_MPI)
+    find_package(MPI COMPONENTS C QUIET)
+  endif()
+  if(DISCERN_MPI AND MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+    add_test(NAME cli.identify.mpi
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:discern> -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DWORK=${_cli_out}/identify_mpi
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/identify/identify_mpi.cmake)
+    set_tests_properties(cli.identify.mpi PROPERTIES TIMEOUT 900 LABELS cli)
+  else()
+    add_test(NAME cli.identify.mpi COMMAND ${CMAKE_COMMAND} -E echo "SKIP: discern is built without MPI")
+    set_tests_properties(cli.identify.mpi PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
+  endif()
   discern_cli_test(generate.no_out "generate-highway" EXPECT_RC 2)
   discern_cli_test(abstract.plot
     "abstract|${CMAKE_CURRENT_SOURCE_DIR}/cli/abstract/sin_noise.csv|--inputs|x|--output|y|--eps-p-column|eps_p|--pieces|4|-o|${_cli_out}/plot_sin.json|--plot|${_cli_out}/plot_sin"

@@ -41,25 +41,86 @@ IdentifyResult identifyHighd(const IntentModelSet& set, const IdentifyRunOptions
   r.tracks = std::move(data.tracks);
   r.results.resize(r.tracks.size());
   r.threads = core::resolveThreads(options.threads);
+  r.ranks = options.mpi ? options.mpi->size() : 1;
   r.window = options.identify.window > 0 ? options.identify.window : set.windowSteps();
   for (const intent::VehicleTrack& t : r.tracks) {
     intent::frameStep(set.dt, t.frame_rate);  // InputError before any work if dt does not fit
     r.vehicle_frames += static_cast<long>(t.size());
   }
   const core::Stopwatch watch;
-  // Chunks of one track: a shared counter is the work queue (tracks differ in length).
-  core::parallelFor(r.tracks.size(), r.threads, 1, [&](std::size_t begin, std::size_t end, int) {
-    for (std::size_t k = begin; k < end; ++k) {
-      TrackResult& out = r.results[k];
-      out.steps = identifyTrack(set, options.identify, r.tracks[k]);
-      out.events = laneEvents(r.tracks[k], out.steps, set);
+  auto identifyOne = [&](std::size_t k) {
+    TrackResult out;
+    out.steps = identifyTrack(set, options.identify, r.tracks[k]);
+    out.events = laneEvents(r.tracks[k], out.steps, set);
+    return out;
+  };
+  if (!options.mpi) {
+    // Chunks of one track: a shared counter is the work queue (tracks differ in length).
+    core::parallelFor(r.tracks.size(), r.threads, 1, [&](std::size_t begin, std::size_t end, int) {
+      for (std::size_t k = begin; k < end; ++k) r.results[k] = identifyOne(k);
+    });
+  } else {
+    std::vector<std::vector<double>> packed;
+    runTrackQueue(*options.mpi, r.tracks.size(), r.threads,
+                  [&](std::size_t k) { return packTrackResult(identifyOne(k)); }, packed);
+    if (options.mpi->rank() != 0) {
+      r.results.clear();
+      return r;
     }
-  });
+    for (std::size_t k = 0; k < packed.size(); ++k) r.results[k] = unpackTrackResult(packed[k]);
+  }
   r.seconds = watch.seconds();
   for (const TrackResult& t : r.results) r.vehicle_steps += static_cast<long>(t.steps.size());
   if (options.progress)
     options.progress(fmt::format("identified {} tracks, {} vehicle-steps in {:.2f} s ({} threads)", r.tracks.size(),
                                  r.vehicle_steps, r.seconds, r.threads));
+  return r;
+}
+
+std::vector<double> packTrackResult(const TrackResult& r) {
+  std::vector<double> p{static_cast<double>(r.steps.size())};
+  for (const StepVerdict& s : r.steps) {
+    p.insert(p.end(), {static_cast<double>(s.frame), static_cast<double>(s.step), static_cast<double>(s.label)});
+    for (discrimination::Verdict v : s.verdicts) p.push_back(static_cast<double>(v));
+  }
+  p.push_back(static_cast<double>(r.events.size()));
+  for (const LaneEvent& e : r.events) {
+    const auto outcome = std::find(kOutcomes.begin(), kOutcomes.end(), e.outcome) - kOutcomes.begin();
+    p.insert(p.end(), {static_cast<double>(e.recording), static_cast<double>(e.vehicle), static_cast<double>(e.intent),
+                       static_cast<double>(e.crossing_frame), static_cast<double>(e.first_frame),
+                       static_cast<double>(e.last_frame), static_cast<double>(e.steps),
+                       static_cast<double>(e.decided_frame), static_cast<double>(e.decided),
+                       static_cast<double>(outcome), e.lead_seconds, static_cast<double>(e.own_dynamics)});
+  }
+  return p;
+}
+
+TrackResult unpackTrackResult(const std::vector<double>& p) {
+  TrackResult r;
+  std::size_t at = 0;
+  auto next = [&] { return static_cast<int>(p.at(at++)); };
+  r.steps.resize(static_cast<std::size_t>(next()));
+  for (StepVerdict& s : r.steps) {
+    s.frame = next();
+    s.step = next();
+    s.label = static_cast<Label>(next());
+    for (discrimination::Verdict& v : s.verdicts) v = static_cast<discrimination::Verdict>(next());
+  }
+  r.events.resize(static_cast<std::size_t>(next()));
+  for (LaneEvent& e : r.events) {
+    e.recording = next();
+    e.vehicle = next();
+    e.intent = static_cast<intent::Intent>(next());
+    e.crossing_frame = next();
+    e.first_frame = next();
+    e.last_frame = next();
+    e.steps = next();
+    e.decided_frame = next();
+    e.decided = static_cast<Label>(next());
+    e.outcome = kOutcomes.at(static_cast<std::size_t>(next()));
+    e.lead_seconds = p.at(at++);
+    e.own_dynamics = next();
+  }
   return r;
 }
 
@@ -136,9 +197,11 @@ json summaryJson(const IdentifyResult& r, const IdentifySummary& s) {
                 {"max", number(l.empty() ? NAN : l.back())}}},
               {"throughput",
                {{"seconds", r.seconds},
-                {"threads", r.threads},
+                {"ranks", r.ranks},
+                {"threads_per_rank", r.threads},
                 {"vehicle_steps_per_second", r.seconds > 0 ? r.vehicle_steps / r.seconds : 0.0},
-                {"vehicle_steps_per_second_per_thread", r.seconds > 0 ? r.vehicle_steps / r.seconds / r.threads : 0.0}}}};
+                {"vehicle_steps_per_second_per_thread",
+                 r.seconds > 0 ? r.vehicle_steps / r.seconds / (r.threads * r.ranks) : 0.0}}}};
 }
 
 std::string summaryText(const IdentifyResult& r, const IdentifySummary& s) {
@@ -157,9 +220,9 @@ std::string summaryText(const IdentifyResult& r, const IdentifySummary& s) {
   if (!l.empty())
     t += fmt::format("Lead time before the crossing (s, correct lane changes): min {:.2f}, q1 {:.2f}, median {:.2f}, "
                      "q3 {:.2f}, max {:.2f}.\n", l.front(), quantile(l, 0.25), quantile(l, 0.5), quantile(l, 0.75), l.back());
-  t += fmt::format("Throughput: {:.2f} s wall on {} thread(s), {:.1f} vehicle-steps/s ({:.1f} per thread).\n", r.seconds,
-                   r.threads, r.seconds > 0 ? r.vehicle_steps / r.seconds : 0.0,
-                   r.seconds > 0 ? r.vehicle_steps / r.seconds / r.threads : 0.0);
+  t += fmt::format("Throughput: {:.2f} s wall on {} rank(s) x {} thread(s), {:.1f} vehicle-steps/s ({:.1f} per thread).\n",
+                   r.seconds, r.ranks, r.threads, r.seconds > 0 ? r.vehicle_steps / r.seconds : 0.0,
+                   r.seconds > 0 ? r.vehicle_steps / r.seconds / (r.threads * r.ranks) : 0.0);
   return t;
 }
 

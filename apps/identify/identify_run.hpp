@@ -10,9 +10,9 @@
 ///                     intent, crossing frame, decided frame and intent, outcome, lead time;
 ///   summary.json, summary.md: outcomes per true intent, the accuracy over the lane changes, the
 ///                     lead-time distribution (median, quartiles), the throughput.
-/// Tracks are independent: a work queue hands them to `threads` workers (core::parallelFor
-/// with chunks of one), and the results are written in the recordings' track order, so the
-/// files do not depend on the number of threads.
+/// Tracks are independent: a work queue hands them to `threads` workers (and, under mpirun, to
+/// the ranks: track_queue.hpp), and the results are written in the recordings' track order, so
+/// the files do not depend on the number of threads or ranks.
 ///
 /// \code
 ///   IdentifyRunOptions o;  o.data = {"highd/"};  o.threads = 2;
@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "apps/identify/lane_events.hpp"
+#include "apps/identify/track_queue.hpp"
 
 namespace discern::apps::identify {
 
@@ -35,6 +36,9 @@ struct IdentifyRunOptions {
   int threads = 1;                ///< tracks in parallel (0 = hardware concurrency)
   IdentifyOptions identify;
   std::function<void(const std::string&)> progress;  ///< a line per recording; empty = silent
+  /// Under mpirun: the ranks share the tracks (track_queue.hpp) and rank 0 alone gets the
+  /// results; nullptr = this process alone.
+  const MpiSession* mpi = nullptr;
 };
 
 struct TrackResult {
@@ -47,7 +51,8 @@ struct IdentifyResult {
   std::vector<intent::VehicleTrack> tracks;  ///< in the order of the recordings
   std::vector<TrackResult> results;          ///< per track
   int window = 0;                            ///< W used (steps)
-  int threads = 1;
+  int threads = 1;                           ///< per rank
+  int ranks = 1;                             ///< MPI ranks (1 without mpirun)
   long vehicle_steps = 0;                    ///< model steps judged over all tracks
   long vehicle_frames = 0;                   ///< rows of the tracks
   double seconds = 0.0;                      ///< wall time of the identification
@@ -57,7 +62,13 @@ struct IdentifyResult {
 std::vector<std::string> verdictChangeRows(const intent::VehicleTrack& track, const std::vector<StepVerdict>& steps);
 inline constexpr const char* kVerdictHeader = "recording,vehicle,frame,consistent,verdict";
 
+/// On a rank other than 0 of an MPI run, `results` is empty (rank 0 has them).
 IdentifyResult identifyHighd(const IntentModelSet& set, const IdentifyRunOptions& options);
+
+/// A TrackResult as doubles (every integer of it is exact in a double) and back: what a rank
+/// sends to rank 0.
+std::vector<double> packTrackResult(const TrackResult& r);
+TrackResult unpackTrackResult(const std::vector<double>& packed);
 
 /// Outcome counts and the lead-time distribution.
 struct IdentifySummary {
