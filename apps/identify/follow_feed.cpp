@@ -1,6 +1,7 @@
 #include "apps/identify/follow_feed.hpp"
 
 #include <algorithm>
+#include <ctime>
 #include <map>
 #include <memory>
 #include <numeric>
@@ -66,6 +67,7 @@ FollowResult followFeed(const IntentModelSet& set, const FollowOptions& options,
 
   auto flush = [&]() {
     const core::Stopwatch watch;
+    const std::clock_t cpu0 = std::clock();
     std::sort(pending.begin(), pending.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<Vehicle*> in_frame;
     for (const auto& [id, v] : pending) {
@@ -107,6 +109,7 @@ FollowResult followFeed(const IntentModelSet& set, const FollowOptions& options,
       veh.last_set = std::move(set_list);
     }
     res.frame_ms.push_back(watch.seconds() * 1e3);
+    res.frame_cpu_ms.push_back(1e3 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC);
     res.in_view.push_back(static_cast<int>(pending.size()));
     ++res.frames;
     // A vehicle absent from this frame has left the view.
@@ -135,17 +138,19 @@ FollowResult followFeed(const IntentModelSet& set, const FollowOptions& options,
 }
 
 std::string followSummaryText(const FollowResult& r) {
-  std::vector<double> ms = r.frame_ms;
+  std::vector<double> ms = r.frame_ms, cpu = r.frame_cpu_ms;
   std::sort(ms.begin(), ms.end());
+  std::sort(cpu.begin(), cpu.end());
   const double mean_view =
       r.in_view.empty() ? 0.0 : std::accumulate(r.in_view.begin(), r.in_view.end(), 0.0) / r.in_view.size();
   const int max_view = r.in_view.empty() ? 0 : *std::max_element(r.in_view.begin(), r.in_view.end());
   return fmt::format(
       "# frames {}, rows {}, vehicle-steps {}, verdict changes {}\n"
       "# latency per frame (ms): median {:.3f}, p99 {:.3f}, max {:.3f}\n"
+      "# CPU per frame (ms): median {:.3f}, p99 {:.3f}, max {:.3f}\n"
       "# vehicles in view per frame: mean {:.1f}, max {}\n",
       r.frames, r.rows, r.vehicle_steps, r.changes, quantile(ms, 0.5), quantile(ms, 0.99), ms.empty() ? 0.0 : ms.back(),
-      mean_view, max_view);
+      quantile(cpu, 0.5), quantile(cpu, 0.99), cpu.empty() ? 0.0 : cpu.back(), mean_view, max_view);
 }
 
 }  // namespace discern::apps::identify

@@ -33,7 +33,10 @@ struct FollowOptions {
 
 struct FollowResult {
   long frames = 0, rows = 0, vehicle_steps = 0, changes = 0;
-  std::vector<double> frame_ms;  ///< per frame: latency (ms)
+  std::vector<double> frame_ms;  ///< per frame: latency (ms, wall)
+  /// per frame: CPU time of the process for it (ms; with one thread the latency on an
+  /// unloaded core, whatever else runs on the machine)
+  std::vector<double> frame_cpu_ms;
   std::vector<int> in_view;      ///< per frame: vehicles in it
 };
 
@@ -42,7 +45,8 @@ struct FollowResult {
 FollowResult followFeed(const IntentModelSet& set, const FollowOptions& options, std::istream& in,
                         const std::string& source, const std::function<void(const std::string&)>& emit);
 
-/// Per-frame latency (median, p99, max) and vehicles in view (mean, max), as printed at the end.
+/// Per-frame latency (median, p99, max; wall and CPU) and vehicles in view (mean, max), as
+/// printed at the end.
 std::string followSummaryText(const FollowResult& result);
 
 }  // namespace discern::apps::identify

@@ -7,7 +7,7 @@
 // of every configuration are checked equal to the first one's.
 //
 //   discern_identify_bench [--models DIR|FILE] [--vehicles 30] [--seed 2] [--windows 10,20,40]
-//                          [--threads 1,2] [--repeats 3]
+//                          [--threads 1,2] [--repeats 3] [--spacing 1.6]
 // Without --models the models are learned first (the pipeline of `discern intent`, N = 2).
 #include <algorithm>
 #include <cstdio>
@@ -88,11 +88,13 @@ int main(int argc, char** argv) {
   CLI::App app{"Per-step cost of discern identify: vehicle-steps per second per core, and --follow latency"};
   std::string models;
   int vehicles = 30, repeats = 3;
+  double spacing = 1.6;
   std::uint64_t seed = 2;
   std::vector<int> windows = {10, 20, 40}, thread_counts = {1, 2};
   app.add_option("--models", models, "models of discern intent --save-models (default: learn them first)");
   app.add_option("--vehicles", vehicles, "vehicles of the generated recording")->capture_default_str();
   app.add_option("--seed", seed, "seed of the generated recording")->capture_default_str();
+  app.add_option("--spacing", spacing, "seconds between vehicle entries (denser traffic: smaller)")->capture_default_str();
   app.add_option("--windows", windows, "window lengths W (steps)")->delimiter(',');
   app.add_option("--threads", thread_counts, "thread counts of the scaling table")->delimiter(',');
   app.add_option("--repeats", repeats, "repeats per configuration (median)")->capture_default_str();
@@ -103,12 +105,13 @@ int main(int argc, char** argv) {
     intent::HighwayOptions h;
     h.seed = seed;
     h.vehicles = vehicles;
+    h.entry_spacing = spacing;
     intent::writeHighway(tmp + "/data", h);
     const intent::HighdData data = intent::readHighd({tmp + "/data"});
     long frames = 0;
     for (const auto& t : data.tracks) frames += static_cast<long>(t.size());
-    std::printf("recording: %d vehicles (seed %llu), %ld vehicle-frames at %.0f Hz; models N = %d, dt = %g s\n\n",
-                vehicles, static_cast<unsigned long long>(seed), frames, data.tracks.front().frame_rate, set.regions,
+    std::printf("recording: %d vehicles (seed %llu, entries %.1f s apart), %ld vehicle-frames at %.0f Hz; models N = %d, dt = %g s\n\n",
+                vehicles, static_cast<unsigned long long>(seed), spacing, frames, data.tracks.front().frame_rate, set.regions,
                 set.dt);
 
     std::printf("| W (steps) | domain status | threads | vehicle-steps | wall s | CPU s | steps/s wall | steps per CPU s | invalidated checks | same verdicts |\n");
@@ -147,22 +150,24 @@ int main(int argc, char** argv) {
     for (const intent::HighdTrackRow& r : rows)
       feed_text += fmt::format("{},{},{},{},{},{},{},{},{}\n", r.frame, r.id, r.x, r.y, r.width, r.height, r.x_velocity,
                                r.y_velocity, r.lane);
-    std::printf("\n| --follow, W = %d | threads | frames | vehicles in view (mean / max) | latency median ms | p99 ms | max ms |\n",
+    std::printf("\n| --follow, W = %d | threads | frames | vehicles in view (mean / max) | latency median ms | p99 ms | max ms | CPU median ms | p99 ms | max ms |\n",
                 set.windowSteps());
-    std::printf("|---|---|---|---|---|---|---|\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     for (int threads : thread_counts) {
       identify::FollowOptions fo;
       fo.threads = threads;
       std::istringstream feed(feed_text);
       const identify::FollowResult fr = identify::followFeed(set, fo, feed, "feed", [](const std::string&) {});
-      std::vector<double> ms = fr.frame_ms;
+      std::vector<double> ms = fr.frame_ms, cpu = fr.frame_cpu_ms;
       std::sort(ms.begin(), ms.end());
+      std::sort(cpu.begin(), cpu.end());
       double mean_view = 0;
       for (int v : fr.in_view) mean_view += v;
       mean_view /= std::max<std::size_t>(1, fr.in_view.size());
-      std::printf("| | %d | %ld | %.1f / %d | %.3f | %.3f | %.3f |\n", threads, fr.frames, mean_view,
+      std::printf("| | %d | %ld | %.1f / %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |\n", threads, fr.frames, mean_view,
                   *std::max_element(fr.in_view.begin(), fr.in_view.end()), identify::quantile(ms, 0.5),
-                  identify::quantile(ms, 0.99), ms.back());
+                  identify::quantile(ms, 0.99), ms.back(), identify::quantile(cpu, 0.5), identify::quantile(cpu, 0.99),
+                  cpu.back());
     }
     fs::remove_all(tmp);
   } catch (const discern::core::InputError& e) {

@@ -111,6 +111,33 @@ TEST_CASE("identify: every lane change correct, ambiguous or outside; steps agre
   }
   CHECK(compared > 0);
 
+  // What a rank sends to rank 0 reads back to the same result.
+  for (const identify::TrackResult& t : r.results) {
+    const identify::TrackResult u = identify::unpackTrackResult(identify::packTrackResult(t));
+    REQUIRE(u.steps.size() == t.steps.size());
+    for (std::size_t k = 0; k < t.steps.size(); ++k) {
+      CHECK(u.steps[k].frame == t.steps[k].frame);
+      CHECK(u.steps[k].step == t.steps[k].step);
+      CHECK(u.steps[k].label == t.steps[k].label);
+      CHECK(u.steps[k].verdicts == t.steps[k].verdicts);
+    }
+    REQUIRE(u.events.size() == t.events.size());
+    for (std::size_t k = 0; k < t.events.size(); ++k) {
+      CHECK(u.events[k].outcome == t.events[k].outcome);
+      CHECK(u.events[k].decided_frame == t.events[k].decided_frame);
+      CHECK(u.events[k].crossing_frame == t.events[k].crossing_frame);
+      CHECK(u.events[k].lead_seconds == t.events[k].lead_seconds);
+      CHECK(u.events[k].own_dynamics == t.events[k].own_dynamics);
+    }
+  }
+
+  // The domain status computed for every model (not only the invalidated ones) changes no verdict.
+  identify::IdentifyOptions eager;
+  eager.lazy_domain = false;
+  const std::vector<identify::StepVerdict> again = identify::identifyTrack(set, eager, r.tracks[1]);
+  REQUIRE(again.size() == r.results[1].steps.size());
+  for (std::size_t k = 0; k < again.size(); ++k) CHECK(again[k].verdicts == r.results[1].steps[k].verdicts);
+
   // The files are the same with one thread.
   identify::IdentifyRunOptions one = o;
   one.threads = 1;
