@@ -144,6 +144,7 @@ IdentifySummary summarize(const IdentifyResult& result) {
     for (const LaneEvent& e : t.events) {
       const auto k = std::find(kOutcomes.begin(), kOutcomes.end(), e.outcome) - kOutcomes.begin();
       ++s.counts[static_cast<int>(e.intent)][static_cast<std::size_t>(k)];
+      s.own_dynamics_steps += e.own_dynamics;
       if (e.intent == intent::Intent::Keep) continue;
       ++s.lane_changes;
       if (e.outcome == "correct") {
@@ -188,6 +189,7 @@ json summaryJson(const IdentifyResult& r, const IdentifySummary& s) {
               {"lane_changes_correct", s.lane_changes_correct},
               {"accuracy", s.accuracy()},
               {"wrong", s.wrong()},
+              {"own_dynamics_steps", s.own_dynamics_steps},
               {"lead_seconds",
                {{"count", l.size()},
                 {"min", number(l.empty() ? NAN : l.front())},
@@ -216,6 +218,7 @@ std::string summaryText(const IdentifyResult& r, const IdentifySummary& s) {
                      s.counts[i][0], s.counts[i][1], s.counts[i][2], s.counts[i][3], s.counts[i][4]);
   t += fmt::format("\nLane changes: {}, identified correctly {} ({:.1f} %), wrong {}.\n", s.lane_changes,
                    s.lane_changes_correct, 100.0 * s.accuracy(), s.counts[0][3] + s.counts[1][3]);
+  t += fmt::format("Steps whose true model was dropped for its dynamics inside its domain: {}.\n", s.own_dynamics_steps);
   const std::vector<double>& l = s.lead_seconds;
   if (!l.empty())
     t += fmt::format("Lead time before the crossing (s, correct lane changes): min {:.2f}, q1 {:.2f}, median {:.2f}, "

@@ -76,6 +76,7 @@ struct IdentifySummary {
   std::array<std::array<long, 5>, intent::kIntents> counts{};
   long lane_changes = 0, lane_changes_correct = 0;
   std::vector<double> lead_seconds;  ///< of the correct lane changes, sorted
+  long own_dynamics_steps = 0;       ///< steps of the events whose true model was dropped for its dynamics
   double accuracy() const { return lane_changes ? static_cast<double>(lane_changes_correct) / lane_changes : 0.0; }
   long wrong() const;
 };
