@@ -11,6 +11,7 @@
 #include "apps/abstraction_size.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/gnuplot.hpp"
+#include "apps/identify/model_set.hpp"
 #include "apps/intent/intent_report.hpp"
 #include "apps/json_output.hpp"
 #include "apps/progress_lines.hpp"
@@ -189,6 +190,8 @@ CLI::App* IntentCommand::attach(CLI::App& app) {
       "intent", "Driver intent identification (the paper's case study): Tables I and II, Fig. 1 and 2, report folder");
   addDataOptions(*sub);
   addModelOptions(*sub);
+  sub->add_option("--save-models", save_models_,
+                  "write the learned models with their parameters, DIR/models_N<N>.json per N (input of discern identify)");
   sub->add_flag("--no-figures", no_figures_, "skip the gnuplot figures");
   sub->add_flag("--json", json_, "print one JSON object instead of the tables (docs/cli.md)");
   addLogOptions(*sub, log_, true);
@@ -241,6 +244,9 @@ int IntentCommand::run() {
   std::string skipped;
   for (const std::string& f : s.failures)
     std::fprintf(stderr, "discern intent: error: %s\n", core::printableText(f).c_str());
+  if (!save_models_.empty())
+    for (const std::string& f : identify::saveIntentModelSets(save_models_, run))
+      if (!json_) std::printf("models   %s\n", f.c_str());
   if (!run.figure_error.empty()) {
     if (gnuplotAvailable()) {
       std::fprintf(stderr, "discern intent: error: %s\n", core::printableText(run.figure_error).c_str());

@@ -36,6 +36,7 @@ class IntentCommand {
   std::int64_t max_grid_points_ = 0;
   LogSettings log_;
   const CLI::Option* vehicles_option_ = nullptr;
+  std::string save_models_;  ///< --save-models DIR: the learned models per N (apps/identify/model_set.hpp)
 };
 
 }  // namespace discern::apps
