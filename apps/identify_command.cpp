@@ -19,22 +19,24 @@ CLI::App* IdentifyCommand::attach(CLI::App& app) {
   sub->add_option("--models", models_, "models of discern intent --save-models: a folder or one models_N<N>.json")
       ->required();
   sub->add_option("--data", data_, "highD recordings: folders or NN_tracks.csv files");
-  sub->add_option("--out", out_, "output folder: NN_verdicts.csv, NN_vehicles.csv, summary.json, summary.md");
+  addOutOption(*sub, out_, "output folder: NN_verdicts.csv, NN_vehicles.csv, summary.json, summary.md");
   sub->add_option("--regions", regions_, "N of the models to use when the folder has several (default: the smallest)");
   sub->add_option("--window", window_, "sliding window W in model steps (default: the training window length)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--threads", threads_, "tracks (--follow: vehicles of a frame) identified in parallel (0 = all cores)")->capture_default_str();
-  addTimeLimitOption(*sub, milp_time_limit_, "seconds per MILP (a limit gives 'unknown', never an invalidation)",
-                     "--milp-time-limit")
-      ->capture_default_str();
+  addThreadsOption(*sub, threads_, "tracks (--follow: vehicles of a frame) identified in parallel");
+  addTimeLimitOption(*sub, milp_time_limit_, "seconds per invalidation MILP (a limit gives 'unknown', never an invalidation)");
   sub->add_flag("--follow", follow_, "read a highD tracks CSV from standard input in frame order, print verdict changes");
   sub->add_option("--frame-rate", frame_rate_, "--follow: frames per second of the feed")->capture_default_str();
-  sub->add_flag("--quiet", quiet_, "no progress lines");
-  sub->footer(std::string(kExitCodeHelp));
+  addLogOptions(*sub, log_);
+  sub->footer(exitCodeHelp(
+      {{kExitSolved, "every track identified, no lane change identified wrongly"},
+       {kExitFailure, "a lane change identified wrongly (its true model dropped for its dynamics inside its domain)"},
+       {kExitBadInput, "bad input: a missing or malformed models file or recording, a bad command line"}}));
   return sub;
 }
 
 int IdentifyCommand::run() {
+  applyLogSettings(log_);
   const std::vector<identify::IntentModelSet> sets = identify::loadIntentModelSets(models_);
   const identify::IntentModelSet* set = &sets.front();
   if (regions_ > 0) {
@@ -69,7 +71,7 @@ int IdentifyCommand::runBatch(const identify::IntentModelSet& set) {
   o.data = data_;
   o.threads = threads_;
   o.identify = identifyOptions(window_, milp_time_limit_);
-  if (!quiet_ && mpi.rank() == 0)
+  if (progressEnabled() && mpi.rank() == 0)
     o.progress = [](const std::string& line) { std::fprintf(stderr, "[identify] %s\n", line.c_str()); };
   const identify::IdentifyResult r = identify::identifyHighd(set, o);
   if (mpi.rank() != 0) return kExitSolved;  // rank 0 writes the outputs

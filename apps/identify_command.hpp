@@ -7,8 +7,11 @@
 /// from standard input in frame order and prints the verdict changes as they happen
 /// (apps/identify/follow_feed.hpp). Exit 0, 1 if a lane change is identified wrongly (a true
 /// model dropped for its dynamics inside its domain), 2 on bad input.
+#include <limits>
 #include <string>
 #include <vector>
+
+#include "apps/cli_options.hpp"
 
 #include "apps/identify/track_identifier.hpp"
 
@@ -30,12 +33,13 @@ class IdentifyCommand {
   std::string models_;
   std::vector<std::string> data_;
   std::string out_;
-  int threads_ = 1;
+  int threads_ = 0;
   int window_ = 0;
   int regions_ = 0;
-  double milp_time_limit_ = 5.0;
+  double milp_time_limit_ = std::numeric_limits<double>::infinity();
   double frame_rate_ = 25.0;
-  bool follow_ = false, quiet_ = false;
+  bool follow_ = false;
+  LogSettings log_;
 };
 
 }  // namespace discern::apps

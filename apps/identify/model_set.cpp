@@ -11,6 +11,7 @@
 
 #include "apps/identify/atomic_file.hpp"
 #include "apps/inclusion_model_json.hpp"
+#include "apps/json_input.hpp"
 #include "core/error.hpp"
 
 namespace discern::apps::identify {
@@ -71,10 +72,12 @@ double number(const json& p, const std::string& source, const char* key, bool ze
 
 IntentModelSet intentModelSetFromJson(const json& j, const std::string& source) {
   IntentModelSet s;
-  s.models = inclusionModelsFromJson(j, source);
-  s.source = source;
-  if (!j.contains("intent") || !j.at("intent").is_object())
+  if (!j.is_object() || !j.contains("intent") || !j.at("intent").is_object())
     fail(source, "intent", "missing object (the parameters written by discern intent --save-models)");
+  json models = j;  // the inclusion-model file of docs/inclusion-model-json.md, without the block
+  models.erase("intent");
+  s.models = inclusionModelsFromJson(models, source);
+  s.source = source;
   const json& p = j.at("intent");
   s.dt = number(p, source, "dt");
   s.window_before = number(p, source, "window_before", true);
@@ -118,17 +121,7 @@ std::vector<std::string> saveIntentModelSets(const std::string& dir, const inten
 }
 
 IntentModelSet loadIntentModelSet(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::InputError(path, 0, {}, "cannot open file");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    const long line = 1 + std::count(text.begin(), text.begin() + std::min<std::size_t>(e.byte, text.size()), '\n');
-    throw core::InputError(path, line, {}, std::string("not valid JSON: ") + e.what());
-  }
-  return intentModelSetFromJson(j, path);
+  return intentModelSetFromJson(readJsonFile(path), path);
 }
 
 std::vector<IntentModelSet> loadIntentModelSets(const std::string& dir_or_file) {

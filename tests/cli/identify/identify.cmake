@@ -13,7 +13,7 @@ function(run_ok what)
   endif()
   set(out "${out}" PARENT_SCOPE)
 endfunction()
-run_ok("intent" intent --vehicles 24 --seed 3 --regions 2 --t-max 60 --milp-time-limit 2 --no-figures --quiet
+run_ok("intent" intent --vehicles 24 --seed 3 --regions 2 --t-max 60 --time-limit 2 --no-figures --quiet
        --out "${WORK}/report" --save-models "${WORK}/models")
 if(NOT EXISTS "${WORK}/models/models_N2.json")
   message(FATAL_ERROR "no models_N2.json written")

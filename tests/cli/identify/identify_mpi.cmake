@@ -10,7 +10,7 @@ function(run_ok what)
     message(FATAL_ERROR "${what} exited with ${rc}:\n${out}\n${err}")
   endif()
 endfunction()
-run_ok("intent" "${EXE}" intent --vehicles 24 --seed 3 --regions 2 --t-max 60 --milp-time-limit 2 --no-figures
+run_ok("intent" "${EXE}" intent --vehicles 24 --seed 3 --regions 2 --t-max 60 --time-limit 2 --no-figures
        --quiet --out "${WORK}/report" --save-models "${WORK}/models")
 run_ok("generate-highway" "${EXE}" generate-highway --out "${WORK}/data" --vehicles 6 --seed 11 --recordings 2)
 set(args identify --models "${WORK}/models" --data "${WORK}/data" --quiet)
