@@ -36,6 +36,7 @@
 #include "lp/forrest_tomlin_lu.hpp"
 #include "lp/klu_factors.hpp"
 #include "lp/lu_dependent_columns.hpp"
+#include "lp/markowitz_lu.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -231,6 +232,7 @@ struct BasisFactorization::Impl {
   klu_symbolic* symbolic = nullptr;
   klu_numeric* numeric = nullptr;
   long lu_nonzeros = 0;
+  bool factored = false;  ///< factorize() has succeeded since setMatrix()
   /// Which update the current factorization uses (options.update when it was factored).
   bool forrest_tomlin = true;
   ForrestTomlinLu ft;         ///< the factors with Forrest-Tomlin updates, or
@@ -248,6 +250,9 @@ struct BasisFactorization::Impl {
   std::vector<int> factored_basic;         ///< basic[] at the last factorization
   std::vector<int> pivot_row_of_position;  ///< row each position was pivoted on then
 
+  MarkowitzLu markowitz;       ///< the Markowitz LU and its result
+  TriangularFactors triangular;
+
   EtaFile etas;
   ScatteredVector alpha;  ///< B^{-1} a_q from the last ftranForUpdate()
   bool alpha_valid = false;
@@ -262,7 +267,7 @@ struct BasisFactorization::Impl {
 
   /// FTRAN of a scattered vector, hyper-sparse when `density` expects a sparse result.
   void ftranScattered(ScatteredVector& rhs, DensityEstimate& density, bool keep_spike = false) {
-    assert(rhs.size() == m && (m == 0 || numeric != nullptr));
+    assert(rhs.size() == m && (m == 0 || factored));
     if (m == 0) return;
     if (forrest_tomlin) {
       ft.ftran(rhs, density.hyperSparse(), keep_spike);
@@ -352,6 +357,30 @@ struct BasisFactorization::Impl {
     lu_nonzeros = static_cast<long>(numeric->lnz) + numeric->unz + symbolic->nzoff;
   }
 
+  /// Fresh Markowitz LU of B for the Forrest-Tomlin updates. Dependent columns are swapped for
+  /// the logicals of the rows left without a pivot and B is factored again (at most kMaxRepairs
+  /// times, then the slack basis).
+  void factorMarkowitz(std::vector<int>& basic) {
+    MarkowitzOptions mo;
+    mo.pivot_threshold = options.markowitz_threshold;
+    mo.search_limit = options.markowitz_search_limit;
+    mo.singular_tol = options.singular_tol;
+    for (int attempt = 0;; ++attempt) {
+      buildB(basic);
+      if (markowitz.factorize(m, b_start.data(), b_index.data(), b_value.data(), mo, triangular) == 0)
+        break;
+      if (attempt >= kMaxRepairs) {
+        for (int k = 0; k < m; ++k) basic[k] = n + k;
+        continue;
+      }
+      const std::vector<int>& columns = markowitz.dependentColumns();
+      const std::vector<int>& rows = markowitz.unpivotedRows();
+      for (std::size_t t = 0; t < columns.size(); ++t) basic[b_position[columns[t]]] = n + rows[t];
+    }
+    ft.load(triangular, b_position.data());
+    lu_nonzeros = triangular.nonzeros();
+  }
+
   /// True if some pivot of the fresh factorization is tiny: pivot step k eliminates column Q[k]
   /// of B with row Pnum[k], and is bad when |u_kk| <= singular_tol * max_i |(R^{-1} B)(i, Q[k])|
   /// (u_kk belongs to the row-scaled B): column Q[k] then lies (numerically) in the span of the
@@ -383,6 +412,7 @@ void BasisFactorization::setMatrix(const core::SparseMatrix& a) {
   impl_->m = a.rows;
   impl_->n = a.cols;
   impl_->freeFactors();
+  impl_->factored = false;
   impl_->factored_basic.clear();
   impl_->pivot_row_of_position.clear();
   impl_->etas.setSize(a.rows);
@@ -413,6 +443,17 @@ int BasisFactorization::factorize(std::vector<int>& basic) {
   if (f.m == 0) return 0;
 
   const std::vector<int> original = basic;
+  if (f.options.update == BasisUpdate::ForrestTomlin && f.options.fresh_lu == FreshLu::Markowitz) {
+    f.forrest_tomlin = true;
+    f.freeFactors();
+    f.factorMarkowitz(basic);
+    f.rememberMatching(basic);
+    f.work.assign(f.m, 0.0);
+    f.factored = true;
+    int replaced = 0;
+    for (int k = 0; k < f.m; ++k) replaced += basic[k] != original[k];
+    return replaced;
+  }
   for (int attempt = 0;; ++attempt) {
     f.buildB(basic);
     f.factorB();  // KLU: BTF + AMD ordering, partial pivoting with diagonal preference
@@ -453,6 +494,7 @@ int BasisFactorization::factorize(std::vector<int>& basic) {
   }
   f.rememberMatching(basic);
   f.work.assign(f.m, 0.0);
+  f.factored = true;
   int replaced = 0;
   for (int k = 0; k < f.m; ++k) {
     if (basic[k] != original[k]) ++replaced;
@@ -468,7 +510,7 @@ int BasisFactorization::factorize(std::vector<int>& basic) {
 
 void BasisFactorization::ftran(std::vector<double>& rhs) const {
   Impl& f = *impl_;
-  assert(static_cast<int>(rhs.size()) == f.m && (f.m == 0 || f.numeric != nullptr));
+  assert(static_cast<int>(rhs.size()) == f.m && (f.m == 0 || f.factored));
   if (f.m == 0) return;
   if (f.forrest_tomlin) return f.ft.ftran(rhs, false);
   f.factors.ftran(rhs, f.work);  // x := B_0^{-1} b
@@ -535,7 +577,7 @@ void BasisFactorization::ftranForUpdateWith(ScatteredVector& column, ScatteredVe
 
 void BasisFactorization::btran(ScatteredVector& rhs) const {
   Impl& f = *impl_;
-  assert(rhs.size() == f.m && (f.m == 0 || f.numeric != nullptr));
+  assert(rhs.size() == f.m && (f.m == 0 || f.factored));
   if (f.m == 0) return;
   if (f.forrest_tomlin) {
     f.ft.btran(rhs, f.btran_density.hyperSparse());
@@ -550,7 +592,7 @@ void BasisFactorization::btran(ScatteredVector& rhs) const {
 
 void BasisFactorization::btran(std::vector<double>& rhs) const {
   Impl& f = *impl_;
-  assert(static_cast<int>(rhs.size()) == f.m && (f.m == 0 || f.numeric != nullptr));
+  assert(static_cast<int>(rhs.size()) == f.m && (f.m == 0 || f.factored));
   if (f.m == 0) return;
   if (f.forrest_tomlin) return f.ft.btran(rhs);
   f.etas.btran(rhs.data());     // y := E_1^{-T}..E_k^{-T} c

@@ -26,6 +26,14 @@
 
 namespace discern::lp {
 
+/// The fresh LU behind the Forrest-Tomlin updates:
+///   Markowitz: Markowitz pivoting with a threshold after the triangular parts (lp/markowitz_lu.hpp),
+///              one triangular pair P B Q = L U;
+///   Klu:       KLU (BTF + AMD, partial pivoting), its off-diagonal blocks folded into U; a fold
+///              that fills in takes the product form for that factorization.
+/// The product form (BasisUpdate::ProductForm) always factors with KLU.
+enum class FreshLu { Markowitz, Klu };
+
 /// Tolerances of the factorization (all relative, see basis_factorization.cpp for their use).
 struct BasisFactorizationOptions {
   /// A pivot u_kk of the fresh LU with |u_kk| <= singular_tol * max|B(:,k)| marks column k of B
@@ -42,6 +50,11 @@ struct BasisFactorizationOptions {
   /// |u_kk| >= klu_pivot_tol * max |column|. KLU's default 1e-3 lost 1e-10 of accuracy on
   /// well-conditioned random bases; 0.1 is the usual choice for simplex bases (Suhl & Suhl 1990).
   double klu_pivot_tol = 0.1;
+  /// Markowitz LU (lp/markowitz_lu.hpp): the pivot threshold |a_pq| >= this * max_i |a_iq|
+  /// (HiGHS and Suhl & Suhl 1990: 0.1) and the lines searched once a pivot is found.
+  double markowitz_threshold = 0.1;
+  int markowitz_search_limit = 8;
+  FreshLu fresh_lu = FreshLu::Markowitz;
   /// How the factors follow basis changes between refactorizations (lp/lp_options.hpp): U
   /// changed in place plus a row eta (lp/forrest_tomlin_lu.hpp), or an eta column B^{-1} a_q per
   /// update. Read by factorize().

@@ -43,25 +43,19 @@ void transpose(int n, const std::vector<int>& start, const std::vector<int>& len
 
 }  // namespace
 
-ForrestTomlinLu::Extract ForrestTomlinLu::extract(void* symbolic_ptr, void* numeric_ptr,
-                                                  void* common_ptr, const int* column_map) {
-  KluParts parts;
-  if (!parts.extract(symbolic_ptr, numeric_ptr, common_ptr)) return Extract::KluFailed;
-  n_ = parts.n;
-  const int n = n_;
-  const auto &lp = parts.lp, &li = parts.li, &up = parts.up, &ui = parts.ui, &fp = parts.fp,
-             &fi = parts.fi, &q = parts.q;
-  const auto &lx = parts.lx, &ux = parts.ux, &fx = parts.fx, &r = parts.r;
-  row_of_pivot_ = parts.p;
+void ForrestTomlinLu::setPivots(int n, const std::vector<int>& row_of_pivot,
+                                const std::vector<int>& column_of_pivot, const int* column_map) {
+  n_ = n;
+  row_of_pivot_ = row_of_pivot;
   position_of_pivot_.resize(n);
   pivot_of_row_.resize(n);
   pivot_of_position_.resize(n);
   for (int k = 0; k < n; ++k) {
-    position_of_pivot_[k] = column_map != nullptr ? column_map[q[k]] : q[k];
+    const int c = column_of_pivot[k];
+    position_of_pivot_[k] = column_map != nullptr ? column_map[c] : c;
     pivot_of_row_[row_of_pivot_[k]] = k;
     pivot_of_position_[position_of_pivot_[k]] = k;
   }
-  // Scratch first: the fold of F below uses the hyper-sparse L solve.
   w_.resize(n);
   scratch_.resize(n);
   spike_.resize(n);
@@ -69,6 +63,77 @@ ForrestTomlinLu::Extract ForrestTomlinLu::extract(void* symbolic_ptr, void* nume
   reach_.resize(n);
   stack_.resize(n);
   next_edge_.resize(n);
+}
+
+void ForrestTomlinLu::finishL() {
+  transpose(n_, l_col_start_, l_col_len_, l_col_index_, l_col_value_, l_row_start_, l_row_len_,
+            l_row_index_, l_row_value_, nullptr);
+  l_nonempty_columns_.clear();
+  l_nonempty_rows_.clear();
+  for (int k = 0; k < n_; ++k) {
+    if (l_col_len_[k] > 0) l_nonempty_columns_.push_back(k);
+    if (l_row_len_[k] > 0) l_nonempty_rows_.push_back(k);
+  }
+}
+
+void ForrestTomlinLu::finishU() {
+  const int n = n_;
+  u_inverse_.resize(n);
+  for (int k = 0; k < n; ++k) u_inverse_[k] = 1.0 / u_diagonal_[k];
+  transpose(n, u_col_start_, u_col_len_, u_col_index_, u_col_value_, u_row_start_, u_row_len_,
+            u_row_index_, u_row_value_, &u_row_slot_);
+  u_row_capacity_ = u_row_len_;
+  order_.resize(n);
+  place_in_order_.resize(n);
+  for (int k = 0; k < n; ++k) order_[k] = place_in_order_[k] = k;
+  spreading_order_.clear();
+  place_in_spreading_.assign(n, -1);
+  u_inverse_if_empty_.resize(n);
+  for (int k = 0; k < n; ++k) {
+    u_inverse_if_empty_[k] = u_col_len_[k] == 0 ? u_inverse_[k] : 1.0;
+    if (u_col_len_[k] == 0) continue;
+    place_in_spreading_[k] = static_cast<int>(spreading_order_.size());
+    spreading_order_.push_back(k);
+  }
+  eta_pivot_.clear();
+  eta_start_.assign(1, 0);
+  eta_index_.clear();
+  eta_value_.clear();
+  update_nonzeros_ = 0;
+  spike_valid_ = false;
+}
+
+void ForrestTomlinLu::load(const TriangularFactors& f, const int* column_map) {
+  const int n = f.n;
+  setPivots(n, f.row_of_pivot, f.column_of_pivot, column_map);
+  l_col_start_.assign(f.l_start.begin(), f.l_start.begin() + n);
+  l_col_len_.resize(n);
+  for (int k = 0; k < n; ++k) l_col_len_[k] = f.l_start[k + 1] - f.l_start[k];
+  l_col_index_ = f.l_index;
+  l_col_value_ = f.l_value;
+  finishL();
+  u_col_start_.assign(f.u_start.begin(), f.u_start.begin() + n);
+  u_col_len_.resize(n);
+  for (int k = 0; k < n; ++k) u_col_len_[k] = f.u_start[k + 1] - f.u_start[k];
+  // The pool of U's columns grows at its end with every update: room for the usual run.
+  u_col_index_.reserve(2 * f.u_index.size() + n);
+  u_col_value_.reserve(2 * f.u_index.size() + n);
+  u_col_index_ = f.u_index;
+  u_col_value_ = f.u_value;
+  u_diagonal_ = f.u_diagonal;
+  finishU();
+}
+
+ForrestTomlinLu::Extract ForrestTomlinLu::extract(void* symbolic_ptr, void* numeric_ptr,
+                                                  void* common_ptr, const int* column_map) {
+  KluParts parts;
+  if (!parts.extract(symbolic_ptr, numeric_ptr, common_ptr)) return Extract::KluFailed;
+  const int n = parts.n;
+  const auto &lp = parts.lp, &li = parts.li, &up = parts.up, &ui = parts.ui, &fp = parts.fp,
+             &fi = parts.fi;
+  const auto &lx = parts.lx, &ux = parts.ux, &fx = parts.fx, &r = parts.r;
+  // Scratch first: the fold of F below uses the hyper-sparse L solve.
+  setPivots(n, parts.p, parts.q, column_map);
 
   // L~ = D L D^{-1}, strict part, by column: l~_ik = r_i l_ik / r_k.
   l_col_start_.assign(n, 0);
@@ -85,14 +150,7 @@ ForrestTomlinLu::Extract ForrestTomlinLu::extract(void* symbolic_ptr, void* nume
     }
     l_col_len_[k] = static_cast<int>(l_col_index_.size()) - l_col_start_[k];
   }
-  transpose(n, l_col_start_, l_col_len_, l_col_index_, l_col_value_, l_row_start_, l_row_len_,
-            l_row_index_, l_row_value_, nullptr);
-  l_nonempty_columns_.clear();
-  l_nonempty_rows_.clear();
-  for (int k = 0; k < n; ++k) {
-    if (l_col_len_[k] > 0) l_nonempty_columns_.push_back(k);
-    if (l_row_len_[k] > 0) l_nonempty_rows_.push_back(k);
-  }
+  finishL();
 
   // U = D U_klu + L~^{-1} D F, by column: the block's own entries, then the folded F column.
   u_col_start_.assign(n, 0);
@@ -133,30 +191,7 @@ ForrestTomlinLu::Extract ForrestTomlinLu::extract(void* symbolic_ptr, void* nume
     u_col_len_[k] = static_cast<int>(u_col_index_.size()) - u_col_start_[k];
     if (static_cast<double>(u_col_index_.size()) > budget) return Extract::TooDense;
   }
-  u_inverse_.resize(n);
-  for (int k = 0; k < n; ++k) u_inverse_[k] = 1.0 / u_diagonal_[k];
-  transpose(n, u_col_start_, u_col_len_, u_col_index_, u_col_value_, u_row_start_, u_row_len_,
-            u_row_index_, u_row_value_, &u_row_slot_);
-  u_row_capacity_ = u_row_len_;
-
-  order_.resize(n);
-  place_in_order_.resize(n);
-  for (int k = 0; k < n; ++k) order_[k] = place_in_order_[k] = k;
-  spreading_order_.clear();
-  place_in_spreading_.assign(n, -1);
-  u_inverse_if_empty_.resize(n);
-  for (int k = 0; k < n; ++k) {
-    u_inverse_if_empty_[k] = u_col_len_[k] == 0 ? u_inverse_[k] : 1.0;
-    if (u_col_len_[k] == 0) continue;
-    place_in_spreading_[k] = static_cast<int>(spreading_order_.size());
-    spreading_order_.push_back(k);
-  }
-  eta_pivot_.clear();
-  eta_start_.assign(1, 0);
-  eta_index_.clear();
-  eta_value_.clear();
-  update_nonzeros_ = 0;
-  spike_valid_ = false;
+  finishU();
   return Extract::Ok;
 }
 

@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "lp/scattered_vector.hpp"
+#include "lp/triangular_factors.hpp"
 
 namespace discern::lp {
 
@@ -53,6 +54,9 @@ class ForrestTomlinLu {
   /// than kFoldGrowth times the entries of U~ + F~ (diagonal included), and the caller takes
   /// the product form for this factorization.
   Extract extract(void* symbolic, void* numeric, void* common, const int* column_map = nullptr);
+  /// Copies factors P B Q = L U given in pivot space (lp/markowitz_lu.hpp makes them);
+  /// `column_map` (or null) names the basis position of each column of B.
+  void load(const TriangularFactors& factors, const int* column_map = nullptr);
 
   int size() const { return n_; }
   int rowOfPivot(int k) const { return row_of_pivot_[k]; }
@@ -118,6 +122,13 @@ class ForrestTomlinLu {
   void applyRowEtas(ScatteredVector& w, bool listed) const;
   void applyRowEtasTransposed(ScatteredVector& w, bool listed) const;
 
+  /// The pivot maps (row of B and basis position of each pivot, and back) and the scratch.
+  void setPivots(int n, const std::vector<int>& row_of_pivot,
+                 const std::vector<int>& column_of_pivot, const int* column_map);
+  /// L's row copy and nonempty lists from its columns; U's inverse diagonal, row copy and
+  /// orders from its columns, and no updates yet.
+  void finishL();
+  void finishU();
   void appendToRow(int i, int column, double value, int column_slot);
   void removeFromRow(int i, int column_slot);
 

@@ -1,6 +1,6 @@
-// Tests of lp::BasisFactorization: KLU factorization + Forrest-Tomlin or product-form updates,
-// checked against dense Eigen LU solves of the same basis, fresh factorizations after every
-// update, and each other (the update tests run once per method).
+// Tests of lp::BasisFactorization: a Markowitz or KLU factorization + Forrest-Tomlin updates, or
+// KLU + product-form updates, checked against dense Eigen LU solves of the same basis, fresh
+// factorizations after every update, and each other (the update tests run once per method).
 #include <catch2/catch.hpp>
 #include <zlib.h>
 
@@ -22,18 +22,33 @@ using discern::core::SparseMatrix;
 using discern::core::Triplet;
 using discern::lp::BasisFactorization;
 using discern::lp::BasisUpdate;
+using discern::lp::FreshLu;
 using discern::lp::ScatteredVector;
 
 namespace {
 
-void useUpdate(BasisFactorization& f, BasisUpdate update) {
+/// The three ways the factors are kept: a fresh LU (Markowitz or KLU) and an update.
+enum class Method { MarkowitzForrestTomlin, KluForrestTomlin, KluProductForm };
+
+void useMethod(BasisFactorization& f, Method method) {
   auto options = f.options();
-  options.update = update;
+  options.update = method == Method::KluProductForm ? BasisUpdate::ProductForm
+                                                    : BasisUpdate::ForrestTomlin;
+  options.fresh_lu = method == Method::MarkowitzForrestTomlin ? FreshLu::Markowitz : FreshLu::Klu;
   f.setOptions(options);
 }
+void useUpdate(BasisFactorization& f, BasisUpdate update) {
+  useMethod(f, update == BasisUpdate::ForrestTomlin ? Method::MarkowitzForrestTomlin
+                                                    : Method::KluProductForm);
+}
 
-const char* nameOf(BasisUpdate u) {
-  return u == BasisUpdate::ForrestTomlin ? "Forrest-Tomlin" : "product form";
+const char* nameOf(Method method) {
+  switch (method) {
+    case Method::MarkowitzForrestTomlin: return "Markowitz + Forrest-Tomlin";
+    case Method::KluForrestTomlin: return "KLU + Forrest-Tomlin";
+    case Method::KluProductForm: return "KLU + product form";
+  }
+  return "";
 }
 
 constexpr double kSolveTol = 1e-10;  // relative error of a solve against the dense reference
@@ -382,15 +397,16 @@ int factorizeAndCheckRepair(BasisFactorization& f, const SparseMatrix& a, std::v
 // =============================================================================================
 
 TEST_CASE("FTRAN and BTRAN match a dense LU on random sparse bases", "[lp][factorization]") {
-  const BasisUpdate update = GENERATE(BasisUpdate::ForrestTomlin, BasisUpdate::ProductForm);
-  INFO(nameOf(update));
+  const Method method =
+      GENERATE(Method::MarkowitzForrestTomlin, Method::KluForrestTomlin, Method::KluProductForm);
+  INFO(nameOf(method));
   std::mt19937_64 rng(20261214);
   for (int m : {1, 5, 12, 40, 100, 300}) {
     for (int rep = 0; rep < 4; ++rep) {
       const SparseMatrix a = dominantMatrix(m, rng);
       std::vector<int> basic = dominantBasis(m, rng, 0.1 + 0.25 * rep);
       BasisFactorization f;
-      useUpdate(f, update);
+      useMethod(f, method);
       f.setMatrix(a);
       const std::vector<int> before = basic;
       REQUIRE(f.factorize(basic) == 0);
@@ -411,14 +427,15 @@ TEST_CASE("FTRAN and BTRAN match a dense LU on random sparse bases", "[lp][facto
 
 TEST_CASE("150 updates agree with fresh factorizations", "[lp][factorization]") {
   // (Odd steps take the entering column through ftranForUpdateWith, the fused two-vector FTRAN.)
-  const BasisUpdate update = GENERATE(BasisUpdate::ForrestTomlin, BasisUpdate::ProductForm);
-  INFO(nameOf(update));
+  const Method method =
+      GENERATE(Method::MarkowitzForrestTomlin, Method::KluForrestTomlin, Method::KluProductForm);
+  INFO(nameOf(method));
   std::mt19937_64 rng(7);
   const int m = 80;
   const SparseMatrix a = dominantMatrix(m, rng);
   std::vector<int> basic = dominantBasis(m, rng, 0.5);
   BasisFactorization f;
-  useUpdate(f, update);
+  useMethod(f, method);
   f.setMatrix(a);
   REQUIRE(f.factorize(basic) == 0);
   std::vector<char> is_basic(a.cols + m, 0);
@@ -622,7 +639,7 @@ TEST_CASE("a Forrest-Tomlin factorization whose fold fills in takes the product 
   std::vector<int> basic(m);
   for (int j = 0; j < m; ++j) basic[j] = j;
   BasisFactorization f;
-  useUpdate(f, BasisUpdate::ForrestTomlin);
+  useMethod(f, Method::KluForrestTomlin);
   f.setMatrix(a);
   REQUIRE(f.factorize(basic) == 0);
   CHECK(f.currentUpdate() == BasisUpdate::ProductForm);
@@ -645,12 +662,13 @@ TEST_CASE("a Forrest-Tomlin factorization whose fold fills in takes the product 
 }
 
 TEST_CASE("update() refuses tiny and zero pivots", "[lp][factorization]") {
-  const BasisUpdate update = GENERATE(BasisUpdate::ForrestTomlin, BasisUpdate::ProductForm);
-  INFO(nameOf(update));
+  const Method method =
+      GENERATE(Method::MarkowitzForrestTomlin, Method::KluForrestTomlin, Method::KluProductForm);
+  INFO(nameOf(method));
   // B = I (all logicals); the entering column e_0 + 1e-12 e_1 has alpha = (1, 1e-12, 0, 0).
   const SparseMatrix a = SparseMatrix::fromTriplets(4, 1, {{0, 0, 1.0}, {1, 0, 1e-12}});
   BasisFactorization f;
-  useUpdate(f, update);
+  useMethod(f, method);
   f.setMatrix(a);
   std::vector<int> basic = {1, 2, 3, 4};
   REQUIRE(f.factorize(basic) == 0);
@@ -691,10 +709,13 @@ TEST_CASE("update() refuses tiny and zero pivots", "[lp][factorization]") {
 }
 
 TEST_CASE("singular bases are repaired with logicals", "[lp][factorization][singular]") {
+  const Method method = GENERATE(Method::MarkowitzForrestTomlin, Method::KluForrestTomlin);
+  INFO(nameOf(method));
   std::mt19937_64 rng(11);
   const int m = 50;
   const SparseMatrix base = dominantMatrix(m, rng);
   BasisFactorization f;
+  useMethod(f, method);
 
   SECTION("duplicate structural column") {
     std::vector<int> basic = dominantBasis(m, rng, 0.2);
@@ -797,8 +818,9 @@ TEST_CASE("singular bases are repaired with logicals", "[lp][factorization][sing
 }
 
 TEST_CASE("bases from Netlib matrices", "[lp][factorization][netlib]") {
-  const BasisUpdate update = GENERATE(BasisUpdate::ForrestTomlin, BasisUpdate::ProductForm);
-  INFO(nameOf(update));
+  const Method method =
+      GENERATE(Method::MarkowitzForrestTomlin, Method::KluForrestTomlin, Method::KluProductForm);
+  INFO(nameOf(method));
   struct Case {
     const char* name;
     bool dense_check;
@@ -822,7 +844,7 @@ TEST_CASE("bases from Netlib matrices", "[lp][factorization][netlib]") {
     // 1. A triangular crash basis: nonsingular, no replacements.
     std::vector<int> basic = triangularCrash(a, rng);
     BasisFactorization f;
-    useUpdate(f, update);
+    useMethod(f, method);
     f.setMatrix(a);
     auto t0 = clock::now();
     REQUIRE(f.factorize(basic) == 0);
@@ -944,7 +966,7 @@ TEST_CASE("bases from Netlib matrices", "[lp][factorization][netlib]") {
         "update %.3f ms avg, eta nnz %ld | refactor %.2f ms, nnz(LU) %ld, ftran %.3f ms | "
         "random basis: %d replaced, %.1f ms; then factorize %.2f ms, nnz(LU) %ld, ftran %.3f, "
         "btran %.3f ms\n",
-        nameOf(update), c.name, a.rows, a.cols, a.nonzeros(), t_crash, t_ftran / updates, t_btran / updates,
+        nameOf(method), c.name, a.rows, a.cols, a.nonzeros(), t_crash, t_ftran / updates, t_btran / updates,
         t_update / updates, eta_nz, t_refactor, lu_nz, t_ftran_fresh, replaced,
         t_singular, t_random_fact, f.factorNonzeros(), t_random_ftran, t_random_btran);
   }
