@@ -25,48 +25,15 @@
 /// [0,1]; upper only: [-1,0]; free: [-1000,1000]). In it every basis is dual feasible after bound
 /// flips; its optimum is 0 exactly when the original problem is dual feasible, and then the final
 /// basis is dual feasible for the original bounds.
-#include <chrono>
-#include <cstdint>
 #include <vector>
 
 #include "lp/basis_cycle_detector.hpp"
 #include "lp/bound_flipping_ratio.hpp"
 #include "lp/lp_options.hpp"
 #include "lp/simplex_state.hpp"
+#include "lp/solve_budget.hpp"
 
 namespace discern::lp {
-
-/// Cycling: the run came back to a basis it had visited several times (in floating point,
-/// lp/basis_cycle_detector.hpp); the callers treat it as numerical trouble unless they have a
-/// better answer to fall back on.
-enum class SimplexOutcome { Optimal, Infeasible, Unbounded, IterationLimit, TimeLimit, Interrupted,
-                            NumericalTrouble, Cycling };
-
-/// The outcomes that stop a solve at a limit (not a verdict).
-inline bool isLimit(SimplexOutcome o) {
-  return o == SimplexOutcome::IterationLimit || o == SimplexOutcome::TimeLimit ||
-         o == SimplexOutcome::Interrupted;
-}
-
-/// Clock and iteration budget shared by all phases of one solve.
-struct SolveBudget {
-  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-  double time_limit = 0.0;
-  std::int64_t iteration_limit = 0;
-  std::int64_t iterations = 0;
-  const std::atomic<bool>* interrupt = nullptr;
-  bool interrupted() const { return interrupt && interrupt->load(std::memory_order_relaxed); }
-  /// The limit outcome due now, if any (checked every 32 iterations: the clock is not free).
-  bool limitReached(SimplexOutcome& why) const {
-    if ((iterations & 31) != 0) return false;
-    if (interrupted()) { why = SimplexOutcome::Interrupted; return true; }
-    if (elapsed() > time_limit) { why = SimplexOutcome::TimeLimit; return true; }
-    return false;
-  }
-  double elapsed() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
-};
 
 class DualSimplex {
  public:

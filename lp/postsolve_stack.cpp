@@ -2,24 +2,31 @@
 
 namespace discern::lp {
 
+int PostsolveStack::store(const LineEntries& entries) {
+  const int first = static_cast<int>(entries_.size());
+  entries_.insert(entries_.end(), entries.begin(), entries.end());
+  return first;
+}
+
+double PostsolveStack::dot(int first, int last, const std::vector<double>& y) const {
+  double s = 0.0;
+  for (int t = first; t < last; ++t) s += entries_[t].second * y[entries_[t].first];
+  return s;
+}
+
 void PostsolveStack::emptyRow(int row) { records_.push_back({Kind::EmptyRow, row}); }
 
 void PostsolveStack::freeRow(int row) { records_.push_back({Kind::FreeRow, row}); }
 
-void PostsolveStack::fixedColumn(int col, double value, double cost) {
+void PostsolveStack::fixedColumn(int col, double value, double cost, BasisStatus status,
+                                 const LineEntries& entries) {
   Record r{Kind::FixedColumn};
   r.col = col;
   r.value = value;
   r.cost = cost;
-  records_.push_back(r);
-}
-
-void PostsolveStack::emptyColumn(int col, double value, BasisStatus status, double cost) {
-  Record r{Kind::EmptyColumn};
-  r.col = col;
-  r.value = value;
-  r.cost = cost;
   r.status = status;
+  r.first = store(entries);
+  r.last = static_cast<int>(entries_.size());
   records_.push_back(r);
 }
 
@@ -33,20 +40,22 @@ void PostsolveStack::pushBoundRecord(Kind kind, int row, int col, double value,
 }
 
 void PostsolveStack::singletonRow(int row, int col, double coef, bool lower_from_row,
-                                  bool upper_from_row, bool fixed_after) {
+                                  bool upper_from_row, bool fixed_after,
+                                  const LineEntries& column) {
   pushBoundRecord(Kind::SingletonRow, row, col, coef, lower_from_row, upper_from_row, fixed_after);
+  records_.back().first = store(column);
+  records_.back().last = static_cast<int>(entries_.size());
 }
 
 void PostsolveStack::freeColumnSingleton(int row, int col, double coef, double dual,
                                          double s_value, bool s_at_lower,
-                                         const std::vector<std::pair<int, double>>& others) {
+                                         const LineEntries& others) {
   Record r{Kind::FreeColumnSingleton, row, col, coef};
   r.dual = dual;
   r.s_value = s_value;
   r.s_at_lower = s_at_lower;
-  r.first = static_cast<int>(others_.size());
-  others_.insert(others_.end(), others.begin(), others.end());
-  r.last = static_cast<int>(others_.size());
+  r.first = store(others);
+  r.last = static_cast<int>(entries_.size());
   records_.push_back(r);
 }
 
@@ -54,6 +63,49 @@ void PostsolveStack::parallelRow(int kept, int removed, double lambda, bool lowe
                                  bool upper_from_removed, bool fixed_after) {
   pushBoundRecord(Kind::ParallelRow, kept, removed, lambda, lower_from_removed, upper_from_removed,
                   fixed_after);
+}
+
+void PostsolveStack::substitution(const Substitution& s, const LineEntries& row,
+                                  const LineEntries& column, const LineEntries& kept_column) {
+  Substituted t{s};
+  t.row_first = store(row);
+  t.row_last = t.column_first = static_cast<int>(entries_.size());
+  store(column);
+  t.column_last = t.kept_first = static_cast<int>(entries_.size());
+  store(kept_column);
+  t.kept_last = static_cast<int>(entries_.size());
+  Record r{Kind::Substitution, s.row, s.eliminated};
+  r.other = static_cast<int>(substitutions_.size());
+  substitutions_.push_back(t);
+  records_.push_back(r);
+}
+
+void PostsolveStack::forcingRow(int row, bool row_at_upper, const std::vector<ForcedColumn>& columns,
+                                const std::vector<LineEntries>& entries) {
+  Record r{Kind::ForcingRow, row};
+  r.row_at_upper = row_at_upper;
+  r.first = static_cast<int>(forced_.size());
+  for (std::size_t t = 0; t < columns.size(); ++t) {
+    Forced f{columns[t]};
+    f.first = store(entries[t]);
+    f.last = static_cast<int>(entries_.size());
+    forced_.push_back(f);
+  }
+  r.last = static_cast<int>(forced_.size());
+  records_.push_back(r);
+}
+
+// ---- undo: primal, dual and basis -----------------------------------------------------------
+
+/// d_j = c_j - sum_r a_rj y_r over its entries then; a fixed column (l = u) takes the status
+/// the sign of d_j fits, the others the status of their bound.
+void PostsolveStack::undoFixedColumn(const Record& r, LpSolution& sol) const {
+  const double dj = r.cost - dot(r.first, r.last, sol.y);
+  sol.x[r.col] = r.value;
+  sol.d[r.col] = dj;
+  BasisStatus status = r.status;
+  if (status == BasisStatus::Basic) status = dj >= 0.0 ? BasisStatus::AtLower : BasisStatus::AtUpper;
+  sol.basis.columns[r.col] = status;
 }
 
 /// Parallel rows i (kept) and k = lambda * i (removed) (Andersen & Andersen 1995, sect. 3.5 and
@@ -90,10 +142,7 @@ void PostsolveStack::undoParallelRow(const Record& r, LpSolution& sol) const {
 /// The basis grows as [[B, 0], [r, a_ij]]: column j has no entry in the rows restored so far.
 void PostsolveStack::undoFreeColumnSingleton(const Record& r, LpSolution& sol) const {
   double rest = 0.0;
-  for (int t = r.first; t < r.last; ++t) {
-    const auto [k, a] = others_[t];
-    rest += a * sol.x[k];
-  }
+  for (int t = r.first; t < r.last; ++t) rest += entries_[t].second * sol.x[entries_[t].first];
   sol.x[r.col] = (r.s_value - rest) / r.value;
   sol.d[r.col] = 0.0;
   sol.y[r.row] = r.dual;
@@ -133,7 +182,96 @@ void PostsolveStack::undoSingletonRow(const Record& r, LpSolution& sol) const {
   col_status = BasisStatus::Basic;
 }
 
-void PostsolveStack::undo(const core::SparseMatrix& a, LpSolution& sol) const {
+/// Substitution of x_j from the equality row i: x_j = (b - sum_k a_ik x_k) / a_ij. The reduced
+/// LP had c'_k = c_k - c_j a_ik / a_ij and a'_rk = a_rk - a_rj a_ik / a_ij, so with
+/// y_i = (c_j - sum_{r != i} a_rj y_r - d_j) / a_ij the original's reduced costs are d_j and
+///     d_k = d'_k + (a_ik / a_ij) d_j   for the columns k of row i.
+/// If x_j is implied free, or the doubleton's x_k is basic or at a bound of its own, x_j is
+/// basic: d_j = 0 and every d_k = d'_k. If the doubleton's x_k sits at a bound that came from
+/// x_j's, x_j is the one at its bound: x_k turns basic (d_k = 0), and d_j = -(a_ij / a_ik) d'_k,
+/// whose sign fits x_j's bound (x_k = (b - a_ij x_j) / a_ik maps x_j's lower bound to x_k's lower
+/// one when -a_ij / a_ik > 0, to its upper one otherwise). Row i is an equality: its logical is
+/// nonbasic either way.
+void PostsolveStack::undoSubstitution(const Record& r, LpSolution& sol) const {
+  const Substituted& t = substitutions_[r.other];
+  const Substitution& s = t.s;
+  const int j = s.eliminated;
+  double rest = 0.0;
+  for (int e = t.row_first; e < t.row_last; ++e) rest += entries_[e].second * sol.x[entries_[e].first];
+  sol.x[j] = (s.rhs - rest) / s.coef;
+  double dj = 0.0;
+  sol.basis.columns[j] = BasisStatus::Basic;
+  if (s.kept >= 0) {
+    BasisStatus& status_k = sol.basis.columns[s.kept];
+    double& dk = sol.d[s.kept];
+    bool at_lower = status_k == BasisStatus::AtLower;
+    const bool at_bound = at_lower || status_k == BasisStatus::AtUpper;
+    if (at_bound && s.fixed_after) at_lower = dk >= 0.0;
+    if (at_bound && (at_lower ? s.lower_from_eliminated : s.upper_from_eliminated)) {
+      const double ratio = s.coef / s.coef_kept;
+      dj = -ratio * dk;
+      dk = 0.0;
+      status_k = BasisStatus::Basic;
+      const bool j_at_lower = at_lower == (-ratio > 0.0);
+      sol.basis.columns[j] = j_at_lower ? BasisStatus::AtLower : BasisStatus::AtUpper;
+    }
+  }
+  sol.d[j] = dj;
+  sol.y[s.row] = (s.cost - dot(t.column_first, t.column_last, sol.y) - dj) / s.coef;
+  sol.basis.rows[s.row] = BasisStatus::AtLower;
+}
+
+double PostsolveStack::forcingMultiplier(const Record& r, const std::vector<double>& v,
+                                         int& attained) const {
+  // Row at its upper bound (columns at the least activity): y_i <= 0 and, for every column,
+  // y_i <= v_t / a_t; at its lower bound: y_i >= 0 and y_i >= v_t / a_t.
+  double y = 0.0;
+  attained = -1;
+  for (int t = r.first; t < r.last; ++t) {
+    const ForcedColumn& c = forced_[t].column;
+    if (c.fixed) continue;
+    const double bound = v[t - r.first] / c.coef;
+    if (r.row_at_upper ? bound < y : bound > y) {
+      y = bound;
+      attained = t - r.first;
+    }
+  }
+  return y;
+}
+
+/// Forcing row i (Andersen & Andersen 1995, sect. 3.2 and 4): every column sits at the bound of
+/// the row's extreme activity. With d_t^0 = c_t - sum_{r != i} a_rt y_r, the row's price y_i of
+/// the sign its active bound allows makes d_t = d_t^0 - a_it y_i fit each column's bound
+/// (forcingMultiplier). When y_i != 0, the column that sets it turns basic (d = 0) and the row's
+/// logical nonbasic; otherwise the logical is basic.
+void PostsolveStack::undoForcingRow(const Record& r, LpSolution& sol) const {
+  std::vector<double> v(r.last - r.first);
+  for (int t = r.first; t < r.last; ++t) {
+    const Forced& f = forced_[t];
+    sol.x[f.column.col] = f.column.value;
+    v[t - r.first] = f.column.cost - dot(f.first, f.last, sol.y);
+  }
+  int attained;
+  const double y = forcingMultiplier(r, v, attained);
+  sol.y[r.row] = y;
+  for (int t = r.first; t < r.last; ++t) {
+    const ForcedColumn& c = forced_[t].column;
+    const double dk = v[t - r.first] - c.coef * y;
+    sol.d[c.col] = dk;
+    const bool at_lower = c.fixed ? dk >= 0.0 : c.at_lower;
+    sol.basis.columns[c.col] = at_lower ? BasisStatus::AtLower : BasisStatus::AtUpper;
+  }
+  if (attained < 0) {
+    sol.basis.rows[r.row] = BasisStatus::Basic;
+    return;
+  }
+  const int col = forced_[r.first + attained].column.col;
+  sol.d[col] = 0.0;
+  sol.basis.columns[col] = BasisStatus::Basic;
+  sol.basis.rows[r.row] = r.row_at_upper ? BasisStatus::AtUpper : BasisStatus::AtLower;
+}
+
+void PostsolveStack::undo(LpSolution& sol) const {
   for (auto it = records_.rbegin(); it != records_.rend(); ++it) {
     const Record& r = *it;
     switch (r.kind) {
@@ -142,38 +280,37 @@ void PostsolveStack::undo(const core::SparseMatrix& a, LpSolution& sol) const {
         sol.y[r.row] = 0.0;
         sol.basis.rows[r.row] = BasisStatus::Basic;
         break;
-      case Kind::FixedColumn:
-      case Kind::EmptyColumn: {
-        // d_j = c_j - sum_i a_ij y_i over the rows restored so far (the others still have y = 0).
-        const double dj = r.cost - a.columnDot(r.col, sol.y);
-        sol.x[r.col] = r.value;
-        sol.d[r.col] = dj;
-        if (r.kind == Kind::EmptyColumn)
-          sol.basis.columns[r.col] = r.status;
-        else  // l = u: either status is right; pick the one the sign of d_j fits
-          sol.basis.columns[r.col] = dj >= 0.0 ? BasisStatus::AtLower : BasisStatus::AtUpper;
-        break;
-      }
-      case Kind::SingletonRow:
-        undoSingletonRow(r, sol);
-        break;
-      case Kind::FreeColumnSingleton:
-        undoFreeColumnSingleton(r, sol);
-        break;
-      case Kind::ParallelRow:
-        undoParallelRow(r, sol);
-        break;
+      case Kind::FixedColumn: undoFixedColumn(r, sol); break;
+      case Kind::SingletonRow: undoSingletonRow(r, sol); break;
+      case Kind::FreeColumnSingleton: undoFreeColumnSingleton(r, sol); break;
+      case Kind::ParallelRow: undoParallelRow(r, sol); break;
+      case Kind::Substitution: undoSubstitution(r, sol); break;
+      case Kind::ForcingRow: undoForcingRow(r, sol); break;
     }
   }
 }
 
-void PostsolveStack::undoFarkas(const core::SparseMatrix& a, std::vector<double>& y) const {
+// ---- undo: a Farkas row ---------------------------------------------------------------------
+
+void PostsolveStack::undoSubstitutionFarkas(const Record& r, std::vector<double>& y) const {
+  const Substituted& t = substitutions_[r.other];
+  const Substitution& s = t.s;
+  const double z_j = dot(t.column_first, t.column_last, y);
+  y[s.row] = -z_j / s.coef;
+  if (s.kept < 0) return;
+  const double z_k_before = dot(t.kept_first, t.kept_last, y);
+  const double z_k = z_k_before - (s.coef_kept / s.coef) * z_j;  // in the reduced LP
+  if ((z_k > 0.0 && s.upper_from_eliminated) || (z_k < 0.0 && s.lower_from_eliminated))
+    y[s.row] = -z_k_before / s.coef_kept;
+}
+
+void PostsolveStack::undoFarkas(std::vector<double>& y) const {
   for (auto it = records_.rbegin(); it != records_.rend(); ++it) {
     const Record& r = *it;
     switch (r.kind) {
       case Kind::SingletonRow: {
         y[r.row] = 0.0;
-        const double zk = a.columnDot(r.col, y);
+        const double zk = dot(r.first, r.last, y);
         if ((zk > 0.0 && r.upper_from_row) || (zk < 0.0 && r.lower_from_row)) y[r.row] = -zk / r.value;
         break;
       }
@@ -186,13 +323,20 @@ void PostsolveStack::undoFarkas(const core::SparseMatrix& a, std::vector<double>
         }
         break;
       }
+      case Kind::Substitution: undoSubstitutionFarkas(r, y); break;
+      case Kind::ForcingRow: {
+        std::vector<double> v(r.last - r.first);
+        for (int t = r.first; t < r.last; ++t) v[t - r.first] = -dot(forced_[t].first, forced_[t].last, y);
+        int attained;
+        y[r.row] = forcingMultiplier(r, v, attained);
+        break;
+      }
       case Kind::EmptyRow:
       case Kind::FreeRow:
       case Kind::FreeColumnSingleton:
         y[r.row] = 0.0;
         break;
       case Kind::FixedColumn:
-      case Kind::EmptyColumn:
         break;
     }
   }

@@ -50,15 +50,47 @@ double relativeGap(const LpProblem& problem, const LpSolution& sol) {
   return std::abs(primal - dual) / (1.0 + std::abs(primal));
 }
 
+/// The largest wrong sign of a dual toward an infinite bound (d_j > 0 needs a finite lower
+/// bound, d_j < 0 a finite upper one, y_i > 0 a finite row lower bound, y_i < 0 an upper one),
+/// measured as the certificate checker does: |d_j| / (1 + max(|c_j|, max_i |a_ij y_i|)) and
+/// |y_i| max_j |a_ij| / (1 + ||c||_inf).
+double dualViolation(const LpProblem& problem, const LpSolution& sol) {
+  double worst = 0.0, c_max = 0.0;
+  std::vector<double> row_max(problem.numRows(), 0.0);
+  for (int j = 0; j < problem.numCols(); ++j) {
+    c_max = std::max(c_max, std::abs(problem.cost[j]));
+    double term_max = std::abs(problem.cost[j]);
+    for (int k = problem.a.start[j]; k < problem.a.start[j + 1]; ++k) {
+      const int i = problem.a.index[k];
+      row_max[i] = std::max(row_max[i], std::abs(problem.a.value[k]));
+      term_max = std::max(term_max, std::abs(problem.a.value[k] * sol.y[i]));
+    }
+    const double dj = sol.d[j];
+    const bool wrong = (dj > 0.0 && problem.col_lower[j] == -core::kInf) ||
+                       (dj < 0.0 && problem.col_upper[j] == core::kInf);
+    if (wrong) worst = std::max(worst, std::abs(dj) / (1.0 + term_max));
+  }
+  for (int i = 0; i < problem.numRows(); ++i) {
+    const double yi = sol.y[i];
+    const bool wrong = (yi > 0.0 && problem.row_lower[i] == -core::kInf) ||
+                       (yi < 0.0 && problem.row_upper[i] == core::kInf);
+    if (wrong) worst = std::max(worst, std::abs(yi) * row_max[i] / (1.0 + c_max));
+  }
+  return worst;
+}
+
 /// An "optimal" leaves the solver only if, on the unscaled LP, its point violates no bound by
-/// more than kVerifyPrimalTol (relative, lp/primal_ray_check.hpp) and its relative duality gap
-/// is at most kVerifyGapTol: the certificate checker's default tolerances, so that an answer the
+/// more than kVerifyPrimalTol (relative, lp/primal_ray_check.hpp), no dual has the wrong sign
+/// toward an infinite bound by more than kVerifyDualTol, and its relative duality gap is at
+/// most kVerifyGapTol: the certificate checker's default tolerances, so that an answer the
 /// checker would reject is retried (or reported as numerical trouble) instead.
 constexpr double kVerifyPrimalTol = 1e-6;
+constexpr double kVerifyDualTol = 1e-6;
 constexpr double kVerifyGapTol = 1e-7;
 
 bool optimumHolds(const LpProblem& problem, const LpSolution& sol) {
   return primalViolation(problem, sol.x) <= kVerifyPrimalTol &&
+         dualViolation(problem, sol) <= kVerifyDualTol &&
          relativeGap(problem, sol) <= kVerifyGapTol;
 }
 
@@ -205,7 +237,22 @@ struct Solver::Impl {
   Certificate certify(const SimplexRun& run) const;
   bool solvePresolved(SolveBudget& budget, Result& result);
   Result finish(const LpSolution& s, SimplexOutcome outcome, SolveBudget& budget) const;
+  /// The point of a solve stopped before the simplex: x = 0 moved into its bounds, zero duals,
+  /// no basis.
+  LpSolution unsolved() const;
 };
+
+LpSolution Solver::Impl::unsolved() const {
+  LpSolution s;
+  const int n = problem.numCols(), m = problem.numRows();
+  s.x.resize(n);
+  for (int j = 0; j < n; ++j) s.x[j] = std::max(problem.col_lower[j], std::min(problem.col_upper[j], 0.0));
+  s.row_activity.assign(m, 0.0);
+  problem.a.multiplyAdd(s.x, s.row_activity);
+  s.y.assign(m, 0.0);
+  s.d.assign(n, 0.0);
+  return s;
+}
 
 Result Solver::Impl::finish(const LpSolution& s, SimplexOutcome outcome, SolveBudget& budget) const {
   Result r;
@@ -232,7 +279,28 @@ Result Solver::Impl::finish(const LpSolution& s, SimplexOutcome outcome, SolveBu
 // reduced LP is unbounded or failed, or its proof does not carry over).
 bool Solver::Impl::solvePresolved(SolveBudget& budget, Result& result) {
   Presolve presolve;
-  if (presolve.run(problem, options.primal_feasibility_tol) != Presolve::Outcome::Reduced) return false;
+  const Presolve::Outcome outcome = presolve.run(problem, options.primal_feasibility_tol, &budget);
+  if (outcome == Presolve::Outcome::Stopped) {  // the time limit or an interrupt: no answer
+    SimplexOutcome why = SimplexOutcome::TimeLimit;
+    budget.stopNow(why);
+    result = finish(unsolved(), why, budget);
+    return true;
+  }
+  if (outcome != Presolve::Outcome::Reduced) return false;
+  const Presolve::Statistics& st = presolve.statistics();
+  core::logf(core::LogLevel::Debug,
+             "presolve: %d rows, %d columns, %ld nonzeros left of %d, %d, %ld; rows: %d empty, "
+             "%d free, %d singleton, %d forcing, %d redundant, %d doubleton, %d parallel; "
+             "columns: %d fixed, %d empty, %d free and %d implied free singletons, %d substituted, "
+             "%d dominated, %d weakly dominated",
+             presolve.reduced().numRows(), presolve.reduced().numCols(),
+             static_cast<long>(presolve.reduced().a.nonzeros()), problem.numRows(),
+             problem.numCols(), static_cast<long>(problem.a.nonzeros()), st.empty_rows,
+             st.free_rows, st.singleton_rows, st.forcing_rows, st.redundant_rows,
+             st.doubleton_equations, st.parallel_rows, st.fixed_columns, st.empty_columns,
+             st.free_column_singletons, st.implied_free_column_singletons,
+             st.free_column_substitutions, st.dominated_columns,
+             st.weakly_dominated_columns);
   ScaledLp reduced;
   reduced.load(presolve.reduced(), options.scale);
   const SimplexRun run = reduced.run(options, budget);

@@ -120,9 +120,10 @@ if(TARGET discern)
   discern_cli_test(bad_pricing "solve|${_demo}|--pricing|greatest-change" EXPECT_RC 2
     STDERR_REGEX "pricing")
   # A feasibility LP whose boxes hold 0 (lp/superbasic_push.hpp): the start at 0 is taken and
-  # pushed to a vertex; with it and without it the answer is certified.
+  # pushed to a vertex; with it and without it the answer is certified. (Without presolve: its
+  # doubleton equations would leave a chain where the start does not pay.)
   set(_chain ${CMAKE_CURRENT_SOURCE_DIR}/cli/noisy_chain.mps)
-  discern_cli_test(superbasic_start "solve|${_chain}|--verify|--log-level|debug"
+  discern_cli_test(superbasic_start "solve|${_chain}|--no-presolve|--verify|--log-level|debug"
     EXPECT_RC 0 STDERR_REGEX "superbasic push: [0-9]+ pivots" STDOUT_REGEX "status +optimal.*verified +yes")
   discern_cli_test(no_superbasic_start
     "solve|${_chain}|--no-superbasic-start|--verify|--json|--log-level|debug"

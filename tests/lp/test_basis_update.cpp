@@ -60,7 +60,9 @@ TEST_CASE("basis updates: Netlib LPs with thousands of pivots reach the referenc
       GENERATE(as<std::string>{}, "bnl1", "degen2", "grow15", "maros", "stocfor2", "nesm");
   const auto update = GENERATE(lp::BasisUpdate::ForrestTomlin, lp::BasisUpdate::ProductForm);
   const core::Model model = core::readMps(test::kNetlibDir + name + ".mps.gz");
-  const lp::Result r = lp::solve(model, withUpdate(update, lp::Algorithm::Dual));
+  lp::Options options = withUpdate(update, lp::Algorithm::Dual);
+  options.presolve = false;  // the pivots of the LP as it is, not of its reduced form
+  const lp::Result r = lp::solve(model, options);
   INFO(name << (update == lp::BasisUpdate::ForrestTomlin ? " Forrest-Tomlin" : " product form"));
   REQUIRE(r.status == Status::Optimal);
   CHECK(r.iterations > 500);  // several refactorizations, each followed by up to 100 updates
