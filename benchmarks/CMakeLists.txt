@@ -5,6 +5,8 @@ find_package(nlohmann_json 3 REQUIRED CONFIG)
 
 set(DISCERN_NETLIB_DIR "${PROJECT_SOURCE_DIR}/../shared/data/netlib" CACHE PATH
     "Default problem directory of discern_netlib_bench (the shared Netlib set)")
+set(DISCERN_HIGHS_PATH "${PROJECT_SOURCE_DIR}/../shared/peers/highs/bin/highs" CACHE FILEPATH
+    "HiGHS program that discern_netlib_bench --peers highs runs (a peer, never a dependency)")
 
 add_subdirectory(netlib)
 if(TARGET discern_abstraction)

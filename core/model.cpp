@@ -1,5 +1,6 @@
 #include "core/model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -169,6 +170,15 @@ double Model::objectiveValue(std::span<const double> x) const {
   double v = objective_constant_;
   for (int j = 0; j < numColumns(); ++j) v += cost_[j] * x[j];
   return v;
+}
+
+Model Model::relaxation() const {
+  Model lp = *this;
+  std::fill(lp.type_.begin(), lp.type_.end(), VarType::Continuous);
+  lp.sos_.clear();
+  lp.indicators_.clear();
+  lp.indicator_names_ = NameIndex{};
+  return lp;
 }
 
 void Model::checkColumn(int col) const {

@@ -127,6 +127,11 @@ class Model {
   /// Objective value c^T x + c0 of a point (in the model's own sense).
   double objectiveValue(std::span<const double> x) const;
 
+  /// The LP relaxation: the same columns (names, bounds, costs), rows, objective and sense,
+  /// with every column continuous and without the SOS sets and the indicator constraints
+  /// (an indicator constrains nothing once its binary may take any value in [0, 1]).
+  Model relaxation() const;
+
  private:
   void checkColumn(int col) const;
   void checkRow(int row) const;

@@ -1,10 +1,14 @@
 // discern_netlib_bench: solves every *.mps / *.mps.gz of a directory (default: the shared Netlib
 // set) and prints one row per problem, the solved count and the shifted geometric mean of the
-// seconds; with --peers, CLP and GLPK run as programs on the same files in the same run.
+// seconds; with --peers, CLP and GLPK (or the peers named: --peers highs, --peers clp,glpk,highs)
+// run as programs on the same files in the same run, with the ratio of our time to theirs.
+// --relax solves the LP relaxation of every file (core::Model::relaxation: a MIPLIB directory)
+// against the lp_relaxation column of its OPTIMA.txt, at the precision the catalogue gives.
 //
-// A problem counts as solved when its relative error to OPTIMA.txt is <= 1e-6 and the
-// independent certificate checker accepts the result. Seconds are the whole time of a problem,
-// reading included (the certificate check is not timed). The shifted geometric mean
+// A problem counts as solved when its relative error to OPTIMA.txt is <= 1e-6 (with --relax:
+// within one unit of the reference's last decimal) and the independent certificate checker
+// accepts the result. Seconds are the whole time of a problem, reading included (the
+// certificate check is not timed). The shifted geometric mean
 //     sgm = exp( mean_i log(t_i + s) ) - s,   s = 0.01 s
 // is taken over all problems of the run (unsolved ones with the time they used), for every solver.
 #include <algorithm>
@@ -47,6 +51,10 @@
 
 #ifndef DISCERN_NETLIB_DIR
 #define DISCERN_NETLIB_DIR "../shared/data/netlib"
+#endif
+
+#ifndef DISCERN_HIGHS_PATH
+#define DISCERN_HIGHS_PATH "highs"
 #endif
 
 namespace fs = std::filesystem;
@@ -108,12 +116,13 @@ std::vector<Problem> findProblems(const std::string& dir, const std::string& fil
   return problems;
 }
 
-/// Reads and solves one problem in this process; never throws.
-OurRun solveInProcess(const Problem& problem, double time_limit) {
+/// Reads and solves one problem (or its LP relaxation) in this process; never throws.
+OurRun solveInProcess(const Problem& problem, double time_limit, bool relax) {
   OurRun run;
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    const core::Model model = core::readMps(problem.path);
+    const core::Model model =
+        relax ? core::readMps(problem.path).relaxation() : core::readMps(problem.path);
     run.rows = model.numRows();
     run.cols = model.numColumns();
     run.nonzeros = model.matrix().nonzeros();
@@ -162,12 +171,12 @@ std::string oneLine(std::string s) {
 
 /// Runs solveInProcess in a forked child, so a crash or a hang of one problem only ends that
 /// child. The child sends its OurRun back as one tab-separated line.
-OurRun solveInSubprocess(const Problem& problem, double time_limit) {
+OurRun solveInSubprocess(const Problem& problem, double time_limit, bool relax) {
   const double kill_after = std::isfinite(time_limit) ? time_limit * 1.5 + 30.0 : -1.0;
   const bench::ProcessResult p = bench::runForked(
       [&] {
         core::setLogLevel(core::LogLevel::Quiet);
-        const OurRun r = solveInProcess(problem, time_limit);
+        const OurRun r = solveInProcess(problem, time_limit, relax);
         std::printf("\n@@RESULT\t%d\t%d\t%d\t%s\t%d\t%.17g\t%.17g\t%lld\t%.17g\t%s\t%s\n", r.rows,
                     r.cols, r.nonzeros, r.status.c_str(), r.has_objective ? 1 : 0, r.objective,
                     r.objective_constant, r.iterations, r.seconds, r.verified.c_str(),
@@ -212,14 +221,16 @@ OurRun solveInSubprocess(const Problem& problem, double time_limit) {
   return run;
 }
 
-/// Runs the `discern solve FILE --verify --json` program: the whole process is timed, exactly as
-/// the peers are (start-up, reading, solving, and here also the certificate check).
-OurRun solveAsProgram(const Problem& problem, double time_limit, const std::string& exe) {
+/// Runs the `discern solve FILE --verify --json` program (with --relax for a relaxation): the
+/// whole process is timed, exactly as the peers are (start-up, reading, solving, and here also
+/// the certificate check).
+OurRun solveAsProgram(const Problem& problem, double time_limit, const std::string& exe,
+                      bool relax) {
   const double kill_after = time_limit * 1.5 + 30.0;
-  const bench::ProcessResult p =
-      bench::runProgram({exe, "solve", problem.path, "--verify", "--json", "--log-level", "quiet",
-                         "--time-limit", fmt::format("{}", time_limit)},
-                        kill_after);
+  std::vector<std::string> argv = {exe,      "solve",   problem.path, "--verify",     "--json",
+                                   "--log-level", "quiet", "--time-limit", fmt::format("{}", time_limit)};
+  if (relax) argv.push_back("--relax");
+  const bench::ProcessResult p = bench::runProgram(argv, kill_after);
   OurRun run;
   run.seconds = p.seconds;
   if (!p.started) {
@@ -282,163 +293,221 @@ struct PeerColumn {
   int solved = 0;
 };
 
+/// The command line.
+struct Settings {
+  std::string dir = DISCERN_NETLIB_DIR;
+  std::string optima_path;
+  std::vector<std::string> peers;  ///< the peer programs to run (clp, glpk, highs)
+  std::string highs = DISCERN_HIGHS_PATH;
+  bool subprocess = false, as_program = false, relax = false;
+  std::string discern_exe = DISCERN_CLI_PATH;
+  double time_limit = 300.0;
+  std::string filter;
+};
+
+/// Parses argv into `s`; returns the exit code when the program should stop (help, bad input).
+std::optional<int> parseSettings(int argc, char** argv, Settings& s) {
+  CLI::App app{"discern_netlib_bench: solve every *.mps / *.mps.gz of a directory and compare "
+               "with OPTIMA.txt (and with CLP, GLPK and HiGHS)"};
+  app.add_option("DIR", s.dir, "Problem directory (or one file)")->capture_default_str();
+  std::string peer_list;
+  CLI::Option* peers =
+      app.add_option("--peers", peer_list,
+                     "Also run peer solvers on the same files: without a value CLP and GLPK, or "
+                     "a comma-separated list of clp, glpk, highs (each when installed)")
+          ->expected(0, 1);
+  app.add_option("--highs", s.highs, "The HiGHS program for --peers highs")->capture_default_str();
+  app.add_option("--time-limit", s.time_limit, "Time limit per problem and solver, seconds")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--filter", s.filter, "Only problems whose name matches this regex (search)");
+  app.add_option("--optima", s.optima_path, "Reference optima file (default: DIR/OPTIMA.txt)");
+  app.add_flag("--relax", s.relax,
+               "Solve the LP relaxation of each file (integrality, SOS sets and indicators "
+               "dropped) against the lp_relaxation column of a MIPLIB 3 OPTIMA.txt");
+  app.add_flag("--subprocess", s.subprocess,
+               "Solve each problem in a forked child (a crash only loses that problem)");
+  app.add_flag("--process", s.as_program,
+               "Run our solves as the `discern solve --verify --json` program, timing the whole "
+               "process like the peers'");
+  app.add_option("--discern", s.discern_exe, "The discern program for --process")
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (peers->count() > 0 && peer_list.empty()) peer_list = "clp,glpk";
+  std::istringstream names(peer_list);
+  for (std::string name; std::getline(names, name, ',');) {
+    if (name != "clp" && name != "glpk" && name != "highs") {
+      std::fprintf(stderr, "discern_netlib_bench: --peers: unknown peer '%s' (clp, glpk, highs)\n",
+                   name.c_str());
+      return 2;
+    }
+    s.peers.push_back(name);
+  }
+  if (!fs::exists(s.dir)) {
+    std::fprintf(stderr, "discern_netlib_bench: %s: no such directory\n", s.dir.c_str());
+    return 2;
+  }
+  if (s.optima_path.empty())
+    s.optima_path =
+        ((fs::is_directory(s.dir) ? fs::path(s.dir) : fs::path(s.dir).parent_path()) / "OPTIMA.txt")
+            .string();
+  return std::nullopt;
+}
+
+std::vector<PeerColumn> makePeers(const Settings& s) {
+  std::vector<PeerColumn> columns;
+  for (const std::string& name : s.peers) {
+    std::unique_ptr<bench::PeerSolver> solver;
+    if (name == "clp") solver = std::make_unique<bench::ClpPeer>();
+    else if (name == "glpk") solver = std::make_unique<bench::GlpkPeer>(s.relax);
+    else solver = std::make_unique<bench::HighsPeer>(s.highs, s.relax);
+    if (solver->available())
+      columns.push_back({std::move(solver), {}, 0});
+    else
+      fmt::print("note: {} is not installed; skipped\n", name);
+  }
+  return columns;
+}
+
+/// Whether an objective matches the reference: within its own precision (relaxations), else
+/// to kSolvedTolerance relative. `error` gets the relative error.
+bool matches(double objective, double reference, const std::optional<bench::ReferenceOptimum>& ref,
+             std::optional<double>& error) {
+  error = bench::relativeError(objective, reference);
+  if (ref && ref->tolerance)
+    return std::abs(objective - reference) <= *ref->tolerance * (1.0 + 1e-9) + 1e-9 * std::abs(reference);
+  return *error <= kSolvedTolerance;
+}
+
+/// Why a problem does not count as solved.
+std::string whyNotSolved(const OurRun& run, const std::optional<double>& reference,
+                         const std::optional<double>& error, bool matched) {
+  if (!run.message.empty()) return run.message;
+  if (!reference) return "no reference optimum";
+  if (!run.has_objective) return "status " + run.status;
+  if (!matched)
+    return fmt::format("relative error {:.2e} (reference {:.12e})", error.value_or(NAN), *reference);
+  return run.verified == "n/a" ? "not verified: certificate checker not built" : "verification failed";
+}
+
+/// Solves one problem (ours and the peers'), prints its row, counts it; returns whether ours
+/// solved it.
+bool runProblem(const Problem& problem, const Settings& s, const bench::ReferenceOptima& optima,
+                std::vector<PeerColumn>& peers, std::vector<double>& our_seconds,
+                std::vector<std::string>& notes) {
+  const OurRun run = s.as_program   ? solveAsProgram(problem, s.time_limit, s.discern_exe, s.relax)
+                     : s.subprocess ? solveInSubprocess(problem, s.time_limit, s.relax)
+                                    : solveInProcess(problem, s.time_limit, s.relax);
+  const auto ref = optima.find(problem.name);
+  const std::optional<double> reference = optima.referenceFor(problem.name, run.objective_constant);
+  std::optional<double> error;
+  const bool matched = reference && run.has_objective && matches(run.objective, *reference, ref, error);
+  const bool ok = matched && run.verified == "yes";
+  our_seconds.push_back(run.seconds);
+  std::string row = fmt::format(
+      "{:<10} {:>6} {:>6} {:>7}  {:<16} {:>20} {:>8} {:>8} {:>9.3f} {:>4}", problem.name,
+      run.rows, run.cols, run.nonzeros, run.status,
+      run.has_objective ? fmt::format("{:.12e}", run.objective) : std::string("-"),
+      formatError(error), run.iterations, run.seconds, run.verified);
+  for (auto& pc : peers) {
+    const bench::PeerRun pr = pc.solver->solve(problem.path, s.time_limit);
+    pc.seconds.push_back(pr.seconds);
+    std::optional<double> peer_error;
+    const bool peer_ok = pr.status == "optimal" && reference && pr.objective &&
+                         matches(*pr.objective, *reference, ref, peer_error);
+    pc.solved += peer_ok;
+    row += fmt::format(" | {:>9.3f} {:>8} {:>6.2f}", pr.seconds,
+                       pr.status == "optimal" ? formatError(peer_error) : pr.status,
+                       pr.seconds > 0 ? run.seconds / pr.seconds : NAN);
+  }
+  fmt::print("{}\n", row);
+  std::fflush(stdout);
+  if (!ok) notes.push_back(problem.name + ": " + whyNotSolved(run, reference, error, matched));
+  // Cross-check of the objective constant against the CLP column (which includes it).
+  if (ref && ref->exact && ref->clp && run.objective_constant != 0.0 &&
+      bench::relativeError(*ref->exact + run.objective_constant, *ref->clp) > 1e-6)
+    notes.push_back(fmt::format(
+        "{}: objective constant {} read from the file disagrees with OPTIMA.txt's CLP value",
+        problem.name, run.objective_constant));
+  return ok;
+}
+
+void printSummary(int solved, std::size_t problems, const std::vector<double>& our_seconds,
+                  const std::vector<PeerColumn>& peers, const std::vector<std::string>& notes,
+                  bool relax) {
+  const double our_sgm = shiftedGeometricMean(our_seconds);
+  double total = 0.0;
+  for (double t : our_seconds) total += t;
+  const std::string criterion = relax ? std::string("within the reference's precision")
+                                      : fmt::format("rel.err <= {:.0e}", kSolvedTolerance);
+  fmt::print("\nsolved ({} and verified): {} / {}\n", criterion, solved, problems);
+  fmt::print("shifted geometric mean of seconds (shift {} s): discern {:.4f}  (total {:.2f} s)\n",
+             kShift, our_sgm, total);
+  for (const auto& pc : peers) {
+    const double sgm = shiftedGeometricMean(pc.seconds);
+    double peer_total = 0.0;
+    for (double t : pc.seconds) peer_total += t;
+    fmt::print("  {:<5} sgm {:.4f}  (total {:.2f} s, {} / {} optimal {});  ratio discern/{} = "
+               "{:.2f} (sgm), {:.2f} (total)\n",
+               pc.solver->name(), sgm, peer_total, pc.solved, problems, criterion,
+               pc.solver->name(), sgm > 0 ? our_sgm / sgm : NAN,
+               peer_total > 0 ? total / peer_total : NAN);
+  }
+  if (!notes.empty()) {
+    fmt::print("\nnot solved / notes:\n");
+    for (const auto& n : notes) fmt::print("  {}\n", n);
+  }
+}
+
+void printHeader(const Settings& s, std::size_t problems, const bench::ReferenceOptima& optima,
+                 const std::vector<PeerColumn>& peers) {
+  fmt::print("discern {} benchmark: {} problems from {}\n", s.relax ? "LP relaxation" : "Netlib",
+             problems, s.dir);
+  fmt::print("reference: {}{}\n", s.optima_path, optima.empty() ? " (not found: no references)" : "");
+  fmt::print("our solves: {}\n",
+             s.as_program ? fmt::format("program {} (whole process timed)", s.discern_exe)
+             : s.subprocess ? std::string("forked child per problem (read + solve timed)")
+                            : std::string("in this process (read + solve timed)"));
+  fmt::print("time limit {} s per problem; solved = {} and verified{}\n\n", s.time_limit,
+             s.relax ? std::string("within one unit of the reference's last decimal")
+                     : fmt::format("rel.err <= {:.0e}", kSolvedTolerance),
+             DISCERN_HAVE_CERTIFICATE_CHECKER ? "" : " (certificate checker not built!)");
+  std::string header = fmt::format("{:<10} {:>6} {:>6} {:>7}  {:<16} {:>20} {:>8} {:>8} {:>9} {:>4}",
+                                   "name", "rows", "cols", "nnz", "status", "objective",
+                                   "rel.err", "iters", "seconds", "ver");
+  for (const auto& pc : peers)
+    header += fmt::format(" | {:>9} {:>8} {:>6}", pc.solver->name() + " s", "rel.err", "ratio");
+  fmt::print("{}\n{}\n", header, std::string(header.size(), '-'));
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    CLI::App app{"discern_netlib_bench: solve every *.mps / *.mps.gz of a directory and compare "
-                 "with OPTIMA.txt (and with CLP and GLPK)"};
-    std::string dir = DISCERN_NETLIB_DIR;
-    std::string optima_path;
-    bool peers = false;
-    bool subprocess = false;
-    bool as_program = false;
-    std::string discern_exe = DISCERN_CLI_PATH;
-    double time_limit = 300.0;
-    std::string filter;
-    app.add_option("DIR", dir, "Problem directory (or one file)")->capture_default_str();
-    app.add_flag("--peers", peers, "Also run CLP and GLPK (when installed) on the same files");
-    app.add_option("--time-limit", time_limit, "Time limit per problem and solver, seconds")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    app.add_option("--filter", filter, "Only problems whose name matches this regex (search)");
-    app.add_option("--optima", optima_path, "Reference optima file (default: DIR/OPTIMA.txt)");
-    app.add_flag("--subprocess", subprocess,
-                 "Solve each problem in a forked child (a crash only loses that problem)");
-    app.add_flag("--process", as_program,
-                 "Run our solves as the `discern solve --verify --json` program, timing the whole "
-                 "process like the peers'");
-    app.add_option("--discern", discern_exe, "The discern program for --process")
-        ->capture_default_str();
-    try {
-      app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-      return app.exit(e) == 0 ? 0 : 2;
-    }
+    Settings s;
+    if (const std::optional<int> exit_code = parseSettings(argc, argv, s)) return *exit_code;
     core::setLogLevel(core::LogLevel::Quiet);
-
-    if (!fs::exists(dir)) {
-      std::fprintf(stderr, "discern_netlib_bench: %s: no such directory\n", dir.c_str());
-      return 2;
-    }
-    if (optima_path.empty())
-      optima_path = (fs::is_directory(dir) ? fs::path(dir) : fs::path(dir).parent_path()) / "OPTIMA.txt";
-    const bench::ReferenceOptima optima = bench::ReferenceOptima::read(optima_path);
-    const std::vector<Problem> problems = findProblems(dir, filter);
+    const bench::ReferenceOptima optima = s.relax ? bench::ReferenceOptima::readRelaxations(s.optima_path)
+                                                  : bench::ReferenceOptima::read(s.optima_path);
+    const std::vector<Problem> problems = findProblems(s.dir, s.filter);
     if (problems.empty()) {
-      std::fprintf(stderr, "discern_netlib_bench: no *.mps / *.mps.gz in %s%s\n", dir.c_str(),
-                   filter.empty() ? "" : " matching the filter");
+      std::fprintf(stderr, "discern_netlib_bench: no *.mps / *.mps.gz in %s%s\n", s.dir.c_str(),
+                   s.filter.empty() ? "" : " matching the filter");
       return 2;
     }
-
-    std::vector<PeerColumn> peer_columns;
-    if (peers) {
-      std::vector<std::unique_ptr<bench::PeerSolver>> all;
-      all.push_back(std::make_unique<bench::ClpPeer>());
-      all.push_back(std::make_unique<bench::GlpkPeer>());
-      for (auto& s : all) {
-        if (s->available())
-          peer_columns.push_back({std::move(s), {}, 0});
-        else
-          fmt::print("note: {} is not installed; skipped\n", s->name());
-      }
-    }
-
-    fmt::print("discern Netlib benchmark: {} problems from {}\n", problems.size(), dir);
-    fmt::print("reference: {}{}\n", optima_path, optima.empty() ? " (not found: no references)" : "");
-    fmt::print("our solves: {}\n",
-               as_program ? fmt::format("program {} (whole process timed)", discern_exe)
-               : subprocess ? std::string("forked child per problem (read + solve timed)")
-                            : std::string("in this process (read + solve timed)"));
-    fmt::print("time limit {} s per problem; solved = rel.err <= {:.0e} and verified{}\n\n",
-               time_limit, kSolvedTolerance,
-               DISCERN_HAVE_CERTIFICATE_CHECKER ? "" : " (certificate checker not built!)");
-
-    std::string header = fmt::format("{:<10} {:>6} {:>6} {:>7}  {:<16} {:>20} {:>8} {:>8} {:>9} {:>4}",
-                                     "name", "rows", "cols", "nnz", "status", "objective",
-                                     "rel.err", "iters", "seconds", "ver");
-    for (const auto& pc : peer_columns)
-      header += fmt::format(" | {:>9} {:>8}", pc.solver->name() + " s", "rel.err");
-    fmt::print("{}\n{}\n", header, std::string(header.size(), '-'));
-    std::fflush(stdout);
-
+    std::vector<PeerColumn> peers = makePeers(s);
+    printHeader(s, problems.size(), optima, peers);
     int solved = 0;
     std::vector<double> our_seconds;
     std::vector<std::string> notes;
-    for (const Problem& problem : problems) {
-      const OurRun run = as_program   ? solveAsProgram(problem, time_limit, discern_exe)
-                         : subprocess ? solveInSubprocess(problem, time_limit)
-                                      : solveInProcess(problem, time_limit);
-      const std::optional<double> reference =
-          optima.referenceFor(problem.name, run.objective_constant);
-      std::optional<double> error;
-      if (reference && run.has_objective) error = bench::relativeError(run.objective, *reference);
-      const bool ok = error && *error <= kSolvedTolerance && run.verified == "yes";
-      if (ok) ++solved;
-      our_seconds.push_back(run.seconds);
-
-      std::string row = fmt::format(
-          "{:<10} {:>6} {:>6} {:>7}  {:<16} {:>20} {:>8} {:>8} {:>9.3f} {:>4}", problem.name,
-          run.rows, run.cols, run.nonzeros, run.status,
-          run.has_objective ? fmt::format("{:.12e}", run.objective) : std::string("-"),
-          formatError(error), run.iterations, run.seconds, run.verified);
-      for (auto& pc : peer_columns) {
-        const bench::PeerRun pr = pc.solver->solve(problem.path, time_limit);
-        pc.seconds.push_back(pr.seconds);
-        std::optional<double> peer_error;
-        if (reference && pr.objective) peer_error = bench::relativeError(*pr.objective, *reference);
-        if (pr.status == "optimal" && peer_error && *peer_error <= kSolvedTolerance) ++pc.solved;
-        row += fmt::format(" | {:>9.3f} {:>8}", pr.seconds,
-                           pr.status == "optimal" ? formatError(peer_error) : pr.status);
-      }
-      fmt::print("{}\n", row);
-      std::fflush(stdout);
-
-      if (!ok) {
-        std::string why;
-        if (!run.message.empty())
-          why = run.message;
-        else if (!reference)
-          why = "no reference optimum";
-        else if (!run.has_objective)
-          why = "status " + run.status;
-        else if (!(error && *error <= kSolvedTolerance))
-          why = fmt::format("relative error {:.2e} (reference {:.12e})", error.value_or(NAN),
-                            *reference);
-        else
-          why = run.verified == "n/a" ? "not verified: certificate checker not built"
-                                      : "verification failed";
-        notes.push_back(fmt::format("{}: {}", problem.name, why));
-      }
-      // Cross-check of the objective constant against the CLP column (which includes it).
-      if (const auto ref = optima.find(problem.name);
-          ref && ref->exact && ref->clp && run.objective_constant != 0.0 &&
-          bench::relativeError(*ref->exact + run.objective_constant, *ref->clp) > 1e-6)
-        notes.push_back(fmt::format(
-            "{}: objective constant {} read from the file disagrees with OPTIMA.txt's CLP value",
-            problem.name, run.objective_constant));
-    }
-
-    const double our_sgm = shiftedGeometricMean(our_seconds);
-    double total = 0.0;
-    for (double t : our_seconds) total += t;
-    fmt::print("\nsolved (rel.err <= {:.0e} and verified): {} / {}\n", kSolvedTolerance, solved,
-               problems.size());
-    fmt::print("shifted geometric mean of seconds (shift {} s): discern {:.4f}  (total {:.2f} s)\n",
-               kShift, our_sgm, total);
-    for (const auto& pc : peer_columns) {
-      const double sgm = shiftedGeometricMean(pc.seconds);
-      double peer_total = 0.0;
-      for (double t : pc.seconds) peer_total += t;
-      fmt::print("  {:<5} sgm {:.4f}  (total {:.2f} s, {} / {} optimal at rel.err <= {:.0e});  "
-                 "ratio discern/{} = {:.2f}\n",
-                 pc.solver->name(), sgm, peer_total, pc.solved, problems.size(), kSolvedTolerance,
-                 pc.solver->name(), sgm > 0 ? our_sgm / sgm : NAN);
-    }
-    if (!notes.empty()) {
-      fmt::print("\nnot solved / notes:\n");
-      for (const auto& n : notes) fmt::print("  {}\n", n);
-    }
+    for (const Problem& problem : problems)
+      solved += runProblem(problem, s, optima, peers, our_seconds, notes);
+    printSummary(solved, problems.size(), our_seconds, peers, notes, s.relax);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "discern_netlib_bench: error: %s\n", e.what());

@@ -1,9 +1,14 @@
 #include "benchmarks/netlib/peer_solvers.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <regex>
+#include <system_error>
 
 #include "benchmarks/netlib/process_runner.hpp"
 
@@ -71,8 +76,10 @@ bool GlpkPeer::available() const { return programExists("glpsol"); }
 
 PeerRun GlpkPeer::solve(const std::string& file, double time_limit) const {
   auto attempt = [&](const char* format_flag) {
-    return runProgram({"glpsol", format_flag, file, "--simplex", "--tmlim", limitArg(time_limit)},
-                      killAfter(time_limit));
+    std::vector<std::string> argv = {"glpsol", format_flag, file, "--simplex", "--tmlim",
+                                     limitArg(time_limit)};
+    if (relaxation_) argv.push_back("--nomip");
+    return runProgram(argv, killAfter(time_limit));
   };
   ProcessResult p = attempt("--mps");
   if (p.started && !p.timed_out && p.output.find("MPS file processing error") != std::string::npos)
@@ -96,6 +103,51 @@ PeerRun GlpkPeer::solve(const std::string& file, double time_limit) const {
          it != std::sregex_iterator(); ++it)
       run.objective = toDouble((*it)[1].str());
   }
+  return run;
+}
+
+HighsPeer::HighsPeer(std::string program, bool relaxation) : program_(std::move(program)) {
+  namespace fs = std::filesystem;
+  const fs::path dir =
+      fs::temp_directory_path() / ("discern_bench_highs_" + std::to_string(::getpid()));
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  directory_ = dir.string();
+  options_file_ = (dir / "options.txt").string();
+  std::ofstream out(options_file_);
+  out << "log_file = " << (dir / "HiGHS.log").string() << "\n";
+  if (relaxation) out << "solve_relaxation = true\n";
+}
+
+HighsPeer::~HighsPeer() {
+  std::error_code ec;
+  std::filesystem::remove_all(directory_, ec);
+}
+
+bool HighsPeer::available() const {
+  if (program_.find('/') != std::string::npos) return ::access(program_.c_str(), X_OK) == 0;
+  return programExists(program_);
+}
+
+PeerRun HighsPeer::solve(const std::string& file, double time_limit) const {
+  const ProcessResult p =
+      runProgram({program_, "--model_file", file, "--solver", "simplex", "--time_limit",
+                  limitArg(time_limit), "--options_file", options_file_},
+                 killAfter(time_limit));
+  PeerRun run = fromProcess(p);
+  if (!p.started || p.timed_out || p.signal != 0) return run;
+  static const std::regex status(R"(Model status\s*:\s*([^\n]+))");
+  static const std::regex objective(R"(Objective value\s*:\s*([-+0-9.eE]+))");
+  std::smatch m;
+  if (!std::regex_search(p.output, m, status)) return run;
+  const std::string text = m[1].str();
+  if (text.rfind("Optimal", 0) == 0) run.status = "optimal";
+  else if (text.rfind("Infeasible", 0) == 0) run.status = "infeasible";
+  else if (text.rfind("Unbounded", 0) == 0) run.status = "unbounded";
+  else if (text.find("ime limit") != std::string::npos) run.status = "time_limit";
+  else if (text.find("nfeasible or unbounded") != std::string::npos) run.status = "infeasible_or_unbounded";
+  if (run.status == "optimal" && std::regex_search(p.output, m, objective))
+    run.objective = toDouble(m[1].str());
   return run;
 }
 

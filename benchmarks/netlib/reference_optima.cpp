@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace discern::bench {
 namespace {
@@ -38,6 +39,26 @@ ReferenceOptima ReferenceOptima::read(const std::string& path) {
     fields >> name >> exact >> clp;
     if (name.empty()) continue;
     optima.table_[lower(name)] = ReferenceOptimum{parseValue(exact), parseValue(clp)};
+  }
+  return optima;
+}
+
+ReferenceOptima ReferenceOptima::readRelaxations(const std::string& path) {
+  ReferenceOptima optima;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::istringstream fields(line);
+    std::vector<std::string> f;
+    for (std::string token; fields >> token;) f.push_back(token);
+    if (f.size() < 7) continue;
+    const std::string& value = f.back();
+    const auto dot = value.find('.');
+    const int decimals = dot == std::string::npos ? 0 : static_cast<int>(value.size() - dot - 1);
+    ReferenceOptimum ref{parseValue(value), std::nullopt, std::pow(10.0, -decimals)};
+    optima.table_[lower(f.front())] = ref;
   }
   return optima;
 }

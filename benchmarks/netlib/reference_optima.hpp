@@ -6,6 +6,11 @@
 /// The exact column ignores the objective constant (the RHS entry of the objective row; only
 /// e226 has one), the CLP column includes it. referenceFor() therefore adds the model's constant
 /// to the exact value, and falls back to the CLP value when the exact one is NA.
+///
+/// readRelaxations() reads the LP relaxation values of the shared MIPLIB 3 set instead: lines
+/// "name status optimum rows cols int lp_relaxation" (the last from miplib3.cat). The catalogue
+/// gives each value to a number of decimals; a value matches it within one unit of its last
+/// decimal (some are truncated, e.g. rgn 48.7999 for 48.8): that unit is its `tolerance`.
 #include <map>
 #include <optional>
 #include <string>
@@ -15,12 +20,16 @@ namespace discern::bench {
 struct ReferenceOptimum {
   std::optional<double> exact;  ///< without the objective constant
   std::optional<double> clp;    ///< with the objective constant
+  /// Absolute precision of the value (relaxations); none: the relative tolerance of the caller.
+  std::optional<double> tolerance;
 };
 
 class ReferenceOptima {
  public:
   /// Reads the file; a missing file gives an empty table (every problem then has no reference).
   static ReferenceOptima read(const std::string& path);
+  /// The lp_relaxation column of a MIPLIB 3 OPTIMA.txt, with its precision (file comment).
+  static ReferenceOptima readRelaxations(const std::string& path);
 
   bool empty() const { return table_.empty(); }
   std::optional<ReferenceOptimum> find(const std::string& name) const;
