@@ -250,6 +250,7 @@ struct BasisFactorization::Impl {
   std::vector<int> factored_basic;         ///< basic[] at the last factorization
   std::vector<int> pivot_row_of_position;  ///< row each position was pivoted on then
 
+  const SolveBudget* budget = nullptr;
   MarkowitzLu markowitz;       ///< the Markowitz LU and its result
   TriangularFactors triangular;
 
@@ -367,7 +368,8 @@ struct BasisFactorization::Impl {
     mo.singular_tol = options.singular_tol;
     for (int attempt = 0;; ++attempt) {
       buildB(basic);
-      if (markowitz.factorize(m, b_start.data(), b_index.data(), b_value.data(), mo, triangular) == 0)
+      if (markowitz.factorize(m, b_start.data(), b_index.data(), b_value.data(), mo, triangular,
+                              budget) == 0)
         break;
       if (attempt >= kMaxRepairs) {
         for (int k = 0; k < m; ++k) basic[k] = n + k;
@@ -421,6 +423,8 @@ void BasisFactorization::setMatrix(const core::SparseMatrix& a) {
   impl_->alpha_valid = false;
 }
 
+void BasisFactorization::setBudget(const SolveBudget* budget) { impl_->budget = budget; }
+
 void BasisFactorization::setOptions(const BasisFactorizationOptions& options) {
   impl_->options = options;
 }
@@ -440,7 +444,9 @@ int BasisFactorization::factorize(std::vector<int>& basic) {
   }
   f.etas.clear();
   f.alpha_valid = false;
+  f.factored = false;  // until this factorization is complete
   if (f.m == 0) return 0;
+  if (SimplexOutcome why; f.budget != nullptr && f.budget->stopNow(why)) throw SolveStopped(why);
 
   const std::vector<int> original = basic;
   if (f.options.update == BasisUpdate::ForrestTomlin && f.options.fresh_lu == FreshLu::Markowitz) {

@@ -23,6 +23,7 @@
 #include "core/sparse_matrix.hpp"
 #include "lp/lp_options.hpp"
 #include "lp/scattered_vector.hpp"
+#include "lp/solve_budget.hpp"
 
 namespace discern::lp {
 
@@ -109,6 +110,9 @@ class BasisFactorization {
   int size() const;
 
   void setOptions(const BasisFactorizationOptions& options);
+  /// The budget a fresh factorization checks (or null): when it says stop, factorize() throws
+  /// SolveStopped (lp/solve_budget.hpp) and the factors are not valid.
+  void setBudget(const SolveBudget* budget);
   const BasisFactorizationOptions& options() const;
   /// Nonzeros of the fresh factors L + U (KLU, incl. off-diagonal BTF blocks), and those the
   /// updates added since (the eta file; or the row etas and new columns of U).

@@ -262,7 +262,6 @@ SimplexOutcome DualSimplex::runPhase2() {
   bool fresh = true;  // factorization fresh since the last numerical check
   cycle_.reset(BasisCycleDetector::hashOf(s_, false));
   while (true) {
-    if (budget_.iterations >= budget_.iteration_limit) return SimplexOutcome::IterationLimit;
     if (SimplexOutcome why; budget_.limitReached(why)) return why;
     if (s_.refactorDue(opt_.refactor_interval, opt_.refactor_eta_ratio)) {
       refactorAndRecompute();
@@ -279,6 +278,7 @@ SimplexOutcome DualSimplex::runPhase2() {
       }
       return SimplexOutcome::Optimal;
     }
+    if (budget_.iterations >= budget_.iteration_limit) return SimplexOutcome::IterationLimit;
     const int leaving = s_.basic[r];
     const double x_r = s_.x[leaving];
     const double delta = x_r < s_.lower[leaving] ? x_r - s_.lower[leaving] : x_r - s_.upper[leaving];

@@ -325,13 +325,21 @@ void MarkowitzLu::eliminate(int p, int q) {
   u_start_.push_back(static_cast<int>(u_col_.size()));
 }
 
+void MarkowitzLu::checkBudget() const {
+  SimplexOutcome why;
+  if (budget_ != nullptr && budget_->stopNow(why)) throw SolveStopped(why);
+}
+
 int MarkowitzLu::factorize(int n, const int* start, const int* index, const double* value,
-                           const MarkowitzOptions& options, TriangularFactors& out) {
+                           const MarkowitzOptions& options, TriangularFactors& out,
+                           const SolveBudget* budget) {
   opt_ = options;
+  budget_ = budget;
   load(n, start, index, value);
   int p, q;
   while (choosePivot(p, q)) {
     eliminate(p, q);
+    if (pivot_row_.size() % kPivotsPerCheck == 0) checkBudget();
     if (denseDue()) {
       eliminateDense();
       break;
@@ -374,6 +382,7 @@ void MarkowitzLu::eliminateDense() {
   }
   int k = 0;
   for (int c = 0; c < dc; ++c) {
+    if (c % kPivotsPerCheck == kPivotsPerCheck - 1) checkBudget();
     const int j = cols[c];
     double* col = dense_.data() + static_cast<std::size_t>(c) * dr;
     int best = k;

@@ -45,6 +45,7 @@
 /// \endcode
 #include <vector>
 
+#include "lp/solve_budget.hpp"
 #include "lp/triangular_factors.hpp"
 
 namespace discern::lp {
@@ -60,9 +61,12 @@ class MarkowitzLu {
  public:
   /// Factors the n x n matrix B given by compressed columns (start has n + 1 entries; exact
   /// zeros are skipped). Writes P B Q = L U to `out` when B is nonsingular and returns 0;
-  /// otherwise returns the number of dependent columns and leaves `out` alone.
+  /// otherwise returns the number of dependent columns and leaves `out` alone. `budget` (or
+  /// null) is checked every kPivotsPerCheck pivots; SolveStopped is thrown when it says stop.
   int factorize(int n, const int* start, const int* index, const double* value,
-                const MarkowitzOptions& options, TriangularFactors& out);
+                const MarkowitzOptions& options, TriangularFactors& out,
+                const SolveBudget* budget = nullptr);
+  static constexpr int kPivotsPerCheck = 256;
   /// After factorize() returned k > 0: the k dependent columns and the k rows left without a
   /// pivot.
   const std::vector<int>& dependentColumns() const { return dependent_columns_; }
@@ -80,6 +84,7 @@ class MarkowitzLu {
   /// The dense switch: whether it is due, and the dense factorization of what is left.
   bool denseDue() const;
   void eliminateDense();
+  void checkBudget() const;
   double columnMax(int j);
   // The entries of the active submatrix are linked both ways: entry t of a column pool knows
   // its slot in its row's pattern (c_slot_) and slot s of a row pattern knows its entry in the
@@ -127,6 +132,7 @@ class MarkowitzLu {
   long active_nnz_ = 0;        ///< entries of the active submatrix
   int active_columns_ = 0, active_rows_ = 0;
   std::vector<double> dense_;  ///< the dense tail, by column
+  const SolveBudget* budget_ = nullptr;
 };
 
 }  // namespace discern::lp

@@ -146,7 +146,6 @@ SimplexOutcome PrimalPhase1::run() {
   int stalled = 0;
   bool fresh = true;
   while (true) {
-    if (budget_.iterations >= budget_.iteration_limit) return SimplexOutcome::IterationLimit;
     if (SimplexOutcome why; budget_.limitReached(why)) return why;
     if (s_.refactorDue(opt_.refactor_interval, opt_.refactor_eta_ratio)) {
       s_.refactorize();
@@ -162,6 +161,7 @@ SimplexOutcome PrimalPhase1::run() {
       }
       return SimplexOutcome::Optimal;
     }
+    if (budget_.iterations >= budget_.iteration_limit) return SimplexOutcome::IterationLimit;
     if ((budget_.iterations & 31) == 0) {  // stall test every 32 iterations (w costs O(m))
       const double w = sumOfInfeasibilities();
       if (w < best_w * (1.0 - 1e-9)) {

@@ -87,7 +87,6 @@ SimplexOutcome PrimalSimplex::run() {
   // changes the point without changing the basis.
   cycle_.reset(BasisCycleDetector::hashOf(s_, true));
   while (true) {
-    if (budget_.iterations >= budget_.iteration_limit) return SimplexOutcome::IterationLimit;
     if (SimplexOutcome why; budget_.limitReached(why)) return why;
     if (s_.refactorDue(opt_.refactor_interval, opt_.refactor_eta_ratio)) {
       refresh();
@@ -102,6 +101,7 @@ SimplexOutcome PrimalSimplex::run() {
       }
       return SimplexOutcome::Optimal;
     }
+    if (budget_.iterations >= budget_.iteration_limit) return SimplexOutcome::IterationLimit;
     const double direction = s_.d[q] < 0 ? 1.0 : -1.0;
     std::fill(column_.begin(), column_.end(), 0.0);
     s_.addColumn(q, 1.0, column_);

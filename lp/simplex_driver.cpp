@@ -123,7 +123,19 @@ bool runPrimalPhases(SimplexState& s, const Options& opt, SolveBudget& budget, S
 }
 }  // namespace
 
+namespace {
+/// The budget the state's fresh factorizations check while a run lasts (lp/solve_budget.hpp).
+struct FactorBudget {
+  SimplexState& s;
+  FactorBudget(SimplexState& state, const SolveBudget& budget) : s(state) { s.factor.setBudget(&budget); }
+  ~FactorBudget() { s.factor.setBudget(nullptr); }
+  FactorBudget(const FactorBudget&) = delete;
+  FactorBudget& operator=(const FactorBudget&) = delete;
+};
+}  // namespace
+
 SimplexRun runSimplex(SimplexState& s, const Options& opt, SolveBudget& budget) {
+  const FactorBudget factor_budget(s, budget);
   SimplexRun run;
   BasisFactorizationOptions factor_options = s.factor.options();
   if (factor_options.update != opt.basis_update) {  // takes effect at the next factorization
@@ -188,9 +200,14 @@ SimplexRun runSimplex(SimplexState& s, const Options& opt, SolveBudget& budget) 
     }
     if (superbasic) {
       s.computeDuals();  // of the true costs: the push goes downhill where d_j != 0
-      const int pivots = pushSuperbasics(s, opt);
+      int pivots = 0;
+      const SimplexOutcome push = pushSuperbasics(s, opt, budget, pivots);
       core::logf(core::LogLevel::Debug, "superbasic push: %d pivots after %lld iterations", pivots,
                  static_cast<long long>(budget.iterations));
+      if (isLimit(push)) {
+        run.outcome = push;
+        return run;
+      }
     }
     // Clean-up: the primal simplex from this primal feasible basis.
     run = runPrimal(s, opt, budget);

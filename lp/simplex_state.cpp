@@ -250,10 +250,18 @@ void SimplexState::computePrimal() {
   for (int k = 0; k < m; ++k) x[basic[k]] = xb[k] + residual[k];
 }
 
+// y = B^{-T} c_B with one step of iterative refinement, as for x_B: the residual
+// r = c_B - B^T y (entry k: c_k - a_k^T y for the basic variable at position k) is solved for a
+// correction. On ill-conditioned bases a single solve leaves basic reduced costs c_k - a_k^T y
+// that are visibly nonzero relative to the costs.
 std::vector<double> SimplexState::rowDuals() const {
   std::vector<double> y(m);
   for (int k = 0; k < m; ++k) y[k] = cost[basic[k]];
   factor.btran(y);
+  std::vector<double> residual(m);
+  for (int k = 0; k < m; ++k) residual[k] = cost[basic[k]] - columnDot(basic[k], y);
+  factor.btran(residual);
+  for (int i = 0; i < m; ++i) y[i] += residual[i];
   return y;
 }
 

@@ -13,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <exception>
 #include <limits>
 
 namespace discern::lp {
@@ -28,6 +29,18 @@ inline bool isLimit(SimplexOutcome o) {
   return o == SimplexOutcome::IterationLimit || o == SimplexOutcome::TimeLimit ||
          o == SimplexOutcome::Interrupted;
 }
+
+/// Thrown by a step that cannot stop half-way and return (a fresh factorization) when the budget
+/// says stop; lp::Solver catches it and reports the limit.
+class SolveStopped : public std::exception {
+ public:
+  explicit SolveStopped(SimplexOutcome why) : why_(why) {}
+  SimplexOutcome why() const { return why_; }
+  const char* what() const noexcept override { return "LP solve stopped at a limit"; }
+
+ private:
+  SimplexOutcome why_;
+};
 
 /// Clock and iteration budget shared by all phases of one solve.
 struct SolveBudget {

@@ -79,18 +79,37 @@ double dualViolation(const LpProblem& problem, const LpSolution& sol) {
   return worst;
 }
 
+/// The largest difference between a reported reduced cost and c_j - a_j^T y, relative to the
+/// size of the terms (1 + |c_j| + sum_i |a_ij y_i|), as the certificate checker measures it.
+double reducedCostMismatch(const LpProblem& problem, const LpSolution& sol) {
+  double worst = 0.0;
+  for (int j = 0; j < problem.numCols(); ++j) {
+    double d = problem.cost[j], size = 1.0 + std::abs(problem.cost[j]);
+    for (int k = problem.a.start[j]; k < problem.a.start[j + 1]; ++k) {
+      const double term = problem.a.value[k] * sol.y[problem.a.index[k]];
+      d -= term;
+      size += std::abs(term);
+    }
+    worst = std::max(worst, std::abs(sol.d[j] - d) / size);
+  }
+  return worst;
+}
+
 /// An "optimal" leaves the solver only if, on the unscaled LP, its point violates no bound by
 /// more than kVerifyPrimalTol (relative, lp/primal_ray_check.hpp), no dual has the wrong sign
-/// toward an infinite bound by more than kVerifyDualTol, and its relative duality gap is at
-/// most kVerifyGapTol: the certificate checker's default tolerances, so that an answer the
-/// checker would reject is retried (or reported as numerical trouble) instead.
+/// toward an infinite bound by more than kVerifyDualTol, its reduced costs are c - A^T y to
+/// kVerifyConsistencyTol and its relative duality gap is at most kVerifyGapTol: the
+/// certificate checker's default tolerances, so that an answer the checker would reject is
+/// retried (or reported as numerical trouble) instead.
 constexpr double kVerifyPrimalTol = 1e-6;
 constexpr double kVerifyDualTol = 1e-6;
+constexpr double kVerifyConsistencyTol = 1e-7;
 constexpr double kVerifyGapTol = 1e-7;
 
 bool optimumHolds(const LpProblem& problem, const LpSolution& sol) {
   return primalViolation(problem, sol.x) <= kVerifyPrimalTol &&
          dualViolation(problem, sol) <= kVerifyDualTol &&
+         reducedCostMismatch(problem, sol) <= kVerifyConsistencyTol &&
          relativeGap(problem, sol) <= kVerifyGapTol;
 }
 
@@ -227,6 +246,8 @@ struct Solver::Impl {
   }
 
   Result solve();
+  /// solve() on a budget; SolveStopped leaves it.
+  Result solveWithin(SolveBudget& budget);
   /// The certificate of an Infeasible or Unbounded run, tested on the unscaled LP and cleaned of
   /// rounding noise (lp/farkas_check.hpp, lp/primal_ray_check.hpp), unscaled.
   struct Certificate {
@@ -334,6 +355,15 @@ Result Solver::Impl::solve() {
   budget.time_limit = options.time_limit;
   budget.iteration_limit = options.iteration_limit;
   budget.interrupt = options.interrupt;
+  try {
+    return solveWithin(budget);
+  } catch (const SolveStopped& stop) {  // a fresh factorization stopped at the limit
+    lp.state.factor_valid = false;
+    return finish(unsolved(), stop.why(), budget);
+  }
+}
+
+Result Solver::Impl::solveWithin(SolveBudget& budget) {
   const bool cold = !loaded && pending_basis.empty();
   if (cold && options.presolve) {
     Result r;

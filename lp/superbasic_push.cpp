@@ -10,15 +10,13 @@ namespace discern::lp {
 
 namespace {
 /// The start at 0 (Options::SuperbasicStart::Auto) is taken when it leaves fewer rows
-/// infeasible and a sum of infeasibilities at most this fraction of the bounds' sum. On Netlib
-/// with zero costs and every column shifted so that 0 is inside its box, the starts with fewer
-/// infeasible rows had sums within a factor 2 of the bounds' (boeing1 0.65, nesm 0.81, sctap1-3
-/// 1.7-2.1) and took 1.04-1.9 times the iterations; on the one-region detection LP (T = 800) the
-/// ratio is 4e-6. With the fraction 1 the root LPs of the 2-region detection MILPs take the
-/// start as well (sums within 0.3%), and their infeasibility proofs grew (lat 0.6, T = 50: 11
-/// nodes and 1.9 s instead of 5 and 0.46 s), though the feasible T = 800 ones were decided at
-/// their first node (see milp's zero_start_rounding, which rounds that point instead).
+/// infeasible and a sum of infeasibilities at most this fraction of the bounds' sum. The LPs
+/// the start is for (noise and state boxes around 0) are orders of magnitude less infeasible at
+/// 0 than at the bounds; a start that is only somewhat less infeasible gains little in the dual,
+/// costs the push, and on the root LP of a MILP moves the vertex its tree starts from.
 constexpr double kInfeasibilityRatio = 0.1;
+/// The push reads the clock every this many moves (each an FTRAN).
+constexpr int kMovesPerCheck = 32;
 
 /// The step of a push: x_j moves by `step` times `direction`; `leaving` is the basis position
 /// that blocks it (-1: x_j reaches its own bound first).
@@ -125,12 +123,18 @@ int startSuperbasic(SimplexState& s, const Options& opt) {
   return placeSuperbasic(s);
 }
 
-int pushSuperbasics(SimplexState& s, const Options& opt) {
+SimplexOutcome pushSuperbasics(SimplexState& s, const Options& opt, SolveBudget& budget,
+                               int& pivots) {
   ScatteredVector column;
   column.resize(s.m);
-  int pivots = 0;
+  pivots = 0;
+  SimplexOutcome stop = SimplexOutcome::Optimal;
+  int moved = 0;
   for (int j = 0; j < s.n + s.m; ++j) {
     if (!s.isSuperbasic(j)) continue;
+    // Every move costs an FTRAN, a pivot also counts as an iteration: the clock is read every
+    // kMovesPerCheck moves.
+    if (++moved % kMovesPerCheck == 0 && budget.stopNow(stop)) break;
     // Downhill if d_j is not 0 (rounding in the dual's updates), else toward the nearer bound
     // (a finite one: superbasic variables have one).
     const double to_lower = s.x[j] - s.lower[j], to_upper = s.upper[j] - s.x[j];
@@ -142,6 +146,10 @@ int pushSuperbasics(SimplexState& s, const Options& opt) {
     s.addColumn(j, 1.0, column);
     s.factor.ftranForUpdate(column);
     const PushStep p = ratioTest(s, column, direction, own, opt.primal_feasibility_tol, opt.pivot_tol);
+    if (p.leaving >= 0 && budget.iterations >= budget.iteration_limit) {
+      stop = SimplexOutcome::IterationLimit;
+      break;
+    }
     const double move = direction * p.step;
     for (int i : column.index) s.x[s.basic[i]] -= move * column.value[i];
     s.x[j] += move;
@@ -161,6 +169,7 @@ int pushSuperbasics(SimplexState& s, const Options& opt) {
     s.d[j] = 0.0;  // the dual step d_j / alpha_rj is 0 (or rounding): no other d_k moves
     s.d[leaving] = 0.0;
     ++pivots;
+    ++budget.iterations;
     if (!s.factor.update(r) || s.refactorDue(opt.refactor_interval, opt.refactor_eta_ratio)) {
       s.refactorize();
       s.computePrimal();
@@ -171,7 +180,7 @@ int pushSuperbasics(SimplexState& s, const Options& opt) {
   // The dual edge weights belong to the basis the dual simplex ended on (exact ones after the
   // push, one BTRAN per row, did not change the detection MILPs' trees).
   if (pivots > 0) s.dual_weights.clear();
-  return pivots;
+  return stop;
 }
 
 }  // namespace discern::lp

@@ -26,10 +26,15 @@
 ///
 /// \code
 ///   s.placeNonbasicAtBounds();  s.computeDuals();          // the slack basis, dual feasible
-///   if (startSuperbasic(s, options) > 0) { /* dual phase 2 */  pushSuperbasics(s, options); }
+///   if (startSuperbasic(s, options) > 0) {
+///     /* dual phase 2 */
+///     int pivots = 0;
+///     if (isLimit(pushSuperbasics(s, options, budget, pivots))) { /* stopped at a limit */ }
+///   }
 /// \endcode
 #include "lp/lp_options.hpp"
 #include "lp/simplex_state.hpp"
+#include "lp/solve_budget.hpp"
 
 namespace discern::lp {
 
@@ -47,8 +52,11 @@ int placeSuperbasic(SimplexState& s);
 int startSuperbasic(SimplexState& s, const Options& opt);
 
 /// Moves every superbasic variable to a bound or into the basis (file comment), from a primal
-/// feasible basis. Returns the number of basis changes. (A refused basis
-/// update refactorizes; the values are then recomputed.)
-int pushSuperbasics(SimplexState& s, const Options& opt);
+/// feasible basis; `pivots` gets the number of basis changes, which count as iterations of the
+/// budget. Returns Optimal, or the limit of the budget (its clock, interrupt flag or iteration
+/// limit) that stopped it, with superbasic variables left. (A refused basis update
+/// refactorizes; the values are then recomputed.)
+SimplexOutcome pushSuperbasics(SimplexState& s, const Options& opt, SolveBudget& budget,
+                               int& pivots);
 
 }  // namespace discern::lp

@@ -89,7 +89,8 @@ bool startDualPush(const core::Model& m, lp::SimplexState& s, lp::SimplexOutcome
   placed = lp::placeSuperbasic(s);
   lp::DualSimplex dual(s, options, budget);
   out = dual.runPhase2();
-  pivots = out == lp::SimplexOutcome::Optimal ? lp::pushSuperbasics(s, options) : 0;
+  pivots = 0;
+  if (out == lp::SimplexOutcome::Optimal) REQUIRE(lp::pushSuperbasics(s, options, budget, pivots) == lp::SimplexOutcome::Optimal);
   return true;
 }
 
