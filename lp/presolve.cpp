@@ -24,6 +24,8 @@ constexpr double kParallelTol = 1e-12;
 constexpr double kCancelTol = 1e-12;
 /// A substituted column's coefficient is at least this fraction of its row's largest.
 constexpr double kSubstitutionPivot = 0.01;
+/// A substitution may add this many more entries than it removes.
+constexpr long kSubstitutionFill = 10;
 /// Passes over all rows and columns at most (a pass that changes nothing ends presolve sooner).
 constexpr int kMaxPasses = 1000;
 
@@ -37,7 +39,24 @@ struct Activity {
   int min_infinite = 0, max_infinite = 0;
   double least() const { return min_infinite > 0 ? -kInf : min; }
   double largest() const { return max_infinite > 0 ? kInf : max; }
+  /// Adds (sign +1) or removes (-1) the term a x of a column with bounds [l, u].
+  void add(double a, double l, double u, int sign) {
+    const double low = a > 0.0 ? l : u, high = a > 0.0 ? u : l;
+    if (std::isfinite(low)) min += sign * a * low;
+    else min_infinite += sign;
+    if (std::isfinite(high)) max += sign * a * high;
+    else max_infinite += sign;
+  }
 };
+
+/// The range of x_j that a row rl <= a x_j + rest <= ru gives, with rest in [rest.least(),
+/// rest.largest()]: [(rl - U)/a, (ru - L)/a] for a > 0, [(ru - L)/a, (rl - U)/a] for a < 0
+/// (Andersen & Andersen 1995, sect. 3.4).
+std::pair<double, double> impliedRange(double a, double rl, double ru, const Activity& rest) {
+  const double rest_lo = rest.least(), rest_hi = rest.largest();
+  if (a > 0.0) return {(rl - rest_hi) / a, (ru - rest_lo) / a};
+  return {(ru - rest_lo) / a, (rl - rest_hi) / a};
+}
 
 /// The value an empty column takes: the bound its cost prefers (lower for c_j > 0, upper for
 /// c_j < 0); for c_j = 0 (|c_j| <= tol) any finite bound, or 0 for a free column.
@@ -75,7 +94,8 @@ class Reducer {
   Reducer(const LpProblem& p, double tol, PostsolveStack& stack, Presolve::Statistics& stats)
       : a_(p.a), cost_(p.cost), cl_(p.col_lower), cu_(p.col_upper), rl_(p.row_lower),
         ru_(p.row_upper), offset_(p.offset), row_alive_(p.numRows(), 1),
-        col_alive_(p.numCols(), 1), tol_(tol), stack_(stack), stats_(stats) {}
+        col_alive_(p.numCols(), 1), activity_(p.numRows()), activity_stale_(p.numRows(), 1),
+        tol_(tol), stack_(stack), stats_(stats) {}
 
   Presolve::Outcome run(const SolveBudget* budget);
   /// The reduced LP: the rows and columns still present, in their original order.
@@ -108,8 +128,13 @@ class Reducer {
   /// Drops column j at x_j = value: rl <= a_i x <= ru becomes rl - a_ij v <= a_i x - a_ij v <=
   /// ru - a_ij v, and the objective gains c_j v.
   void removeColumnAt(int j, double value);
-  Activity activity(int i, int skip = -1) const;
-  bool impliedFree(int j, int i, double a) const;
+  /// The row's activity range over the current column bounds (kept until the row is touched).
+  const Activity& rowActivity(int i) const;
+  /// The rows of column j change (its bounds, entries or presence): their activities go stale.
+  void touchRowsOf(int j);
+  /// x_j's bounds can never be active: the rows (row i alone, or every row of x_j when i < 0)
+  /// with the other columns' bounds keep x_j inside them.
+  bool impliedFree(int j, int i) const;
   double parallelFactor(const LineEntries& ri, const LineEntries& rk) const;
   /// tol relative to the size of a bound.
   double tolAt(double bound) const { return tol_ * std::max(1.0, std::abs(bound)); }
@@ -118,6 +143,8 @@ class Reducer {
   std::vector<double> cost_, cl_, cu_, rl_, ru_;
   double offset_;
   std::vector<char> row_alive_, col_alive_;
+  mutable std::vector<Activity> activity_;
+  mutable std::vector<char> activity_stale_;
   double tol_;
   PostsolveStack& stack_;
   Presolve::Statistics& stats_;
@@ -197,6 +224,7 @@ void Reducer::removeRow(int i) {
 }
 
 void Reducer::removeColumnAt(int j, double value) {
+  touchRowsOf(j);
   col_alive_[j] = 0;
   offset_ += cost_[j] * value;
   for (int e = a_.columnFirst(j); e >= 0; e = a_.columnNext(e)) {
@@ -213,19 +241,20 @@ void Reducer::fixColumn(int j, double value, BasisStatus status) {
   removeColumnAt(j, value);
 }
 
-Activity Reducer::activity(int i, int skip) const {
-  Activity act;
+const Activity& Reducer::rowActivity(int i) const {
+  Activity& act = activity_[i];
+  if (!activity_stale_[i]) return act;
+  act = Activity{};
   for (int e = a_.rowFirst(i); e >= 0; e = a_.rowNext(e)) {
     const int k = a_.column(e);
-    if (k == skip) continue;
-    const double v = a_.value(e);
-    const double low = v > 0.0 ? cl_[k] : cu_[k], high = v > 0.0 ? cu_[k] : cl_[k];
-    if (std::isfinite(low)) act.min += v * low;
-    else ++act.min_infinite;
-    if (std::isfinite(high)) act.max += v * high;
-    else ++act.max_infinite;
+    act.add(a_.value(e), cl_[k], cu_[k], 1);
   }
+  activity_stale_[i] = 0;
   return act;
+}
+
+void Reducer::touchRowsOf(int j) {
+  for (int e = a_.columnFirst(j); e >= 0; e = a_.columnNext(e)) activity_stale_[a_.row(e)] = 1;
 }
 
 // ---- rows -----------------------------------------------------------------------------------
@@ -266,6 +295,7 @@ Step Reducer::singletonRow(int i) {
   cl_[k] = lower;
   cu_[k] = upper;
   removeRow(i);
+  touchRowsOf(k);
   ++stats_.singleton_rows;
   return Step::Reduced;
 }
@@ -275,7 +305,7 @@ Step Reducer::singletonRow(int i) {
 // bound that gives U; [L, U] inside [rl, ru] makes the row redundant, and a side it can never
 // reach is dropped.
 Step Reducer::forcingOrRedundantRow(int i) {
-  const Activity act = activity(i);
+  const Activity& act = rowActivity(i);
   const double low = act.least(), high = act.largest();
   if (low > ru_[i] + tolAt(ru_[i]) || high < rl_[i] - tolAt(rl_[i])) return Step::Infeasible;
   if (ru_[i] < kInf && low >= ru_[i] - tolAt(ru_[i])) return forceRow(i, true);
@@ -332,6 +362,7 @@ void Reducer::substitute(Substitution s) {
   s.cost = cost_[j];
   const LineEntries row = without(a_.rowEntries(i), j);
   removeRow(i);
+  touchRowsOf(j);
   const LineEntries column = a_.columnEntries(j);
   stack_.substitution(s, row, column, s.kept >= 0 ? a_.columnEntries(s.kept) : LineEntries{});
   for (const auto& [r, arj] : column) {
@@ -390,31 +421,35 @@ Step Reducer::doubletonEquation(int i) {
   substitute(s);
   cl_[k] = lower;
   cu_[k] = upper;
+  touchRowsOf(k);
   ++stats_.doubleton_equations;
   return Step::Reduced;
 }
 
-// An implied free column x_j (its bounds follow from an equality row i and the other columns'
-// bounds, impliedFree) is eliminated from row i when that adds no entries beyond those it
-// removes: at most (|row i| - 1)(|x_j| - 1) new entries against |row i| + |x_j| - 1 gone. Its
-// coefficient must be at least kSubstitutionPivot of the row's largest (no entry grows much).
+// An implied free column x_j (its rows and the other columns' bounds keep it inside its own
+// bounds, impliedFree) is eliminated by one of its equality rows i, the one of least
+// Markowitz count (|row i| - 1)(|x_j| - 1), the number of entries the substitution may add;
+// it must add at most kSubstitutionFill more than the |row i| + |x_j| - 1 it removes, and x_j's
+// coefficient be at least kSubstitutionPivot of the row's largest (no entry grows much).
 Step Reducer::freeColumnSubstitution(int j) {
   const int length = a_.columnLength(j);
   int best = -1;
+  long best_fill = 0;
   double best_coef = 0.0;
   for (int e = a_.columnFirst(j); e >= 0; e = a_.columnNext(e)) {
     const int i = a_.row(e);
-    const double v = a_.value(e);
+    if (rl_[i] != ru_[i]) continue;
     const long fill = static_cast<long>(a_.rowLength(i) - 1) * (length - 1);
-    if (rl_[i] != ru_[i] || fill > a_.rowLength(i) + length - 1) continue;
-    if (best >= 0 && a_.rowLength(i) >= a_.rowLength(best)) continue;
+    if (fill > a_.rowLength(i) + length - 1 + kSubstitutionFill || (best >= 0 && fill >= best_fill))
+      continue;
     double row_max = 0.0;
     for (int t = a_.rowFirst(i); t >= 0; t = a_.rowNext(t)) row_max = std::max(row_max, std::abs(a_.value(t)));
-    if (std::abs(v) < kSubstitutionPivot * row_max || !impliedFree(j, i, v)) continue;
+    if (std::abs(a_.value(e)) < kSubstitutionPivot * row_max) continue;
     best = i;
-    best_coef = v;
+    best_fill = fill;
+    best_coef = a_.value(e);
   }
-  if (best < 0) return Step::None;
+  if (best < 0 || !impliedFree(j, -1)) return Step::None;
   Substitution s;
   s.row = best;
   s.eliminated = j;
@@ -511,16 +546,17 @@ Step Reducer::emptyColumn(int j) {
   return Step::Reduced;
 }
 
-/// Column singleton j (entry a in row i): are its bounds implied by the row?
-/// With rest = sum_{k != j} a_ik x_k in [L, U] (from the other columns' bounds) and
-/// rl <= a x_j + rest <= ru, x_j lies in [(rl - U)/a, (ru - L)/a] for a > 0 and in
-/// [(ru - L)/a, (rl - U)/a] for a < 0. If that is inside [l_j, u_j] (within tol), x_j's bounds
-/// can never be active: x_j is implied free (Andersen & Andersen 1995, sect. 3.4).
-bool Reducer::impliedFree(int j, int i, double a) const {
-  const Activity rest = activity(i, j);
-  const double rest_lo = rest.least(), rest_hi = rest.largest();
-  const double lo = a > 0.0 ? (rl_[i] - rest_hi) / a : (ru_[i] - rest_lo) / a;
-  const double hi = a > 0.0 ? (ru_[i] - rest_lo) / a : (rl_[i] - rest_hi) / a;
+bool Reducer::impliedFree(int j, int i) const {
+  double lo = -kInf, hi = kInf;
+  for (int e = a_.columnFirst(j); e >= 0; e = a_.columnNext(e)) {
+    const int r = a_.row(e);
+    if (i >= 0 && r != i) continue;
+    Activity rest = rowActivity(r);
+    rest.add(a_.value(e), cl_[j], cu_[j], -1);
+    const auto [row_lo, row_hi] = impliedRange(a_.value(e), rl_[r], ru_[r], rest);
+    lo = std::max(lo, row_lo);
+    hi = std::min(hi, row_hi);
+  }
   return lo >= cl_[j] - tol_ && hi <= cu_[j] + tol_;
 }
 
@@ -531,7 +567,7 @@ Step Reducer::columnSingleton(int j) {
   const int i = a_.row(e);
   const double a = a_.value(e);
   const bool is_free = cl_[j] == -kInf && cu_[j] == kInf;
-  if (!is_free && !impliedFree(j, i, a)) return Step::None;
+  if (!is_free && !impliedFree(j, i)) return Step::None;
   const double y = cost_[j] / a;
   const bool lower_finite = rl_[i] > -kInf, upper_finite = ru_[i] < kInf;
   if (!lower_finite && !upper_finite) return Step::None;  // a free row: the row pass removes it

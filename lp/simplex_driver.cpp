@@ -13,6 +13,9 @@ namespace discern::lp {
 namespace {
 /// Relative size of the cost perturbation (HiGHS uses 5e-7 as its base).
 constexpr double kPerturbationBase = 5e-7;
+/// Costs beyond this scale the perturbation by the fourth root of the largest cost instead of
+/// the largest cost itself (HiGHS, HEkk::initialiseCost).
+constexpr double kLargeCost = 100.0;
 /// Rounds of (dual phase 2, primal clean-up) before giving up.
 constexpr int kMaxRounds = 4;
 
@@ -64,10 +67,11 @@ void perturbCosts(SimplexState& s, const Options& opt) {
   for (int j = 0; j < s.n; ++j) max_cost = std::max(max_cost, std::abs(s.cost[j]));
   // The base scales with the largest cost, as in HiGHS (HEkk::initialiseCost): a feasibility
   // LP (all costs zero) is left alone. There every basis is dual feasible and the ratio test
-  // breaks its ties by the size of the pivot, which took half the iterations of the
-  // perturbed order on the detection LP relaxations (4 regions, T = 400: 2,991 instead of 6,774).
+  // breaks its ties by the size of the pivot, an order that a perturbation would replace by
+  // its random one.
   if (max_cost == 0.0) return;
-  const double base = kPerturbationBase * std::min(1.0, std::max(max_cost, 1e-3));
+  const double base =
+      kPerturbationBase * (max_cost > kLargeCost ? std::sqrt(std::sqrt(max_cost)) : max_cost);
   for (int j = 0; j < s.n; ++j) {
     if (s.isFixed(j) || s.isFree(j) || s.isSuperbasic(j)) continue;  // d_j must stay 0
     const double amount = base * (1.0 + std::abs(s.cost[j])) * unit(rng);

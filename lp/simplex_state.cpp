@@ -6,8 +6,10 @@
 namespace discern::lp {
 
 namespace {
-/// Above this fraction of nonzeros in rho, PRICE runs column-wise (HiGHS switches near 10%).
-constexpr double kDenseRowFraction = 0.1;
+/// PRICE by rows costs one scatter per entry of the rows where rho is nonzero, by columns one
+/// multiply-add per entry of the nonbasic columns: it runs by rows while those rows hold fewer
+/// than this share of A's entries.
+constexpr double kRowPriceShare = 0.6;
 }  // namespace
 
 void SimplexState::load(const LpProblem& p) {
@@ -367,9 +369,10 @@ void SimplexState::priceVector(ScatteredVector& rhs, PivotRow& alpha, double zer
 void SimplexState::priceRow(const std::vector<double>& rho, const std::vector<int>& rows,
                             PivotRow& alpha, double zero_tol) const {
   alpha.clear();
-  int rho_count = 0;
-  for (int i : rows) rho_count += std::abs(rho[i]) > zero_tol;
-  if (rho_count > kDenseRowFraction * m) {
+  long row_entries = 0;
+  for (int i : rows)
+    if (std::abs(rho[i]) > zero_tol) row_entries += a_rows.start[i + 1] - a_rows.start[i];
+  if (static_cast<double>(row_entries) > kRowPriceShare * a.nonzeros()) {
     // Dense rho: column-wise dot products over the nonbasic structurals, in memory order.
     for (int j = 0; j < n; ++j) {
       if (position[j] >= 0) continue;
