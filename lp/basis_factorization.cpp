@@ -47,6 +47,13 @@
 namespace discern::lp {
 namespace {
 
+/// The build work of a factorization beyond the LU itself, per entry of the factors: the copies
+/// by row and column of ForrestTomlinLu::load; for KLU (its work is not counted) the whole.
+constexpr long kLoadWorkPerEntry = 3;
+constexpr long kKluWorkPerEntry = 8;
+/// A unit of factorization work (the search and the bookkeeping of the Markowitz LU around each
+/// entry it counts) costs about twice a unit of solve work.
+constexpr long kBuildWorkScale = 2;
 /// Repairs of a singular basis before the fallback to the slack basis (one is the normal case).
 constexpr int kMaxRepairs = 5;
 /// Factor on the repair tolerance from one repair attempt to the next.
@@ -251,6 +258,9 @@ struct BasisFactorization::Impl {
   std::vector<int> pivot_row_of_position;  ///< row each position was pivoted on then
 
   const SolveBudget* budget = nullptr;
+  /// The work clock of refactorizationPays(): the last factorization's work, the solves' work
+  /// at the first update, and the work of the iteration between the first and second update.
+  long build_work = 0, work_at_first_update = 0, iteration_work = 0;
   MarkowitzLu markowitz;       ///< the Markowitz LU and its result
   TriangularFactors triangular;
 
@@ -291,8 +301,8 @@ struct BasisFactorization::Impl {
   /// come first, each with the row it was pivoted on then listed first, so the transversal's
   /// cheap assignment matches all of them at once; the slacks of a first factorization likewise.
   /// The columns that entered since are left last, and only they search augmenting paths.
-  /// (In position order, on staircase LPs, every structural column took a row a later one
-  /// needed, and the augmenting paths ran the length of the chain: a quarter of all the time.)
+  /// (In position order, on staircase LPs, every structural column can take a row a later one
+  /// needs, and the augmenting paths run the length of the chain.)
   void buildB(const std::vector<int>& basic) {
     const bool known = static_cast<int>(pivot_row_of_position.size()) == m;
     auto kept = [&](int k) {
@@ -366,11 +376,13 @@ struct BasisFactorization::Impl {
     mo.pivot_threshold = options.markowitz_threshold;
     mo.search_limit = options.markowitz_search_limit;
     mo.singular_tol = options.singular_tol;
+    build_work = 0;
     for (int attempt = 0;; ++attempt) {
       buildB(basic);
-      if (markowitz.factorize(m, b_start.data(), b_index.data(), b_value.data(), mo, triangular,
-                              budget) == 0)
-        break;
+      const int dependent = markowitz.factorize(m, b_start.data(), b_index.data(),
+                                                b_value.data(), mo, triangular, budget);
+      build_work += markowitz.work();
+      if (dependent == 0) break;
       if (attempt >= kMaxRepairs) {
         for (int k = 0; k < m; ++k) basic[k] = n + k;
         continue;
@@ -381,6 +393,7 @@ struct BasisFactorization::Impl {
     }
     ft.load(triangular, b_position.data());
     lu_nonzeros = triangular.nonzeros();
+    build_work += kLoadWorkPerEntry * lu_nonzeros;
   }
 
   /// True if some pivot of the fresh factorization is tiny: pivot step k eliminates column Q[k]
@@ -501,6 +514,7 @@ int BasisFactorization::factorize(std::vector<int>& basic) {
   f.rememberMatching(basic);
   f.work.assign(f.m, 0.0);
   f.factored = true;
+  f.build_work = kKluWorkPerEntry * f.lu_nonzeros;
   int replaced = 0;
   for (int k = 0; k < f.m; ++k) {
     if (basic[k] != original[k]) ++replaced;
@@ -560,10 +574,24 @@ void BasisFactorization::ftranForUpdate(ScatteredVector& column) {
   impl_->alpha_valid = true;
 }
 
-void BasisFactorization::ftranForUpdateWith(ScatteredVector& column, ScatteredVector& other) {
+void BasisFactorization::ftranForUpdateWith(ScatteredVector& column, ScatteredVector& other,
+                                            ScatteredVector* third) {
   Impl& f = *impl_;
-  if (f.m > 0 && !f.forrest_tomlin && !f.column_density.hyperSparse() &&
-      !f.other_density.hyperSparse()) {
+  const bool dense = f.m > 0 && !f.column_density.hyperSparse() && !f.other_density.hyperSparse() &&
+                     (third == nullptr || !f.ftran_density.hyperSparse());
+  if (dense && f.forrest_tomlin) {
+    // Every result dense: one plain pass over the factors serves all of them.
+    ScatteredVector* xs[3] = {&column, &other, third};
+    f.ft.ftranDense(xs, third != nullptr ? 3 : 2, true);
+    f.column_density.record(column.count(), f.m);
+    f.other_density.record(other.count(), f.m);
+    if (third != nullptr) f.ftran_density.record(third->count(), f.m);
+    f.alpha.copyFrom(column);
+    f.alpha_valid = true;
+    return;
+  }
+  if (third != nullptr) f.ftranScattered(*third, f.ftran_density);
+  if (dense && !f.forrest_tomlin) {
     // Both results dense: one plain pass over the factors serves both (as the dense API).
     if (f.work2.size() != column.value.size()) f.work2.assign(f.m, 0.0);
     f.factors.ftran2(column.value, other.value, f.work, f.work2);
@@ -619,11 +647,20 @@ bool BasisFactorization::update(int pos) {
     // Refused when U's new pivot disagrees with alpha_p u_pp (lost accuracy): refactorize.
     if (!f.ft.update(pos, pivot, f.options.eta_drop_tol)) return false;
     f.alpha_valid = false;
+    if (f.ft.updates() == 1) f.work_at_first_update = f.ft.solveWork();
+    if (f.ft.updates() == 2) f.iteration_work = f.ft.solveWork() - f.work_at_first_update;
     return true;
   }
   f.etas.append(pos, f.alpha, f.options.eta_drop_tol * alpha_max);
   f.alpha_valid = false;
   return true;
+}
+
+bool BasisFactorization::refactorizationPays() const {
+  const Impl& f = *impl_;
+  if (!f.forrest_tomlin || f.ft.updates() < 3) return false;
+  const long since = f.ft.solveWork() - f.work_at_first_update;
+  return since - f.iteration_work * (f.ft.updates() - 1) > kBuildWorkScale * f.build_work;
 }
 
 BasisUpdate BasisFactorization::currentUpdate() const {

@@ -92,7 +92,11 @@ class BasisFactorization {
   /// factors and their updates, and the result lists its entries (Hall & McKinnon 2005).
   void ftran(ScatteredVector& rhs) const;
   void ftranForUpdate(ScatteredVector& column);
-  void ftranForUpdateWith(ScatteredVector& column, ScatteredVector& other);
+  /// ... and a third vector, if given (the dual simplex's B^{-1} of its bound flips): with
+  /// Forrest-Tomlin factors and every result expected dense, one plain pass over the factors
+  /// serves all of them.
+  void ftranForUpdateWith(ScatteredVector& column, ScatteredVector& other,
+                          ScatteredVector* third = nullptr);
   void btran(ScatteredVector& rhs) const;
 
   /// Replaces the column at basis position `pos` by the column last passed to ftranForUpdate().
@@ -103,6 +107,12 @@ class BasisFactorization {
   bool update(int pos);
 
   int updatesSinceFactorization() const;
+  /// Whether the updates have cost the solves more work than a fresh factorization costs: the
+  /// entries the solves visited since the first update, beyond what the iteration after it
+  /// visited (with one update) times the updates since, exceed the entries the last
+  /// factorization visited (Forrest-Tomlin only; HiGHS refactorizes on the same balance of
+  /// its "synthetic clock").
+  bool refactorizationPays() const;
   /// The update the current factorization uses: options().update, except that a
   /// Forrest-Tomlin factorization whose fold of the BTF's off-diagonal blocks into U fills in
   /// takes the product form (lp/forrest_tomlin_lu.hpp).

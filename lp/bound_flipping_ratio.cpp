@@ -55,10 +55,10 @@ void boundFlippingRatioTest(std::vector<RatioCandidate>& cand, double slope, dou
   // Harris pass 2 with a large-alpha rule (HiGHS' HEkkDualRow::chooseFinalLargeAlpha): the last
   // group whose largest |g_j| exceeds min(kLargeAlphaRelative max_j |g_j|, kLargeAlphaAbsolute)
   // over all grouped breakpoints; its largest |g_j| enters and only the groups before it flip.
-  // Stopping at an earlier group is a shorter dual step that keeps every d_j feasible. On the
-  // hull detection LPs a last group of tiny |g_j| alone had driven basic values past 1e12
-  // (4 regions, T = 25: 20,846 iterations before, 13,538 after). HiGHS' own threshold,
-  // min(0.1 max, 1), shortened so many steps elsewhere that the detection trees grew (13%).
+  // Stopping at an earlier group is a shorter dual step that keeps every d_j feasible; a last
+  // group of tiny |g_j| alone divides the primal step by a tiny pivot and drives basic values
+  // up. The thresholds are milder than HiGHS' min(0.1 max, 1), which gives up long steps on
+  // LPs whose pivots are all moderately small.
   // The group holding the largest |g_j| always passes, so the walk back ends.
   double largest = 0.0;
   for (std::size_t k = 0; k < begin; ++k) largest = std::max(largest, cand[k].g);

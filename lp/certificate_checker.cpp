@@ -97,30 +97,19 @@ class Checker {
 
  private:
   // ---- helpers -------------------------------------------------------------------------
-  std::string colName(int j) const {
-    const auto& names = model_.columnNames();
-    std::string s = "column #" + std::to_string(j);
-    if (j >= 0 && j < static_cast<int>(names.size()) && !names[j].empty())
-      s += " '" + names[j] + "'";
+  /// "column #j 'name'" (or "row #i ..."), the name if the model has one.
+  static std::string lineName(const char* kind, int k, const std::vector<std::string>& names) {
+    std::string s = std::string(kind) + " #" + std::to_string(k);
+    if (k >= 0 && k < static_cast<int>(names.size()) && !names[k].empty()) s += " '" + names[k] + "'";
     return s;
   }
-  std::string rowName(int i) const {
-    const auto& names = model_.rowNames();
-    std::string s = "row #" + std::to_string(i);
-    if (i >= 0 && i < static_cast<int>(names.size()) && !names[i].empty())
-      s += " '" + names[i] + "'";
-    return s;
-  }
+  std::string colName(int j) const { return lineName("column", j, model_.columnNames()); }
+  std::string rowName(int i) const { return lineName("row", i, model_.rowNames()); }
 
   void fail(Check check, double amount, double tolerance, int index, int count,
             const std::string& details) {
-    Failure f;
-    f.check = check;
-    f.amount = amount;
-    f.tolerance = tolerance;
-    f.index = index;
-    f.count = count;
-    f.message = std::string(toString(check)) + ": " + details;
+    Failure f{.check = check, .amount = amount, .tolerance = tolerance, .index = index,
+              .count = count, .message = std::string(toString(check)) + ": " + details};
     rep_.failures.push_back(f.message);
     rep_.details.push_back(std::move(f));
   }
@@ -307,16 +296,21 @@ class Checker {
   }
 
   // ---- infeasible: Farkas ----------------------------------------------------------------
+  /// The largest |v_i| of a certificate vector that should have `size` entries: -1 when its
+  /// size or an entry is wrong, 0 when it is zero (`empty` fails), both reported.
+  double certificateScale(const std::vector<double>& v, int size, const char* name, Check empty) {
+    if (!checkSize(v, size, name) || !checkFinite(v, name)) return -1.0;
+    double vmax = 0.0;
+    for (double x : v) vmax = std::max(vmax, std::fabs(x));
+    if (vmax == 0.0) fail(empty, 0.0, 0.0, -1, 1, std::string(name) + " is zero");
+    return vmax;
+  }
+
   void checkFarkas() {
     const std::vector<double>& y0 = r_.farkas_row;
-    if (!checkSize(y0, m_, "farkas_row") || !checkFinite(y0, "farkas_row")) return;
-    double ymax = 0.0;
-    for (double v : y0) ymax = std::max(ymax, std::fabs(v));
-    if (ymax == 0.0) {
-      fail(Check::FarkasEmpty, 0.0, 0.0, -1, 1, "farkas_row is zero");
-      rep_.farkas_margin = -core::kInf;
-      return;
-    }
+    const double ymax = certificateScale(y0, m_, "farkas_row", Check::FarkasEmpty);
+    if (ymax == 0.0) rep_.farkas_margin = -core::kInf;
+    if (ymax <= 0.0) return;
     const auto& l = model_.colLower();
     const auto& u = model_.colUpper();
     const auto& rl = model_.rowLower();
@@ -392,13 +386,8 @@ class Checker {
 
   void checkRay() {
     const std::vector<double>& r0 = r_.primal_ray;
-    if (!checkSize(r0, n_, "primal_ray") || !checkFinite(r0, "primal_ray")) return;
-    double rmax = 0.0;
-    for (double v : r0) rmax = std::max(rmax, std::fabs(v));
-    if (rmax == 0.0) {
-      fail(Check::RayEmpty, 0.0, 0.0, -1, 1, "primal_ray is zero");
-      return;
-    }
+    const double rmax = certificateScale(r0, n_, "primal_ray", Check::RayEmpty);
+    if (rmax <= 0.0) return;
     const auto& c = model_.cost();
     const auto& l = model_.colLower();
     const auto& u = model_.colUpper();

@@ -21,9 +21,9 @@ constexpr double kPivotAgreement = 1e-7;
 constexpr double kConfirmSolveError = 1e-8;
 /// A basis visited this often ends phase 2 as Cycling (lp/basis_cycle_detector.hpp).
 constexpr int kCycleRepeats = 4;
-/// Most pivots refused per factorization (each costs a BTRAN and an FTRAN for nothing): on
-/// greenbea's phase 2, where small pivots are the rule, unlimited refusals outnumbered the
-/// iterations and took 51% more of them; the hull LPs need about 3.
+/// Most pivots refused per factorization (each costs a BTRAN and an FTRAN for nothing): on LPs
+/// where small pivots are the rule, unlimited refusals would outnumber the iterations, while
+/// the degenerate LPs the refusal is for need a few.
 constexpr int kMaxRefusals = 10;
 /// Devex: a pivot row whose updated weight is off its reference weight by more than this
 /// factor (either way, on squared norms: 3^2) starts a new reference framework (Forrest &
@@ -133,18 +133,25 @@ int DualSimplex::chooseColumn(int /*r*/, double delta) {
   return ratio_.entering < 0 ? -1 : candidates_[ratio_.entering].var;
 }
 
-// The flipped variables jump to their other bound: x_B -= B^{-1} sum_j a_j dx_j.
-void DualSimplex::applyFlips() {
-  if (ratio_.flips.empty()) return;
+// The flipped variables jump to their other bound: x_B -= B^{-1} sum_j a_j dx_j. The sum is
+// collected (work_) before the FTRAN of the iteration, which solves it with the entering column
+// and tau; the flips are applied after the checks of the pivot.
+void DualSimplex::collectFlips() {
   work_.clear();
   for (int k : ratio_.flips) {
     const int v = candidates_[k].var;
-    const double old_value = s_.x[v];
+    const double other = s_.at[v] == NonbasicAt::Lower ? s_.upper[v] : s_.lower[v];
+    s_.addColumn(v, other - s_.x[v], work_);
+  }
+}
+
+void DualSimplex::applyFlips() {
+  if (ratio_.flips.empty()) return;
+  for (int k : ratio_.flips) {
+    const int v = candidates_[k].var;
     s_.at[v] = s_.at[v] == NonbasicAt::Lower ? NonbasicAt::Upper : NonbasicAt::Lower;
     s_.x[v] = s_.boundValue(v);
-    s_.addColumn(v, s_.x[v] - old_value, work_);
   }
-  s_.factor.ftran(work_);
   for (int k : work_.index) {
     s_.x[s_.basic[k]] -= work_.value[k];
     updateInfeasibility(k);
@@ -232,6 +239,12 @@ void DualSimplex::refactorAndRecompute() {
   recompute();
 }
 
+bool DualSimplex::refactorIfDue() {
+  if (!s_.refactorDue(opt_.refactor_interval, opt_.refactor_eta_ratio)) return false;
+  refactorAndRecompute();
+  return true;
+}
+
 void DualSimplex::recompute() {
   s_.computeDuals();
   s_.flipBoxedToDualFeasible(opt_.dual_feasibility_tol);
@@ -241,33 +254,31 @@ void DualSimplex::recompute() {
   computeInfeasibilities();
 }
 
-SimplexOutcome DualSimplex::runPhase2() {
+void DualSimplex::startPhase2() {
   const int m = s_.m;
-  const int nv = s_.n + s_.m;
   rho_.resize(m);
   column_.resize(m);
   work_.resize(m);
   tau_.resize(m);
-  alpha_row_.resize(nv);
+  alpha_row_.resize(s_.n + s_.m);
   refused_.resize(m, 0);  // all 0 but the listed rows, which clearRefusals resets
   clearRefusals();
   refusals_left_ = kMaxRefusals;
   // Steepest edge weights carry over a warm start; Devex starts a framework at every phase 2.
   if (opt_.pricing == DualPricing::Devex) startDevexFramework();
   else if (static_cast<int>(weights_.size()) != m) weights_.assign(m, 1.0);
-
   // A warm start keeps a valid factorization (only bounds or costs changed).
   if (s_.factor_valid) recompute();
   else refactorAndRecompute();
+}
+
+SimplexOutcome DualSimplex::runPhase2() {
+  startPhase2();
   bool fresh = true;  // factorization fresh since the last numerical check
   cycle_.reset(BasisCycleDetector::hashOf(s_, false));
   while (true) {
     if (SimplexOutcome why; budget_.limitReached(why)) return why;
-    if (s_.refactorDue(opt_.refactor_interval, opt_.refactor_eta_ratio)) {
-      refactorAndRecompute();
-      fresh = true;
-    }
-
+    fresh = refactorIfDue() || fresh;
     const int r = chooseRow();
     if (r < 0) {
       if (!fresh) {  // confirm optimality on fresh values, from fresh factors if need be
@@ -279,101 +290,10 @@ SimplexOutcome DualSimplex::runPhase2() {
       return SimplexOutcome::Optimal;
     }
     if (budget_.iterations >= budget_.iteration_limit) return SimplexOutcome::IterationLimit;
-    const int leaving = s_.basic[r];
-    const double x_r = s_.x[leaving];
-    const double delta = x_r < s_.lower[leaving] ? x_r - s_.lower[leaving] : x_r - s_.upper[leaving];
-
-    s_.pivotRow(r, rho_, alpha_row_, opt_.zero_tol);
-    if (opt_.pricing == DualPricing::SteepestEdge) {
-      double norm2 = 0.0;
-      for (int i : rho_.index) norm2 += rho_.value[i] * rho_.value[i];
-      weights_[r] = norm2;  // the exact weight comes for free with rho_r
-    }
-
-    const int q = chooseColumn(r, delta);
-    if (q < 0) {
-      if (!fresh) {
-        refactorAndRecompute();
-        fresh = true;
-        continue;
-      }
-      // Dual unbounded: no nonbasic move can bring x_r back toward its bound. Every point in
-      // the bounds then has x_r + sum_j alpha_rj x_j < 0 (delta > 0) or > 0 (delta < 0), while
-      // rho^T [A I] v = 0 must hold; y = sign(delta) rho is the Farkas certificate of
-      // lp_result.hpp (lower(y) > upper(A^T y)).
-      farkas_ = rho_.value;
-      if (delta < 0)
-        for (double& v : farkas_) v = -v;
-      return SimplexOutcome::Infeasible;
-    }
-
-    if (opt_.pricing == DualPricing::Devex) checkDevexWeight(r);
-
-    // FTRAN of the entering column and a numerical check against the pivot row.
-    column_.clear();
-    s_.addColumn(q, 1.0, column_);
-    if (opt_.pricing == DualPricing::SteepestEdge) {
-      tau_.copyFrom(rho_);
-      s_.factor.ftranForUpdateWith(column_, tau_);
-    } else {
-      s_.factor.ftranForUpdate(column_);
-    }
-    const double alpha_rq = column_.value[r];
-    const double alpha_row = alpha_row_.value[q];
-    if (std::abs(alpha_rq - alpha_row) > kPivotAgreement * (1.0 + std::abs(alpha_row)) ||
-        std::abs(alpha_rq) < opt_.pivot_tol) {
-      if (!fresh) {
-        refactorAndRecompute();
-        fresh = true;
-        continue;
-      }
-      if (std::abs(alpha_rq) < opt_.pivot_tol) return SimplexOutcome::NumericalTrouble;
-    }
-    if (refusePivot(r, alpha_rq)) continue;
-
-    // Dual update: theta_d = d_q / alpha_rq; a d_q of the wrong sign (inside Harris' tolerance)
-    // is shifted to zero first, so the dual objective never decreases.
-    if (candidates_[ratio_.entering].dist < 0.0) {
-      s_.cost[q] -= s_.d[q];
-      s_.d[q] = 0.0;
-    }
-    const double theta_d = s_.d[q] / alpha_row;
-    if (theta_d != 0.0) {
-      for (int v : alpha_row_.index)
-        if (s_.position[v] < 0) s_.d[v] -= theta_d * alpha_row_.value[v];
-    }
-    s_.d[q] = 0.0;
-    s_.d[leaving] = -theta_d;
-
-    // Primal update: bound flips, then the step that puts the leaving variable on its bound.
-    applyFlips();
-    const double bound = delta > 0 ? s_.upper[leaving] : s_.lower[leaving];
-    const double theta_p = (s_.x[leaving] - bound) / alpha_rq;
-    for (int k : column_.index) {
-      s_.x[s_.basic[k]] -= theta_p * column_.value[k];
-      updateInfeasibility(k);
-    }
-    s_.x[q] += theta_p;
-
-    updateWeights(r, alpha_rq);
-
-    // Basis change.
-    s_.position[leaving] = -1;
-    s_.at[leaving] = delta > 0 && !s_.isFixed(leaving) ? NonbasicAt::Upper : NonbasicAt::Lower;
-    s_.x[leaving] = bound;
-    s_.basic[r] = q;
-    s_.position[q] = r;
-    updateInfeasibility(r);
-    ++budget_.iterations;
-    fresh = false;
-    cycle_.toggle(leaving, 0);
-    cycle_.toggle(q, 0);
-    if (!s_.factor.update(r)) {
-      refactorAndRecompute();
-      fresh = true;
-    } else {
-      ++s_.updates_since_refactor;
-    }
+    const IterationEnd end = iterate(r, fresh);
+    if (end == IterationEnd::Infeasible) return SimplexOutcome::Infeasible;
+    if (end == IterationEnd::Trouble) return SimplexOutcome::NumericalTrouble;
+    if (end == IterationEnd::Retry) continue;
     if (new_devex_framework_) startDevexFramework();
     if (cycle_.visitAndCheck()) return SimplexOutcome::Cycling;
     if (core::logEnabled(core::LogLevel::Debug) && budget_.iterations % 1000 == 0) {
@@ -384,6 +304,112 @@ SimplexOutcome DualSimplex::runPhase2() {
                  static_cast<long long>(refused_pivots_));
     }
   }
+}
+
+// One iteration from the leaving row r (dual_simplex.hpp): BTRAN and PRICE, CHUZC, FTRAN of the
+// entering column with tau and the flips, the check of the pivot, the updates.
+DualSimplex::IterationEnd DualSimplex::iterate(int r, bool& fresh) {
+  const int leaving = s_.basic[r];
+  const double x_r = s_.x[leaving];
+  const double delta = x_r < s_.lower[leaving] ? x_r - s_.lower[leaving] : x_r - s_.upper[leaving];
+  s_.pivotRow(r, rho_, alpha_row_, opt_.zero_tol);
+  if (opt_.pricing == DualPricing::SteepestEdge) {
+    double norm2 = 0.0;
+    for (int i : rho_.index) norm2 += rho_.value[i] * rho_.value[i];
+    weights_[r] = norm2;  // the exact weight comes for free with rho_r
+  }
+  const int q = chooseColumn(r, delta);
+  if (q < 0) {
+    if (!fresh) {
+      refactorAndRecompute();
+      fresh = true;
+      return IterationEnd::Retry;
+    }
+    // Dual unbounded: no nonbasic move can bring x_r back toward its bound. Every point in
+    // the bounds then has x_r + sum_j alpha_rj x_j < 0 (delta > 0) or > 0 (delta < 0), while
+    // rho^T [A I] v = 0 must hold; y = sign(delta) rho is the Farkas certificate of
+    // lp_result.hpp (lower(y) > upper(A^T y)).
+    farkas_ = rho_.value;
+    if (delta < 0)
+      for (double& v : farkas_) v = -v;
+    return IterationEnd::Infeasible;
+  }
+  if (opt_.pricing == DualPricing::Devex) checkDevexWeight(r);
+  ftranIteration(q);
+  // The pivot from the column against the one from the row (an inaccurate factorization).
+  const double alpha_rq = column_.value[r];
+  const double alpha_row = alpha_row_.value[q];
+  if (std::abs(alpha_rq - alpha_row) > kPivotAgreement * (1.0 + std::abs(alpha_row)) ||
+      std::abs(alpha_rq) < opt_.pivot_tol) {
+    if (!fresh) {
+      refactorAndRecompute();
+      fresh = true;
+      return IterationEnd::Retry;
+    }
+    if (std::abs(alpha_rq) < opt_.pivot_tol) return IterationEnd::Trouble;
+  }
+  if (refusePivot(r, alpha_rq)) return IterationEnd::Retry;
+  updateDuals(q, leaving, alpha_row);
+  // Primal update: bound flips, then the step that puts the leaving variable on its bound.
+  applyFlips();
+  const double bound = delta > 0 ? s_.upper[leaving] : s_.lower[leaving];
+  const double theta_p = (s_.x[leaving] - bound) / alpha_rq;
+  for (int k : column_.index) {
+    s_.x[s_.basic[k]] -= theta_p * column_.value[k];
+    updateInfeasibility(k);
+  }
+  s_.x[q] += theta_p;
+  updateWeights(r, alpha_rq);
+  changeBasis(r, q, delta > 0, bound);
+  fresh = !s_.factor.update(r);
+  if (fresh) refactorAndRecompute();
+  else ++s_.updates_since_refactor;
+  return IterationEnd::Pivoted;
+}
+
+// FTRAN of the entering column, with tau = B^{-1} rho_r (steepest edge) and the flips' vector.
+void DualSimplex::ftranIteration(int q) {
+  column_.clear();
+  s_.addColumn(q, 1.0, column_);
+  collectFlips();
+  ScatteredVector* flips = ratio_.flips.empty() ? nullptr : &work_;
+  if (opt_.pricing == DualPricing::SteepestEdge) {
+    tau_.copyFrom(rho_);
+    s_.factor.ftranForUpdateWith(column_, tau_, flips);
+    return;
+  }
+  if (flips != nullptr) s_.factor.ftran(work_);
+  s_.factor.ftranForUpdate(column_);
+}
+
+// Dual update: theta_d = d_q / alpha_rq; a d_q of the wrong sign (inside Harris' tolerance)
+// is shifted to zero first, so the dual objective never decreases.
+void DualSimplex::updateDuals(int q, int leaving, double alpha_row) {
+  if (candidates_[ratio_.entering].dist < 0.0) {
+    s_.cost[q] -= s_.d[q];
+    s_.d[q] = 0.0;
+  }
+  const double theta_d = s_.d[q] / alpha_row;
+  if (theta_d != 0.0) {
+    for (int v : alpha_row_.index)
+      if (s_.position[v] < 0) s_.d[v] -= theta_d * alpha_row_.value[v];
+  }
+  s_.d[q] = 0.0;
+  s_.d[leaving] = -theta_d;
+}
+
+// x_q enters at position r; the leaving variable goes to the bound it was moved to.
+void DualSimplex::changeBasis(int r, int q, bool to_upper, double bound) {
+  const int leaving = s_.basic[r];
+  s_.position[leaving] = -1;
+  s_.at[leaving] = to_upper && !s_.isFixed(leaving) ? NonbasicAt::Upper : NonbasicAt::Lower;
+  s_.x[leaving] = bound;
+  s_.basic[r] = q;
+  s_.position[q] = r;
+  updateInfeasibility(r);
+  ++budget_.iterations;
+  cycle_.toggle(leaving, 0);
+  cycle_.toggle(q, 0);
 }
 
 std::vector<double> DualSimplex::farkasRow() const { return farkas_; }

@@ -12,9 +12,9 @@
 ///   update the duals, the primal values, the edge weights and the factorization.
 ///
 /// The ratio test picks alpha_rq by its size in row r; in its column it can still be tiny, and
-/// then the primal step delta / alpha_rq moves x_B by delta * alpha_iq / alpha_rq: on the hull
-/// detection LPs of discrimination/ (zero costs, every ratio tied at 0) a run of such pivots drove
-/// |x_B| past 1e7 and never finished. A pivot below Options::relative_pivot_tol times the
+/// then the primal step delta / alpha_rq moves x_B by delta * alpha_iq / alpha_rq: on degenerate
+/// LPs (zero costs, every ratio tied at 0, as the hull detection LPs of discrimination/) a run
+/// of such pivots drives |x_B| up without end. A pivot below Options::relative_pivot_tol times the
 /// column's largest entry is refused and its row set aside until the next factorization, as
 /// HiGHS sets aside the rows of bad basis changes (its "taboo" rows); at most 10 per
 /// factorization, and when every infeasible row has been set aside the pivots are taken as they
@@ -77,7 +77,16 @@ class DualSimplex {
   }
   void computeInfeasibilities();
   int chooseColumn(int r, double delta);       // CHUZC (bound flipping ratio test)
-  void applyFlips();                           // primal update of flipped bounds
+  void collectFlips();  ///< work_ = sum_j a_j dx_j over the flips of the ratio test
+  void applyFlips();    ///< primal update of flipped bounds (work_ FTRAN'd)
+  /// How one iteration ended: a basis change, a new attempt (after a refactorization or a
+  /// refused pivot), or a verdict.
+  enum class IterationEnd { Pivoted, Retry, Infeasible, Trouble };
+  void startPhase2();
+  IterationEnd iterate(int r, bool& fresh);
+  void ftranIteration(int q);
+  void updateDuals(int q, int leaving, double alpha_row);
+  void changeBasis(int r, int q, bool to_upper, double bound);
   void updateWeights(int r, double alpha_rq);  // dual steepest edge (Forrest & Goldfarb 1992)
   /// Devex: the reference framework becomes the current basic variables, every weight 1.
   void startDevexFramework();
@@ -86,6 +95,7 @@ class DualSimplex {
   /// replaces w_r, and a framework more than kDevexWeightRatio off asks for a new framework.
   void checkDevexWeight(int r);
   void refactorAndRecompute();
+  bool refactorIfDue();  ///< refactorAndRecompute() if SimplexState::refactorDue; whether it ran
   void recompute();  ///< duals, bound flips, cost shifts, primal values on the current factors
   void shiftCostsToDualFeasible();
 
@@ -109,7 +119,7 @@ class DualSimplex {
   SimplexState::PivotRow alpha_row_;  ///< pivot row over the n + m variables
   ScatteredVector column_;       ///< B^{-1} a_q
   ScatteredVector tau_;          ///< B^{-1} rho_r (dual steepest edge), FTRAN'd with column_
-  ScatteredVector work_;         ///< scratch of size m
+  ScatteredVector work_;         ///< B^{-1} of the flips' column sum (size m)
   std::vector<RatioCandidate> candidates_;
   RatioTestResult ratio_;
   std::vector<double> farkas_;

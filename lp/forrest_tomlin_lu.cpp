@@ -2,6 +2,7 @@
 /// Forrest-Tomlin updated LU of the simplex basis; see forrest_tomlin_lu.hpp for the math.
 #include "lp/forrest_tomlin_lu.hpp"
 
+#include "lp/depth_first_reach.hpp"
 #include "lp/klu_factors.hpp"
 
 #include <algorithm>
@@ -59,10 +60,7 @@ void ForrestTomlinLu::setPivots(int n, const std::vector<int>& row_of_pivot,
   w_.resize(n);
   scratch_.resize(n);
   spike_.resize(n);
-  mark_.assign(n, 0);
-  reach_.resize(n);
-  stack_.resize(n);
-  next_edge_.resize(n);
+  search_.resize(n);
 }
 
 void ForrestTomlinLu::finishL() {
@@ -195,40 +193,14 @@ ForrestTomlinLu::Extract ForrestTomlinLu::extract(void* symbolic_ptr, void* nume
   return Extract::Ok;
 }
 
-// ---- depth-first search ---------------------------------------------------------------------
+// ---- depth-first search (lp/depth_first_reach.hpp) -------------------------------------------
 
 int ForrestTomlinLu::reach(const Graph& g, const std::vector<int>& seeds, int max_nodes) const {
-  const int n = n_;
-  int top = n;
-  for (int s : seeds) {
-    if (mark_[s]) continue;
-    mark_[s] = 1;
-    next_edge_[s] = g.start[s];
-    int depth = 0;
-    stack_[0] = s;
-    while (depth >= 0) {
-      const int k = stack_[depth];
-      const int end = g.start[k] + g.len[k];
-      int t = next_edge_[k];
-      while (t < end && (g.value[t] == 0.0 || mark_[g.index[t]])) ++t;
-      if (t < end) {
-        const int c = g.index[t];
-        next_edge_[k] = t + 1;
-        mark_[c] = 1;
-        next_edge_[c] = g.start[c];
-        stack_[++depth] = c;
-      } else {
-        next_edge_[k] = end;
-        --depth;
-        reach_[--top] = k;
-      }
-    }
-    if (n - top > max_nodes) {
-      for (int t = top; t < n; ++t) mark_[reach_[t]] = 0;
-      return -1;
-    }
-  }
-  return top;
+  return depthFirstReach(
+      search_, n_, seeds, [](int s) { return s; }, [&](int k) { return g.start[k]; },
+      [&](int k) { return g.start[k] + g.len[k]; },
+      [&](int t) { return g.value[t] != 0.0 ? g.index[t] : -1; }, [](int) { return 1; },
+      max_nodes);
 }
 
 // ---- the triangular stages ------------------------------------------------------------------
@@ -258,6 +230,23 @@ void moveOut(ScatteredVector& w, ScatteredVector& out, const std::vector<int>& s
   w.index.clear();
 }
 
+}  // namespace
+
+// v_k (times the inverse diagonal u_kk^{-1}, if given) spreads along line k of g:
+// v_i -= g_ki v_k for the entries of the line. Returns the entries visited (none for v_k = 0).
+inline long ForrestTomlinLu::spread(double* v, const Graph& g, int k, const double* inverse) {
+  double vk = v[k];
+  if (vk == 0.0) return 0;
+  if (inverse != nullptr) {
+    vk *= inverse[k];
+    v[k] = vk;
+  }
+  for (int t = g.start[k], end = t + g.len[k]; t < end; ++t) v[g.index[t]] -= g.value[t] * vk;
+  return g.len[k];
+}
+
+namespace {
+
 /// Lists the reached pivots that hold a nonzero (every nonzero of w lies in the reach).
 inline void listReach(ScatteredVector& w, const int* reach, int top, int n) {
   w.index.clear();
@@ -276,11 +265,12 @@ void ForrestTomlinLu::stage(ScatteredVector& w, bool& listed, bool sparse, const
   if (listed && sparse && w.count() <= kDenseInputFraction * n_) {
     const int top = reach(g, w.index, max_reach);
     if (top >= 0) {
+      const int* reached = search_.reach.data();
       for (int t = top; t < n_; ++t) {
-        mark_[reach_[t]] = 0;
-        step(reach_[t]);
+        search_.mark[reached[t]] = 0;
+        step(reached[t]);
       }
-      listReach(w, reach_.data(), top, n_);
+      listReach(w, reached, top, n_);
       return;
     }
   }
@@ -293,12 +283,7 @@ void ForrestTomlinLu::stage(ScatteredVector& w, bool& listed, bool sparse, const
 void ForrestTomlinLu::solveL(ScatteredVector& w, bool& listed, bool sparse) const {
   if (l_col_index_.empty()) return;
   double* v = w.value.data();
-  auto step = [&](int j) {
-    const double wj = v[j];
-    if (wj == 0.0) return;
-    for (int t = l_col_start_[j], end = t + l_col_len_[j]; t < end; ++t)
-      v[l_col_index_[t]] -= l_col_value_[t] * wj;
-  };
+  auto step = [&](int j) { solve_work_ += spread(v, lColumns(), j, nullptr); };
   stage(w, listed, sparse, lColumns(), n_, step, [&](auto& f) {
     for (int j : l_nonempty_columns_) f(j);  // ascending
   });
@@ -309,13 +294,7 @@ void ForrestTomlinLu::solveL(ScatteredVector& w, bool& listed, bool sparse) cons
 // nothing to any row), then divides the others by their diagonal all at once.
 void ForrestTomlinLu::solveU(ScatteredVector& w, bool& listed, bool sparse) const {
   double* v = w.value.data();
-  auto step = [&](int k) {
-    if (v[k] == 0.0) return;
-    const double wk = v[k] * u_inverse_[k];
-    v[k] = wk;
-    for (int t = u_col_start_[k], end = t + u_col_len_[k]; t < end; ++t)
-      v[u_col_index_[t]] -= u_col_value_[t] * wk;
-  };
+  auto step = [&](int k) { solve_work_ += spread(v, uColumns(), k, u_inverse_.data()); };
   stage(w, listed, sparse, uColumns(), static_cast<int>(kDenseReachFraction * n_), step,
         [&](auto& f) {
           for (int place = static_cast<int>(spreading_order_.size()) - 1; place >= 0; --place)
@@ -328,13 +307,7 @@ void ForrestTomlinLu::solveU(ScatteredVector& w, bool& listed, bool sparse) cons
 // U^T w' = w, first pivot first: w_k /= u_kk, then row k spreads w_k to the columns right of it.
 void ForrestTomlinLu::solveUTransposed(ScatteredVector& w, bool& listed, bool sparse) const {
   double* v = w.value.data();
-  auto step = [&](int k) {
-    if (v[k] == 0.0) return;
-    const double wk = v[k] * u_inverse_[k];
-    v[k] = wk;
-    for (int t = u_row_start_[k], end = t + u_row_len_[k]; t < end; ++t)
-      v[u_row_index_[t]] -= u_row_value_[t] * wk;
-  };
+  auto step = [&](int k) { solve_work_ += spread(v, uRows(), k, u_inverse_.data()); };
   stage(w, listed, sparse, uRows(), static_cast<int>(kDenseReachFraction * n_), step,
         [&](auto& f) {
           for (int k : order_)
@@ -346,12 +319,7 @@ void ForrestTomlinLu::solveUTransposed(ScatteredVector& w, bool& listed, bool sp
 void ForrestTomlinLu::solveLTransposed(ScatteredVector& w, bool& listed, bool sparse) const {
   if (l_row_index_.empty()) return;
   double* v = w.value.data();
-  auto step = [&](int i) {
-    const double wi = v[i];
-    if (wi == 0.0) return;
-    for (int t = l_row_start_[i], end = t + l_row_len_[i]; t < end; ++t)
-      v[l_row_index_[t]] -= l_row_value_[t] * wi;
-  };
+  auto step = [&](int i) { solve_work_ += spread(v, lRows(), i, nullptr); };
   stage(w, listed, sparse, lRows(), n_, step, [&](auto& f) {
     for (auto it = l_nonempty_rows_.rbegin(); it != l_nonempty_rows_.rend(); ++it) f(*it);
   });
@@ -360,6 +328,7 @@ void ForrestTomlinLu::solveLTransposed(ScatteredVector& w, bool& listed, bool sp
 // y_{p_i} -= r_i^T y for i = 1..t (oldest first).
 void ForrestTomlinLu::applyRowEtas(ScatteredVector& w, bool listed) const {
   double* v = w.value.data();
+  solve_work_ += static_cast<long>(eta_index_.size());
   for (size_t e = 0; e < eta_pivot_.size(); ++e) {
     double s = 0.0;
     for (int t = eta_start_[e]; t < eta_start_[e + 1]; ++t) s += eta_value_[t] * v[eta_index_[t]];
@@ -376,6 +345,7 @@ void ForrestTomlinLu::applyRowEtasTransposed(ScatteredVector& w, bool listed) co
   for (int e = static_cast<int>(eta_pivot_.size()) - 1; e >= 0; --e) {
     const double wp = v[eta_pivot_[e]];
     if (wp == 0.0) continue;
+    solve_work_ += eta_start_[e + 1] - eta_start_[e];
     for (int t = eta_start_[e]; t < eta_start_[e + 1]; ++t) {
       const int j = eta_index_[t];
       if (listed && v[j] == 0.0) w.index.push_back(j);
@@ -386,17 +356,32 @@ void ForrestTomlinLu::applyRowEtasTransposed(ScatteredVector& w, bool listed) co
 
 // ---- solves ---------------------------------------------------------------------------------
 
+namespace {
+
+/// to[map[i]] := from[i] for the listed entries of `from`, listing them in `to` and clearing
+/// `from` (the moves into pivot space and out of it).
+void moveListed(ScatteredVector& from, ScatteredVector& to, const std::vector<int>& map) {
+  for (int i : from.index) {
+    const double v = from.value[i];
+    from.value[i] = 0.0;
+    if (v == 0.0) continue;
+    to.value[map[i]] = v;
+    to.index.push_back(map[i]);
+  }
+  from.index.clear();
+}
+
+/// x[slot[k]] := w[k] and w := 0: by w's list when it is current, else by one pass over all.
+void moveBack(ScatteredVector& w, ScatteredVector& x, const std::vector<int>& slot, bool listed) {
+  if (listed) moveListed(w, x, slot);
+  else moveOut(w, x, slot);
+}
+
+}  // namespace
+
 void ForrestTomlinLu::ftran(ScatteredVector& x, bool hyper_sparse, bool keep_spike) {
   ScatteredVector& w = w_;
-  for (int i : x.index) {  // w = P x (pivot space)
-    const double xi = x.value[i];
-    x.value[i] = 0.0;
-    if (xi == 0.0) continue;
-    const int k = pivot_of_row_[i];
-    w.value[k] = xi;
-    w.index.push_back(k);
-  }
-  x.index.clear();
+  moveListed(x, w, pivot_of_row_);  // w = P x (pivot space)
   bool listed = true;
   solveL(w, listed, hyper_sparse);
   applyRowEtas(w, listed);
@@ -406,49 +391,17 @@ void ForrestTomlinLu::ftran(ScatteredVector& x, bool hyper_sparse, bool keep_spi
     spike_valid_ = true;
   }
   solveU(w, listed, hyper_sparse);
-  if (listed) {
-    for (int k : w.index) {  // x = Q w (basis positions)
-      const double z = w.value[k];
-      w.value[k] = 0.0;
-      if (z == 0.0) continue;
-      const int pos = position_of_pivot_[k];
-      x.value[pos] = z;
-      x.index.push_back(pos);
-    }
-    w.index.clear();
-  } else {
-    moveOut(w, x, position_of_pivot_);
-  }
+  moveBack(w, x, position_of_pivot_, listed);  // x = Q w (basis positions)
 }
 
 void ForrestTomlinLu::btran(ScatteredVector& y, bool hyper_sparse) const {
   ScatteredVector& w = w_;
-  for (int pos : y.index) {  // w = Q^T y (pivot space)
-    const double yi = y.value[pos];
-    y.value[pos] = 0.0;
-    if (yi == 0.0) continue;
-    const int k = pivot_of_position_[pos];
-    w.value[k] = yi;
-    w.index.push_back(k);
-  }
-  y.index.clear();
+  moveListed(y, w, pivot_of_position_);  // w = Q^T y (pivot space)
   bool listed = true;
   solveUTransposed(w, listed, hyper_sparse);
   applyRowEtasTransposed(w, listed);
   solveLTransposed(w, listed, hyper_sparse);
-  if (listed) {
-    for (int k : w.index) {  // y = P^T w (rows of B)
-      const double z = w.value[k];
-      w.value[k] = 0.0;
-      if (z == 0.0) continue;
-      const int row = row_of_pivot_[k];
-      y.value[row] = z;
-      y.index.push_back(row);
-    }
-    w.index.clear();
-  } else {
-    moveOut(w, y, row_of_pivot_);
-  }
+  moveBack(w, y, row_of_pivot_, listed);  // y = P^T w (rows of B)
 }
 
 void ForrestTomlinLu::ftran(std::vector<double>& x, bool keep_spike) {
@@ -466,6 +419,88 @@ void ForrestTomlinLu::ftran(std::vector<double>& x, bool keep_spike) {
   solveU(w, listed, false);
   for (int k = 0; k < n_; ++k) x[position_of_pivot_[k]] = w.value[k];
   std::fill(w.value.begin(), w.value.end(), 0.0);
+}
+
+// The steps of ftran's plain loops (solveL, applyRowEtas, solveU), each on K vectors at once.
+template <int K>
+void ForrestTomlinLu::ftranInterleaved(ScatteredVector* const* xs, bool keep_spike) {
+  const int n = n_;
+  // multi_ is all zero between calls (its last pass below clears what it reads).
+  const std::size_t size = static_cast<std::size_t>(n) * K;
+  if (multi_.size() < size) multi_.assign(size, 0.0);
+  double* w = multi_.data();
+  for (int t = 0; t < K; ++t) {  // w_t = P x_t (pivot space)
+    ScatteredVector& x = *xs[t];
+    for (int i : x.index) {
+      w[pivot_of_row_[i] * K + t] = x.value[i];
+      x.value[i] = 0.0;
+    }
+    x.index.clear();
+  }
+  for (int j : l_nonempty_columns_) {  // L: column j spreads w_j to the rows below it
+    const double* wj = w + static_cast<std::size_t>(j) * K;
+    bool any = false;
+    for (int t = 0; t < K; ++t) any = any || wj[t] != 0.0;
+    if (!any) continue;
+    solve_work_ += l_col_len_[j];
+    double v[K];
+    for (int t = 0; t < K; ++t) v[t] = wj[t];
+    for (int e = l_col_start_[j], end = e + l_col_len_[j]; e < end; ++e) {
+      double* wi = w + static_cast<std::size_t>(l_col_index_[e]) * K;
+      const double l = l_col_value_[e];
+      for (int t = 0; t < K; ++t) wi[t] -= l * v[t];
+    }
+  }
+  solve_work_ += static_cast<long>(eta_index_.size());
+  for (std::size_t e = 0; e < eta_pivot_.size(); ++e) {  // y_p -= r^T y, oldest first
+    double sum[K] = {};
+    for (int t2 = eta_start_[e]; t2 < eta_start_[e + 1]; ++t2) {
+      const double* wi = w + static_cast<std::size_t>(eta_index_[t2]) * K;
+      for (int t = 0; t < K; ++t) sum[t] += eta_value_[t2] * wi[t];
+    }
+    double* wp = w + static_cast<std::size_t>(eta_pivot_[e]) * K;
+    for (int t = 0; t < K; ++t) wp[t] -= sum[t];
+  }
+  if (keep_spike) {
+    spike_.clear();
+    for (int k = 0; k < n; ++k) spike_.value[k] = w[static_cast<std::size_t>(k) * K];
+    spike_.rebuildIndex();
+    spike_valid_ = true;
+  }
+  for (int place = static_cast<int>(spreading_order_.size()) - 1; place >= 0; --place) {
+    const int k = spreading_order_[place];  // U: w_k /= u_kk, column k spreads to the rows above
+    if (k < 0) continue;
+    double* wk = w + static_cast<std::size_t>(k) * K;
+    bool any = false;
+    double v[K];
+    for (int t = 0; t < K; ++t) {
+      v[t] = wk[t] * u_inverse_[k];
+      wk[t] = v[t];
+      any = any || v[t] != 0.0;
+    }
+    if (!any) continue;
+    solve_work_ += u_col_len_[k];
+    for (int e = u_col_start_[k], end = e + u_col_len_[k]; e < end; ++e) {
+      double* wi = w + static_cast<std::size_t>(u_col_index_[e]) * K;
+      const double u = u_col_value_[e];
+      for (int t = 0; t < K; ++t) wi[t] -= u * v[t];
+    }
+  }
+  for (int k = 0; k < n; ++k) {  // the pivots without U entries, then x_t = Q w_t
+    const double scale = u_inverse_if_empty_[k];
+    const int pos = position_of_pivot_[k];
+    double* wk = w + static_cast<std::size_t>(k) * K;
+    for (int t = 0; t < K; ++t) {
+      xs[t]->value[pos] = wk[t] * scale;
+      wk[t] = 0.0;
+    }
+  }
+  for (int t = 0; t < K; ++t) xs[t]->rebuildIndex();
+}
+
+void ForrestTomlinLu::ftranDense(ScatteredVector* const* xs, int count, bool keep_spike) {
+  if (count == 2) ftranInterleaved<2>(xs, keep_spike);
+  else ftranInterleaved<3>(xs, keep_spike);
 }
 
 void ForrestTomlinLu::btran(std::vector<double>& y) const {

@@ -39,6 +39,7 @@
 /// \endcode
 #include <vector>
 
+#include "lp/depth_first_reach.hpp"
 #include "lp/scattered_vector.hpp"
 #include "lp/triangular_factors.hpp"
 
@@ -49,8 +50,8 @@ class ForrestTomlinLu {
   enum class Extract { Ok, KluFailed, TooDense };
   /// Copies and folds the factors of klu_factor's result (klu_symbolic*, klu_numeric*,
   /// klu_common*); `column_map` (or null) names the basis position of each column KLU factored.
-  /// The fold L~^{-1} F~ fills in where F meets large diagonal blocks (late bases of Netlib's
-  /// dfl001: 302,000 entries from 49,600 in U~ + F~). It stops with TooDense once U holds more
+  /// The fold L~^{-1} F~ fills in where F meets large diagonal blocks (up to several times the
+  /// entries of U~ + F~ on multicommodity flow bases). It stops with TooDense once U holds more
   /// than kFoldGrowth times the entries of U~ + F~ (diagonal included), and the caller takes
   /// the product form for this factorization.
   Extract extract(void* symbolic, void* numeric, void* common, const int* column_map = nullptr);
@@ -66,6 +67,11 @@ class ForrestTomlinLu {
   /// `keep_spike` the partially solved vector is kept for the next update().
   void ftran(ScatteredVector& x, bool hyper_sparse, bool keep_spike);
   void ftran(std::vector<double>& x, bool keep_spike);
+  /// x_t := B^{-1} x_t for `count` (2 or 3) vectors in one plain pass over L, the row etas and
+  /// U, for right-hand sides whose results are dense (every entry of the factors is read once
+  /// for all of them); the spike of xs[0] is kept when `keep_spike`. The results list their
+  /// nonzeros.
+  void ftranDense(ScatteredVector* const* xs, int count, bool keep_spike);
   /// y := B^{-T} y (indexed by basis positions on entry, by rows of B on return).
   void btran(ScatteredVector& y, bool hyper_sparse) const;
   void btran(std::vector<double>& y) const;
@@ -79,6 +85,9 @@ class ForrestTomlinLu {
   int updates() const { return static_cast<int>(eta_pivot_.size()); }
   /// Entries stored by the updates since extract() (row etas and new columns of U).
   long updateNonzeros() const { return update_nonzeros_; }
+  /// Entries of the factors the solves have visited so far (a deterministic clock of their
+  /// work: HiGHS's "synthetic clock").
+  long solveWork() const { return solve_work_; }
 
   /// A right-hand side denser than this fraction of m takes the plain loops.
   static constexpr double kDenseInputFraction = 0.1;
@@ -103,11 +112,12 @@ class ForrestTomlinLu {
   Graph uColumns() const { return {u_col_start_.data(), u_col_len_.data(), u_col_index_.data(), u_col_value_.data()}; }
   Graph uRows() const { return {u_row_start_.data(), u_row_len_.data(), u_row_index_.data(), u_row_value_.data()}; }
 
-  /// The pivots reached from the listed ones (depth-first search, as cs_reach in Davis 2006),
-  /// in topological order in reach_[top..n); returns top, or -1 (marks cleared) once more
-  /// than max_nodes are reached.
+  /// The pivots reached from the listed ones (lp/depth_first_reach.hpp), in topological order
+  /// in search_.reach[top..n); returns top, or -1 (marks cleared) once more than max_nodes are
+  /// reached.
   int reach(const Graph& g, const std::vector<int>& seeds, int max_nodes) const;
 
+  static long spread(double* v, const Graph& g, int k, const double* inverse);
   /// One triangular stage: `step(k)` on the reach of w's entries in g (topological order), or
   /// `plain(step)` over all pivots when the search does not pay (see the .cpp).
   template <class Step, class Plain>
@@ -129,6 +139,9 @@ class ForrestTomlinLu {
   /// orders from its columns, and no updates yet.
   void finishL();
   void finishU();
+  /// ftranDense for K vectors held interleaved in multi_ (entry k of vector t at k * K + t).
+  template <int K>
+  void ftranInterleaved(ScatteredVector* const* xs, bool keep_spike);
   void appendToRow(int i, int column, double value, int column_slot);
   void removeFromRow(int i, int column_slot);
 
@@ -161,13 +174,14 @@ class ForrestTomlinLu {
   std::vector<int> eta_pivot_, eta_start_{0}, eta_index_;
   std::vector<double> eta_value_;
   long update_nonzeros_ = 0;
+  mutable long solve_work_ = 0;
 
   ScatteredVector spike_;
   bool spike_valid_ = false;
   // Scratch (all zero / unmarked between calls).
   mutable ScatteredVector w_, scratch_;
-  mutable std::vector<char> mark_;
-  mutable std::vector<int> reach_, stack_, next_edge_;
+  std::vector<double> multi_;  ///< ftranDense's vectors, interleaved
+  mutable ReachScratch search_;
 };
 
 }  // namespace discern::lp

@@ -154,49 +154,40 @@ bool KluFactors::extract(void* symbolic_ptr, void* numeric_ptr, void* common_ptr
   }
   buildBlockGraph(f_cols_, pivot_of_row, ftran_graph_);
   buildBlockGraph(f_rows_, pivot_of_col, btran_graph_);
-  mark_.assign(blocks, 0);
-  reach_.resize(blocks);
-  stack_.resize(blocks);
-  next_edge_.resize(blocks);
+  search_.resize(blocks);
   return true;
 }
 
-// (D M) z = P b by blocks, last to first; z_k lives in slot P(k) of x. In block k, L_k then U_k
-// by column scatters:  L: for j ascending,  z_i -= l_ij z_j (i > j);
-//                      U: for j descending, z_j /= u_jj, z_i -= u_ij z_j (i < j);
-// then the entries of F in block k's columns. A block of one pivot (the usual case in simplex
-// bases: slacks and triangular parts) has no L or U entries.
-inline void KluFactors::ftranBlock(int b, double* x) const {
-  const int* slot = row_of_pivot_.data();
+// Block b's step of FTRAN (forward) or BTRAN. FTRAN solves (D M) z = P b by blocks, last to
+// first (z_k lives in slot P(k) of x): in block k, L_k then U_k by column scatters,
+//     L: for j ascending,  z_i -= l_ij z_j (i > j);   U: for j descending, z_j /= u_jj,
+//     z_i -= u_ij z_j (i < j),
+// then the entries of F in block k's columns. BTRAN solves (D M)^T u = Q^T c by blocks, first
+// to last (u_k in slot Q(k) of y): U_k^T then L_k^T by row scatters,
+//     U^T: for i ascending, u_i /= u_ii, u_j -= u_ij u_i (j > i);   L^T: for i descending,
+//     u_j -= l_ij u_i (j < i),
+// then the rows of F in block k (the result is y = P^T u). A block of one pivot (the usual case
+// in simplex bases: slacks and triangular parts) has no L or U entries.
+inline void KluFactors::solveBlock(int b, double* x, bool forward) const {
+  const int* slot = (forward ? row_of_pivot_ : col_of_pivot_).data();
   const int k1 = block_start_[b], k2 = block_start_[b + 1];
   if (k2 - k1 == 1) {
-    scatterColumn(f_cols_, k1, divideByPivot(x[slot[k1]], k1), x);
-    return;
+    divideByPivot(x[slot[k1]], k1);
+  } else {
+    const Compressed& ascending = forward ? l_cols_ : u_rows_;
+    const Compressed& descending = forward ? u_cols_ : l_rows_;
+    for (int k = k1; k < k2; ++k)
+      scatterColumn(ascending, k, forward ? x[slot[k]] : divideByPivot(x[slot[k]], k), x);
+    for (int k = k2 - 1; k >= k1; --k)
+      scatterColumn(descending, k, forward ? divideByPivot(x[slot[k]], k) : x[slot[k]], x);
   }
-  for (int j = k1; j < k2; ++j) scatterColumn(l_cols_, j, x[slot[j]], x);
-  for (int j = k2 - 1; j >= k1; --j) scatterColumn(u_cols_, j, divideByPivot(x[slot[j]], j), x);
-  for (int j = k1; j < k2; ++j) scatterColumn(f_cols_, j, x[slot[j]], x);
-}
-
-// (D M)^T u = Q^T c by blocks, first to last; u_k lives in slot Q(k) of y. In block k, U_k^T
-// then L_k^T by row scatters:  U^T: for i ascending, u_i /= u_ii, u_j -= u_ij u_i (j > i);
-//                              L^T: for i descending, u_j -= l_ij u_i (j < i);
-// then the rows of F in block k. The result is y = P^T u.
-inline void KluFactors::btranBlock(int b, double* y) const {
-  const int* slot = col_of_pivot_.data();
-  const int k1 = block_start_[b], k2 = block_start_[b + 1];
-  if (k2 - k1 == 1) {
-    scatterColumn(f_rows_, k1, divideByPivot(y[slot[k1]], k1), y);
-    return;
-  }
-  for (int i = k1; i < k2; ++i) scatterColumn(u_rows_, i, divideByPivot(y[slot[i]], i), y);
-  for (int i = k2 - 1; i >= k1; --i) scatterColumn(l_rows_, i, y[slot[i]], y);
-  for (int i = k1; i < k2; ++i) scatterColumn(f_rows_, i, y[slot[i]], y);
+  const Compressed& f = forward ? f_cols_ : f_rows_;
+  for (int k = k1; k < k2; ++k) scatterColumn(f, k, x[slot[k]], x);
 }
 
 void KluFactors::ftran(std::vector<double>& x_vector, std::vector<double>& out) const {
   double* x = x_vector.data();
-  for (int b = static_cast<int>(block_start_.size()) - 2; b >= 0; --b) ftranBlock(b, x);
+  for (int b = static_cast<int>(block_start_.size()) - 2; b >= 0; --b) solveBlock(b, x, true);
   const int n = n_;
   const int* slot = row_of_pivot_.data();
   for (int k = 0; k < n; ++k) out[col_of_pivot_[k]] = x[slot[k]];
@@ -234,7 +225,7 @@ void KluFactors::ftran2(std::vector<double>& x1_vector, std::vector<double>& x2_
 void KluFactors::btran(std::vector<double>& y_vector, std::vector<double>& out) const {
   double* y = y_vector.data();
   const int blocks = static_cast<int>(block_start_.size()) - 1;
-  for (int b = 0; b < blocks; ++b) btranBlock(b, y);
+  for (int b = 0; b < blocks; ++b) solveBlock(b, y, false);
   const int n = n_;
   const int* slot = col_of_pivot_.data();
   for (int k = 0; k < n; ++k) out[row_of_pivot_[k]] = y[slot[k]];
@@ -265,43 +256,14 @@ void KluFactors::buildBlockGraph(const Compressed& f, const std::vector<int>& pi
   }
 }
 
-// Depth-first search without recursion (as cs_reach in Davis 2006, "Direct Methods for Sparse
-// Linear Systems", ch. 3): a block is finished when all blocks it points to are; finished
-// blocks are put from the back of reach_ to the front, so reach_[top..blocks) lists every
-// block before the blocks it points to (reverse postorder = topological order).
+// lp/depth_first_reach.hpp on the block graph; a block weighs its pivots.
 int KluFactors::reach(const BlockGraph& graph, const std::vector<int>& block_of_slot,
                       const std::vector<int>& slots, int max_pivots) const {
-  const int blocks = static_cast<int>(block_start_.size()) - 1;
-  int top = blocks;
-  int pivots = 0;  // in the finished blocks
-  for (int s : slots) {
-    const int root = block_of_slot[s];
-    if (mark_[root]) continue;
-    mark_[root] = 1;
-    next_edge_[root] = graph.start[root];
-    int depth = 0;
-    stack_[0] = root;
-    while (depth >= 0) {
-      const int b = stack_[depth];
-      if (next_edge_[b] < graph.start[b + 1]) {
-        const int c = graph.index[next_edge_[b]++];
-        if (!mark_[c]) {
-          mark_[c] = 1;
-          next_edge_[c] = graph.start[c];
-          stack_[++depth] = c;
-        }
-      } else {
-        --depth;
-        reach_[--top] = b;
-        pivots += block_start_[b + 1] - block_start_[b];
-      }
-    }
-    if (pivots > max_pivots) {  // too dense to pay: unmark and let the plain loop run
-      for (int t = top; t < blocks; ++t) mark_[reach_[t]] = 0;
-      return -1;
-    }
-  }
-  return top;
+  return depthFirstReach(
+      search_, static_cast<int>(block_start_.size()) - 1, slots,
+      [&](int s) { return block_of_slot[s]; }, [&](int b) { return graph.start[b]; },
+      [&](int b) { return graph.start[b + 1]; }, [&](int t) { return graph.index[t]; },
+      [&](int b) { return block_start_[b + 1] - block_start_[b]; }, max_pivots);
 }
 
 void KluFactors::solve(ScatteredVector& x, ScatteredVector& work, bool forward,
@@ -322,9 +284,9 @@ void KluFactors::solve(ScatteredVector& x, ScatteredVector& work, bool forward,
   if (top < 0) {
     // Plain loop over all blocks, then the permutation pass over all pivots.
     if (forward)
-      for (int b = blocks - 1; b >= 0; --b) ftranBlock(b, v);
+      for (int b = blocks - 1; b >= 0; --b) solveBlock(b, v, true);
     else
-      for (int b = 0; b < blocks; ++b) btranBlock(b, v);
+      for (int b = 0; b < blocks; ++b) solveBlock(b, v, false);
     // (Every slot is written and listed; the list grows only past nonzeros: no branch.)
     work.index.resize(n);
     int* listed = work.index.data();
@@ -341,10 +303,9 @@ void KluFactors::solve(ScatteredVector& x, ScatteredVector& work, bool forward,
     // Numeric on the reached blocks in topological order: each block's step, then the
     // permutation of its pivots into work (clearing x on the way).
     for (int t = top; t < blocks; ++t) {
-      const int b = reach_[t];
-      mark_[b] = 0;
-      if (forward) ftranBlock(b, v);
-      else btranBlock(b, v);
+      const int b = search_.reach[t];
+      search_.mark[b] = 0;
+      solveBlock(b, v, forward);
       // Every block that feeds b came before it: b's values are final.
       for (int k = block_start_[b]; k < block_start_[b + 1]; ++k) {
         const double z = v[in_slot[k]];

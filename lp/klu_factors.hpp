@@ -46,6 +46,7 @@
 /// \endcode
 #include <vector>
 
+#include "lp/depth_first_reach.hpp"
 #include "lp/scattered_vector.hpp"
 
 namespace discern::lp {
@@ -113,16 +114,15 @@ class KluFactors {
   static void scatterColumn2(const Compressed& m, int k, double v1, double* x1, double v2,
                              double* x2);
   double divideByPivot(double& z, int k) const;
-  void ftranBlock(int b, double* x) const;  ///< block b's step of FTRAN (file comment)
-  void btranBlock(int b, double* y) const;  ///< block b's step of BTRAN
+  void solveBlock(int b, double* x, bool forward) const;  ///< block b's step of FTRAN or BTRAN
   /// Edges between blocks: block b points to index[start[b] .. start[b+1]).
   struct BlockGraph {
     std::vector<int> start, index;
   };
   void buildBlockGraph(const Compressed& f, const std::vector<int>& pivot_of_slot,
                        BlockGraph& graph) const;
-  /// The blocks reached from those of the listed slots (depth-first search, Gilbert & Peierls
-  /// 1988), in topological order, into reach_[top..blocks); returns top, or -1 (marks cleared)
+  /// The blocks reached from those of the listed slots (lp/depth_first_reach.hpp), in
+  /// topological order, into search_.reach[top..blocks); returns top, or -1 (marks cleared)
   /// once the reached blocks hold more than max_pivots pivots.
   int reach(const BlockGraph& graph, const std::vector<int>& block_of_slot,
             const std::vector<int>& slots, int max_pivots) const;
@@ -143,8 +143,7 @@ class KluFactors {
   std::vector<int> block_of_position_;  ///< block of the pivot of basis position k
   BlockGraph ftran_graph_, btran_graph_;
   // Scratch of the depth-first search (all marks 0 between calls).
-  mutable std::vector<char> mark_;
-  mutable std::vector<int> reach_, stack_, next_edge_;
+  mutable ReachScratch search_;
 };
 
 }  // namespace discern::lp

@@ -16,20 +16,18 @@ namespace discern::lp {
 ///                 row gives the chosen row's weight exactly, and a weight 9 times off starts
 ///                 a new reference framework (Forrest & Goldfarb 1992, Sec. 5);
 ///   Dantzig:      w_r = 1.
-/// Devex saves the FTRAN, a fifth of an iteration on the one-region detection LPs (same
-/// iterations within 5%, 10-30% faster there), but on Netlib it takes more iterations (pilot87
-/// 14,551 against 9,978), with every cost set to zero up to 8 times as many (pilot87 30,236
-/// against 3,852), and leaves pilot without costs unsolved at 20 s (steepest edge: 4,698
-/// iterations), so steepest edge is the default.
+/// Devex saves the FTRAN but its approximate weights choose worse rows: more iterations on most
+/// LPs, and far more when the costs are zero (where every row ties on the objective), so steepest
+/// edge is the default.
 enum class DualPricing { SteepestEdge, Devex, Dantzig };
 
 /// The simplex method of a cold start (from the slack basis). Warm starts (a basis from an
 /// earlier solve, changed bounds) always continue with the dual simplex.
 ///   Dual:   dual phase 1 if needed, dual phase 2 (pricing: DualPricing), primal clean-up.
 ///   Primal: primal phase 1 (sum of infeasibilities, lp/primal_phase1.hpp), then primal phase 2
-///           (lp/primal_simplex.hpp). Its iterations need no dual steepest edge FTRAN, which on
-///           large staircase LPs (the detection LPs of discrimination/ at hundreds of steps)
-///           costs a third of a dual iteration; on most other LPs the dual is faster.
+///           (lp/primal_simplex.hpp). Its iterations need no dual steepest edge FTRAN, whose
+///           tau = B^{-1} rho_r is dense on long staircase LPs (the detection LPs of
+///           discrimination/); on most other LPs the dual is faster.
 enum class Algorithm { Dual, Primal };
 /// The start of a cold dual simplex (lp/superbasic_push.hpp): every column at a bound (Off), the
 /// columns without cost whose bounds hold 0 at 0 when that is far less infeasible (Auto), or

@@ -95,6 +95,7 @@ void MarkowitzLu::load(int n, const int* start, const int* index, const double* 
       c_slot_[t] = slot;
     }
   active_nnz_ = static_cast<long>(c_row_.size());
+  work_ = 2 * active_nnz_;
   active_columns_ = active_rows_ = n;
   columns_.reset(n);
   rows_.reset(n);
@@ -281,6 +282,7 @@ void MarkowitzLu::eliminate(int p, int q) {
     removeFromRow(i, c_slot_[t]);
   }
   const int l_last = static_cast<int>(l_row_.size());
+  work_ += c_len_[q] + r_len_[p];
   active_nnz_ -= c_len_[q] + r_len_[p] - 1;
   --active_columns_;
   --active_rows_;
@@ -297,6 +299,7 @@ void MarkowitzLu::eliminate(int p, int q) {
     u_col_.push_back(j);
     u_val_.push_back(u);
     if (l_last > l_first) {
+      work_ += c_len_[j] + (l_last - l_first);
       ++stamp_;
       for (int t2 = c_start_[j], end = t2 + c_len_[j]; t2 < end; ++t2) {
         const int i = c_row_[t2];
@@ -375,6 +378,7 @@ void MarkowitzLu::eliminateDense() {
   std::vector<int> place(n_, -1);
   for (int r = 0; r < dr; ++r) place[perm[r]] = r;
   dense_.assign(static_cast<std::size_t>(dr) * dc, 0.0);
+  work_ += static_cast<long>(dr) * dc;
   for (int c = 0; c < dc; ++c) {
     const int j = cols[c];
     double* col = dense_.data() + static_cast<std::size_t>(c) * dr;
@@ -407,6 +411,7 @@ void MarkowitzLu::eliminateDense() {
       l_row_.push_back(perm[r]);
       l_val_.push_back(col[r]);
     }
+    work_ += static_cast<long>(dr - k) * (dc - c);
     for (int c2 = c + 1; c2 < dc; ++c2) {
       double* other = dense_.data() + static_cast<std::size_t>(c2) * dr;
       const double u = other[k];

@@ -71,6 +71,9 @@ class MarkowitzLu {
   /// pivot.
   const std::vector<int>& dependentColumns() const { return dependent_columns_; }
   const std::vector<int>& unpivotedRows() const { return unpivoted_rows_; }
+  /// Entries the last factorize() visited (loading, elimination, the dense tail): its work in
+  /// the unit of ForrestTomlinLu::solveWork.
+  long work() const { return work_; }
 
  private:
   void load(int n, const int* start, const int* index, const double* value);
@@ -130,6 +133,7 @@ class MarkowitzLu {
   std::vector<int> in_pivot_column_, seen_;
   int stamp_ = 0;
   long active_nnz_ = 0;        ///< entries of the active submatrix
+  long work_ = 0;
   int active_columns_ = 0, active_rows_ = 0;
   std::vector<double> dense_;  ///< the dense tail, by column
   const SolveBudget* budget_ = nullptr;

@@ -18,51 +18,41 @@ void PostsolveStack::emptyRow(int row) { records_.push_back({Kind::EmptyRow, row
 
 void PostsolveStack::freeRow(int row) { records_.push_back({Kind::FreeRow, row}); }
 
-void PostsolveStack::fixedColumn(int col, double value, double cost, BasisStatus status,
-                                 const LineEntries& entries) {
-  Record r{Kind::FixedColumn};
-  r.col = col;
-  r.value = value;
-  r.cost = cost;
-  r.status = status;
+void PostsolveStack::push(Record r, const LineEntries& entries) {
   r.first = store(entries);
   r.last = static_cast<int>(entries_.size());
   records_.push_back(r);
 }
 
-void PostsolveStack::pushBoundRecord(Kind kind, int row, int col, double value,
-                                     bool lower_from_row, bool upper_from_row, bool fixed_after) {
-  Record r{kind, row, col, value};
-  r.lower_from_row = lower_from_row;
-  r.upper_from_row = upper_from_row;
-  r.fixed_after = fixed_after;
-  records_.push_back(r);
+void PostsolveStack::fixedColumn(int col, double value, double cost, BasisStatus status,
+                                 const LineEntries& entries) {
+  push({.kind = Kind::FixedColumn, .col = col, .value = value, .cost = cost, .status = status},
+       entries);
 }
 
 void PostsolveStack::singletonRow(int row, int col, double coef, bool lower_from_row,
                                   bool upper_from_row, bool fixed_after,
                                   const LineEntries& column) {
-  pushBoundRecord(Kind::SingletonRow, row, col, coef, lower_from_row, upper_from_row, fixed_after);
-  records_.back().first = store(column);
-  records_.back().last = static_cast<int>(entries_.size());
+  push({.kind = Kind::SingletonRow, .row = row, .col = col, .value = coef,
+        .lower_from_row = lower_from_row, .upper_from_row = upper_from_row,
+        .fixed_after = fixed_after},
+       column);
 }
 
 void PostsolveStack::freeColumnSingleton(int row, int col, double coef, double dual,
                                          double s_value, bool s_at_lower,
                                          const LineEntries& others) {
-  Record r{Kind::FreeColumnSingleton, row, col, coef};
-  r.dual = dual;
-  r.s_value = s_value;
-  r.s_at_lower = s_at_lower;
-  r.first = store(others);
-  r.last = static_cast<int>(entries_.size());
-  records_.push_back(r);
+  push({.kind = Kind::FreeColumnSingleton, .row = row, .col = col, .value = coef, .dual = dual,
+        .s_value = s_value, .s_at_lower = s_at_lower},
+       others);
 }
 
 void PostsolveStack::parallelRow(int kept, int removed, double lambda, bool lower_from_removed,
                                  bool upper_from_removed, bool fixed_after) {
-  pushBoundRecord(Kind::ParallelRow, kept, removed, lambda, lower_from_removed, upper_from_removed,
-                  fixed_after);
+  push({.kind = Kind::ParallelRow, .row = kept, .col = removed, .value = lambda,
+        .lower_from_row = lower_from_removed, .upper_from_row = upper_from_removed,
+        .fixed_after = fixed_after},
+       {});
 }
 
 void PostsolveStack::substitution(const Substitution& s, const LineEntries& row,

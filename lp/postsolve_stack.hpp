@@ -161,7 +161,7 @@ class PostsolveStack {
     ForcingRow
   };
   struct Record {
-    Kind kind;
+    Kind kind = Kind::EmptyRow;
     int row = -1;
     int col = -1;        ///< the column; for a parallel row: the removed row
     double value = 0.0;  ///< column value (fixed column), coefficient or lambda (rows)
@@ -191,9 +191,8 @@ class PostsolveStack {
   int store(const LineEntries& entries);
   /// sum_t a_t y_{r_t} over entries_[first, last).
   double dot(int first, int last, const std::vector<double>& y) const;
-  /// A record of a row that gave bounds (singleton row: x_k's; parallel row: the joined row's).
-  void pushBoundRecord(Kind kind, int row, int col, double value, bool lower_from_row,
-                       bool upper_from_row, bool fixed_after);
+  /// Appends the record with its entries.
+  void push(Record r, const LineEntries& entries);
   void undoFixedColumn(const Record& r, LpSolution& sol) const;
   void undoSingletonRow(const Record& r, LpSolution& sol) const;
   void undoFreeColumnSingleton(const Record& r, LpSolution& sol) const;

@@ -408,16 +408,9 @@ Step Reducer::doubletonEquation(int i) {
     if (lower != cl_[k]) lower = upper;
     else upper = lower;
   }
-  Substitution s;
-  s.row = i;
-  s.eliminated = j;
-  s.coef = aj;
-  s.rhs = b;
-  s.kept = k;
-  s.coef_kept = ak;
-  s.lower_from_eliminated = lower > cl_[k];
-  s.upper_from_eliminated = upper < cu_[k];
-  s.fixed_after = lower == upper;
+  const Substitution s{.row = i, .eliminated = j, .coef = aj, .rhs = b, .kept = k,
+                       .coef_kept = ak, .lower_from_eliminated = lower > cl_[k],
+                       .upper_from_eliminated = upper < cu_[k], .fixed_after = lower == upper};
   substitute(s);
   cl_[k] = lower;
   cu_[k] = upper;
@@ -450,12 +443,7 @@ Step Reducer::freeColumnSubstitution(int j) {
     best_coef = a_.value(e);
   }
   if (best < 0 || !impliedFree(j, -1)) return Step::None;
-  Substitution s;
-  s.row = best;
-  s.eliminated = j;
-  s.coef = best_coef;
-  s.rhs = rl_[best];
-  substitute(s);
+  substitute({.row = best, .eliminated = j, .coef = best_coef, .rhs = rl_[best]});
   ++stats_.free_column_substitutions;
   return Step::Reduced;
 }

@@ -242,4 +242,6 @@ SimplexOutcome PrimalPhase1::run() {
   }
 }
 
+const std::vector<double>& PrimalPhase1::farkasRow() const { return farkas_; }
+
 }  // namespace discern::lp

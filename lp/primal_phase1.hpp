@@ -6,13 +6,9 @@
 /// with the nonbasic variables at their bounds (so they are always feasible).
 ///
 /// The first phase of lp::Algorithm::Primal (lp_options.hpp), from the slack basis. Its
-/// iterations need no dual steepest edge update, whose FTRAN of tau = B^{-1} rho_r is dense (20%
-/// of m) on long staircase LPs. On the one-region detection LPs of discern_discrimination_bench
-/// (--regions 1 --length 1200 --lateral 0.05, feasibility LPs) `discern solve F` took
-///     T = 200 (3,984 rows):  dual 0.061 s, 1,473 iterations;  primal 0.069 s, 1,451 iterations
-///     T = 400 (7,984 rows):  dual 0.302 s, 3,273 iterations;  primal 0.214 s, 3,268 iterations
-///     T = 800 (15,984 rows): dual 1.019 s, 7,012 iterations;  primal 0.675 s, 6,748 iterations
-/// (solve time without reading). On Netlib the dual is faster, and the default.
+/// iterations need no dual steepest edge update, whose FTRAN of tau = B^{-1} rho_r is dense on
+/// long staircase LPs (the feasibility LPs of discrimination/'s detection problems, where the
+/// sum of infeasibilities is the whole objective). Elsewhere the dual is faster, and the default.
 ///
 /// One iteration (Maros 2003, "Computational Techniques of the Simplex Method", ch. 9):
 ///   costs      c_i = -1 (x_i < l_i), +1 (x_i > u_i), 0 (feasible) for the basic variables;
@@ -41,9 +37,9 @@
 /// decides the LP.
 #include <vector>
 
-#include "lp/dual_simplex.hpp"
 #include "lp/primal_devex_pricing.hpp"
 #include "lp/simplex_state.hpp"
+#include "lp/solve_budget.hpp"
 
 namespace discern::lp {
 
@@ -58,7 +54,7 @@ class PrimalPhase1 {
 
   /// After run() returned Infeasible: the row multipliers y = B^{-T} c_B of the scaled problem,
   /// a Farkas certificate in the convention of DualSimplex::farkasRow (lp_result.hpp).
-  const std::vector<double>& farkasRow() const { return farkas_; }
+  const std::vector<double>& farkasRow() const;
 
  private:
   /// One breakpoint of w along the step: basic position `row` reaches `bound` at step t.

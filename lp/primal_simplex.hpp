@@ -12,21 +12,19 @@
 #include <vector>
 
 #include "lp/basis_cycle_detector.hpp"
-#include "lp/dual_simplex.hpp"
 #include "lp/primal_devex_pricing.hpp"
 #include "lp/simplex_state.hpp"
+#include "lp/solve_budget.hpp"
 
 namespace discern::lp {
 
 class PrimalSimplex {
  public:
   PrimalSimplex(SimplexState& state, const Options& options, SolveBudget& budget);
-
   /// Requires a primal feasible basis (within tolerance). Returns Optimal, Unbounded (with a
-  /// ray, see primalRay()), or a limit / NumericalTrouble.
+  /// ray, see primalRay()), or a limit / NumericalTrouble. After Unbounded, primalRay() is the
+  /// direction over the n structural variables of the scaled problem.
   SimplexOutcome run();
-
-  /// After Unbounded: the direction over the n structural variables of the scaled problem.
   const std::vector<double>& primalRay() const { return ray_; }
 
  private:

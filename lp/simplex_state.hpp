@@ -73,11 +73,11 @@ class SimplexState {
   /// The statuses; with `with_weights` also the dual steepest edge weights, when current.
   Basis exportBasis(bool with_weights = false) const;
 
-  /// Time for a fresh factorization: the update count reached `interval`, or the updates
-  /// stored grew past `eta_ratio` times the size of the LU factors (then every FTRAN/BTRAN pays more
-  /// for the etas than a refactorization would cost, amortized).
+  /// Time for a fresh factorization: the update count reached `interval`, the updates have
+  /// cost the solves more than a factorization costs (BasisFactorization::refactorizationPays),
+  /// or the updates stored grew past `eta_ratio` times the size of the LU factors.
   bool refactorDue(int interval, double eta_ratio) const {
-    return updates_since_refactor >= interval ||
+    return updates_since_refactor >= interval || factor.refactorizationPays() ||
            (updates_since_refactor > 0 &&
             factor.etaNonzeros() > eta_ratio * (factor.factorNonzeros() + m));
   }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <utility>
 
 #include "core/error.hpp"
 #include "lp/lp_problem.hpp"
@@ -438,31 +440,28 @@ void checkBounds(double lower, double upper) {
 }
 }  // namespace
 
+// A column x_j = C_j x'_j of the scaled LP has the bounds [l, u] / C_j; the logical of row i,
+// s = -R_i (A x)_i, has the bounds [-R_i u, -R_i l].
 void Solver::setColumnBounds(int col, double lower, double upper) {
   checkBounds(lower, upper);
   Impl& s = *impl_;
   s.problem.col_lower.at(col) = lower;
   s.problem.col_upper.at(col) = upper;
-  if (s.loaded) {
-    s.lp.problem.col_lower[col] = lower;
-    s.lp.problem.col_upper[col] = upper;
-    s.lp.state.lower[col] = lower / s.lp.col_scale[col];
-    s.lp.state.upper[col] = upper / s.lp.col_scale[col];
-  }
+  if (!s.loaded) return;
+  std::tie(s.lp.problem.col_lower[col], s.lp.problem.col_upper[col]) = std::pair{lower, upper};
+  const double scale = s.lp.col_scale[col];
+  std::tie(s.lp.state.lower[col], s.lp.state.upper[col]) = std::pair{lower / scale, upper / scale};
 }
 
 void Solver::setRowBounds(int row, double lower, double upper) {
   checkBounds(lower, upper);
   Impl& s = *impl_;
-  s.problem.row_lower.at(row) = lower;
-  s.problem.row_upper.at(row) = upper;
-  if (s.loaded) {
-    s.lp.problem.row_lower[row] = lower;
-    s.lp.problem.row_upper[row] = upper;
-    const int v = s.lp.state.n + row;
-    s.lp.state.lower[v] = -upper * s.lp.row_scale[row];
-    s.lp.state.upper[v] = -lower * s.lp.row_scale[row];
-  }
+  std::tie(s.problem.row_lower.at(row), s.problem.row_upper.at(row)) = std::pair{lower, upper};
+  if (!s.loaded) return;
+  std::tie(s.lp.problem.row_lower[row], s.lp.problem.row_upper[row]) = std::pair{lower, upper};
+  const int v = s.lp.state.n + row;
+  const double scale = s.lp.row_scale[row];
+  std::tie(s.lp.state.lower[v], s.lp.state.upper[v]) = std::pair{-upper * scale, -lower * scale};
 }
 
 void Solver::setCost(int col, double cost) {
