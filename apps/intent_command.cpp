@@ -1,10 +1,12 @@
 #include "apps/intent_command.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "apps/cli_options.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/intent/intent_report.hpp"
 #include "core/error.hpp"
@@ -18,9 +20,9 @@ std::vector<int> parseStates(const std::string& text) {
   while (start <= text.size()) {
     const std::size_t pos = text.find(',', start);
     const std::string name = text.substr(start, pos == std::string::npos ? std::string::npos : pos - start);
-    const int k = name == "p_x" ? 0 : name == "v_x" ? 1 : name == "p_y" ? 2 : name == "v_y" ? 3 : -1;
-    if (k < 0) throw core::InputError("intent: --split-states takes p_x, v_x, p_y, v_y (comma-separated), got '" + name + "'");
-    out.push_back(k);
+    const auto it = std::find(intent::kStateNames.begin(), intent::kStateNames.end(), name);
+    if (it == intent::kStateNames.end()) throw core::InputError("intent: --split-states takes p_x, v_x, p_y, v_y (comma-separated), got '" + name + "'");
+    out.push_back(static_cast<int>(it - intent::kStateNames.begin()));
     if (pos == std::string::npos) break;
     start = pos + 1;
   }
@@ -60,8 +62,11 @@ CLI::App* IntentCommand::attach(CLI::App& app) {
   sub->add_option("--t-max", o.t_max, "largest T of the detection searches")->capture_default_str();
   sub->add_option("--formulation", formulation_, "SOS-1 (paper) or big-M mode selection")->check(CLI::IsMember({"sos1", "bigm"}))->capture_default_str();
   sub->add_option("--online-window", window_, "invalidation windows: all (data so far) or sliding")->check(CLI::IsMember({"all", "sliding"}))->capture_default_str();
-  sub->add_option("--milp-time-limit", o.milp_time_limit, "seconds per MILP (a limit gives 'unknown', never a proof)")->capture_default_str();
-  sub->add_option("--export-mps", o.export_mps_dir, "write every MILP as MPS into this folder");
+  addTimeLimitOption(*sub, o.milp_time_limit, "seconds per MILP (a limit gives 'unknown', never a proof)",
+                     "--milp-time-limit")
+      ->capture_default_str();
+  sub->add_option("--export-mps", o.export_mps_dir,
+                  "write the detection MILPs at T and T - 1 of every pair and N as MPS, with answers.csv, into this folder");
   sub->add_option("--threads", o.threads, "worker threads")->capture_default_str();
   sub->add_flag("--no-figures", no_figures_, "skip the gnuplot figures");
   sub->add_flag("--quiet", quiet_, "no progress lines");
@@ -82,6 +87,7 @@ int IntentCommand::run() {
   intent::IntentRun run = intent::runIntentPipeline(o);
   const intent::ReportSummary s = intent::writeIntentReport(run);
   std::printf("%s", s.text.c_str());
+  for (const std::string& f : s.failures) std::fprintf(stderr, "discern: error: %s\n", f.c_str());
   if (!run.figure_error.empty()) {
     std::fprintf(stderr, "discern: error: %s\n", run.figure_error.c_str());
     return kExitFailure;  // the tables are written; the figures are missing

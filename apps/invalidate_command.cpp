@@ -1,9 +1,6 @@
 #include "apps/invalidate_command.hpp"
 
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -12,9 +9,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "abstraction/csv.hpp"
+#include "apps/cli_options.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/inclusion_model_json.hpp"
+#include "core/csv_table.hpp"
 #include "core/error.hpp"
 #include "discrimination/invalidation.hpp"
 
@@ -24,45 +22,27 @@ namespace dd = discern::discrimination;
 
 namespace {
 
-/// The trajectory CSV: header names, then one row of numbers per step ("" = not measured).
+/// The trajectory CSV: header names, then one row of numbers per step (NaN: not measured).
 struct TrajectoryCsv {
   std::vector<std::string> header;
+  long header_line = 0;
   std::vector<std::vector<double>> rows;
 };
 
 TrajectoryCsv readTrajectoryCsv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw core::InputError(path, 0, {}, "cannot open file");
+  core::CsvOptions options;
+  options.skip_comments = false;
+  core::CsvReader table(path, options);
   TrajectoryCsv csv;
-  std::string line;
-  long number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    std::vector<std::string> cells = abstraction::splitCsvLine(line, ',');
-    if (csv.header.empty()) {
-      csv.header = cells;
-      continue;
-    }
-    if (cells.size() != csv.header.size())
-      throw core::InputError(path, number, {},
-                             fmt::format("{} fields, the header has {}", cells.size(), csv.header.size()));
-    std::vector<double> row(cells.size(), std::numeric_limits<double>::quiet_NaN());
-    for (std::size_t k = 0; k < cells.size(); ++k) {
-      const std::string& c = cells[k];
-      if (c.find_first_not_of(" \t") == std::string::npos) continue;  // not measured
-      char* end = nullptr;
-      const double v = std::strtod(c.c_str(), &end);
-      if (end == c.c_str() || std::string(end).find_first_not_of(" \t") != std::string::npos ||
-          !std::isfinite(v))
-        throw core::InputError(path, number, csv.header[k], "not a finite number: '" + c + "'");
-      row[k] = v;
-    }
+  csv.header = table.header();
+  csv.header_line = table.headerLine();
+  while (table.next()) {
+    std::vector<double> row(csv.header.size(), std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t k = 0; k < row.size(); ++k)
+      if (!table.empty(static_cast<int>(k))) row[k] = table.number(static_cast<int>(k));  // empty: not measured
     csv.rows.push_back(std::move(row));
   }
-  if (csv.header.empty()) throw core::InputError(path, 1, {}, "no header line");
-  if (csv.rows.empty()) throw core::InputError(path, 2, {}, "no data rows");
+  if (csv.rows.empty()) throw core::InputError(path, 0, {}, "no data rows");
   return csv;
 }
 
@@ -74,7 +54,7 @@ dd::Matrix outputsFor(const dd::InclusionModel& m, const TrajectoryCsv& csv, con
     for (std::size_t c = 0; c < csv.header.size(); ++c)
       if (csv.header[c] == m.output_names[k]) col = c;
     if (col == csv.header.size())
-      throw core::InputError(path, 1, m.output_names[k],
+      throw core::InputError(path, csv.header_line, m.output_names[k],
                              "missing column (output of model " + m.name + ")");
     for (std::size_t t = 0; t < csv.rows.size(); ++t) y(static_cast<long>(t), k) = csv.rows[t][col];
   }
@@ -97,8 +77,7 @@ CLI::App* InvalidateCommand::attach(CLI::App& app) {
       ->check(CLI::IsMember({"sos1", "bigm", "hull", "auto"}));
   sub->add_option("--threads", s.threads, "models checked in parallel (0 = one per core)")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--time-limit", s.time_limit, "seconds per MILP (a hit keeps the model consistent)")
-      ->check(CLI::PositiveNumber);
+  addTimeLimitOption(*sub, s.time_limit, "seconds per MILP (a hit keeps the model consistent; default: none)");
   sub->add_flag("--json", s.json, "print one JSON object");
   sub->add_flag("--quiet", s.quiet, "no progress on stderr");
   sub->footer(std::string(kExitCodeHelp));
@@ -136,9 +115,17 @@ int InvalidateCommand::run() const {
     for (std::size_t l = 0; l < models.size(); ++l) {
       double seconds = 0.0;
       for (const dd::SolveRecord& rec : results[l].records[0]) seconds += rec.build_seconds + rec.solve_seconds;
-      list.push_back({{"name", models[l].name}, {"flags", results[l].flags[0]},
-                      {"t_max", results[l].t_max[0] < 0 ? nlohmann::json() : nlohmann::json(results[l].t_max[0])},
-                      {"solves", results[l].records[0].size()}, {"seconds", seconds}});
+      const dd::OnlineResult& r = results[l];
+      nlohmann::json verdicts = nlohmann::json::array(), domain = nlohmann::json::array();
+      for (std::size_t t = 0; t < N; ++t) {
+        verdicts.push_back(dd::shortName(r.verdicts[0][t]));
+        domain.push_back(dd::toString(r.domain[0][t]));
+      }
+      list.push_back({{"name", models[l].name}, {"flags", r.flags[0]},
+                      {"t_max", r.t_max[0] < 0 ? nlohmann::json() : nlohmann::json(r.t_max[0])},
+                      {"reason", r.t_max[0] < 0 ? nlohmann::json() : nlohmann::json(dd::shortName(r.reason[0]))},
+                      {"verdicts", verdicts}, {"domain", domain},
+                      {"solves", r.records[0].size()}, {"seconds", seconds}});
     }
     nlohmann::json out{{"models_file", s.models}, {"trajectory", s.trajectory}, {"steps", N},
                        {"window", s.all_data ? nlohmann::json("all") : nlohmann::json(s.window)},
@@ -146,17 +133,25 @@ int InvalidateCommand::run() const {
     std::printf("%s\n", out.dump(2).c_str());
     return rc;
   }
+  // Per step and model: the flag (1 consistent, 0 invalidated) with the reason of a 0, and
+  // where the step stands against the model's domain.
   fmt::print("{:>6}", "t");
-  for (const dd::InclusionModel& m : models) fmt::print(" {:>12}", m.name);
+  for (const dd::InclusionModel& m : models) fmt::print(" {:>14} {:>8}", m.name, "domain");
   fmt::print("\n");
   for (std::size_t t = 0; t < N; ++t) {
     fmt::print("{:>6}", t);
-    for (std::size_t l = 0; l < models.size(); ++l) fmt::print(" {:>12}", results[l].flags[0][t]);
+    for (std::size_t l = 0; l < models.size(); ++l) {
+      const int flag = results[l].flags[0][t];
+      const std::string cell = flag ? "1" : fmt::format("0 {}", dd::shortName(results[l].verdicts[0][t]));
+      fmt::print(" {:>14} {:>8}", cell, dd::toString(results[l].domain[0][t]));
+    }
     fmt::print("\n");
   }
   for (std::size_t l = 0; l < models.size(); ++l) {
     if (results[l].t_max[0] < 0) fmt::print("{}: never invalidated\n", models[l].name);
-    else fmt::print("{}: invalidated at t_max = {}\n", models[l].name, results[l].t_max[0]);
+    else
+      fmt::print("{}: invalidated at t_max = {}: {}\n", models[l].name, results[l].t_max[0],
+                 dd::toString(results[l].reason[0]));
   }
   return rc;
 }

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/log.hpp"
+#include "lp/iteration_report.hpp"
 
 namespace discern::lp {
 
@@ -361,6 +362,7 @@ DualSimplex::IterationEnd DualSimplex::iterate(int r, bool& fresh) {
   s_.x[q] += theta_p;
   updateWeights(r, alpha_rq);
   changeBasis(r, q, delta > 0, bound);
+  if (opt_.on_iteration) reportIteration(opt_, s_, budget_.iterations, method_, q, leaving, theta_p);
   fresh = !s_.factor.update(r);
   if (fresh) refactorAndRecompute();
   else ++s_.updates_since_refactor;
@@ -428,7 +430,9 @@ SimplexOutcome DualSimplex::runPhase1() {
   for (int v = 0; v < nv; ++v)
     if (s_.position[v] < 0 && s_.at[v] == NonbasicAt::Zero) s_.at[v] = NonbasicAt::Lower;
   // The edge weights depend on B only, not on the bounds: phase 2 goes on with them.
+  method_ = IterationInfo::Method::DualPhase1;
   SimplexOutcome out = runPhase2();
+  method_ = IterationInfo::Method::DualPhase2;
   s_.lower = lower;
   s_.upper = upper;
   // The auxiliary problem is feasible (0 is in every box): "infeasible" is numerical failure.

@@ -1,41 +1,45 @@
 #include "apps/intent/intent_pipeline.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <utility>
 
 #include <fmt/format.h>
 
+#include "apps/exported_answers.hpp"
 #include "apps/intent/highd_reader.hpp"
 #include "core/error.hpp"
+#include "core/stopwatch.hpp"
 #include "discrimination/vehicle_model.hpp"
 
 namespace discern::apps::intent {
 namespace dd = discern::discrimination;
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
 /// Progress on stderr: "[intent] stage: what (elapsed 12.3 s)".
 class Progress {
  public:
-  explicit Progress(const IntentOptions& o) : fn_(o.progress), t0_(Clock::now()) {}
+  explicit Progress(const IntentOptions& o) : fn_(o.progress) {}
   void operator()(const std::string& stage, const std::string& what) const {
-    if (fn_) fn_(fmt::format("[intent {:7.1f} s] {}: {}", since(t0_), stage, what));
+    if (fn_) fn_(fmt::format("[intent {:7.1f} s] {}: {}", watch_.seconds(), stage, what));
   }
 
  private:
   std::function<void(const std::string&)> fn_;
-  Clock::time_point t0_;
+  core::Stopwatch watch_;
 };
 
-struct StageTimer {
-  IntentRun& run;
-  std::string name;
-  Clock::time_point t0 = Clock::now();
-  ~StageTimer() { run.stages.push_back({name, since(t0)}); }
+/// Adds the seconds of a stage to run.stages when the scope ends.
+class StageTimer {
+ public:
+  StageTimer(IntentRun& run, std::string name) : run_(run), name_(std::move(name)) {}
+  ~StageTimer() { run_.stages.push_back({name_, watch_.seconds()}); }
+
+ private:
+  IntentRun& run_;
+  std::string name_;
+  core::Stopwatch watch_;
 };
 
 void loadData(IntentRun& run, const Progress& progress) {
@@ -96,17 +100,17 @@ void buildAbstractions(IntentRun& run, const Progress& progress) {
     run.samples[i] = buildSamples(run.split.train[i], o.noise);
     const IntentSamples& s = run.samples[i];
     const std::vector<double> nx(s.q_noise_x.begin(), s.q_noise_x.end()), nc(s.q_noise_c.begin(), s.q_noise_c.end());
-    auto& f = run.functions[i];
-    f[0] = buildFunctionData("a_x", kFxInputs, s.fx, nx, o.abstraction);
-    f[1] = buildFunctionData("a_y", kFxInputs, s.fy, nx, o.abstraction);
-    f[2] = buildFunctionData("p_y", kFcInputs, s.fc, nc, o.abstraction);
-    for (int k = 0; k < 3; ++k) {
-      for (int n : o.regions) addPwa(f[k], n, o.abstraction);
-      if (k == 2) widenBands(f[k], o.noise.py_relation);
+    IntentFunctions& f = run.functions[i];
+    f.a_x = buildFunctionData("a_x", kFxInputs, s.fx, nx, o.abstraction);
+    f.a_y = buildFunctionData("a_y", kFxInputs, s.fy, nx, o.abstraction);
+    f.p_y = buildFunctionData("p_y", kFcInputs, s.fc, nc, o.abstraction);
+    for (FunctionModel* g : f.all()) {
+      for (int n : o.regions) addPwa(*g, n, o.abstraction);
+      if (g == &f.p_y) widenBands(*g, o.noise.py_relation);
       progress("abstraction", fmt::format("{} {}: {} -> {} points, L = {:.4g}, band at N={} {:.3g}, soundness {:.2g}",
-                                          intentName(static_cast<Intent>(i)), f[k].name, f[k].raw.size(),
-                                          f[k].merged_points, f[k].lipschitz, o.regions.back(), f[k].band_mean.back(),
-                                          f[k].soundness.back().max_violation));
+                                          intentName(static_cast<Intent>(i)), g->name, g->raw.size(),
+                                          g->data.merged_points, g->data.lipschitz, o.regions.back(), g->band_mean.back(),
+                                          g->soundness.back().max_violation));
     }
   }
 }
@@ -116,8 +120,8 @@ void noiseBoxes(IntentRun& run) {
   const IntentOptions& o = run.options;
   for (int i = 0; i < kIntents; ++i) {
     double a_max = 0.0;
-    for (int k = 0; k < 2; ++k) {
-      const auto& raw = run.functions[i][k].raw;
+    for (const FunctionModel* f : {&run.functions[i].a_x, &run.functions[i].a_y}) {
+      const abstraction::SampleSet& raw = f->raw;
       for (std::size_t j = 0; j < raw.size(); ++j) a_max = std::max(a_max, std::fabs(raw.p(j)) + raw.epsP(j));
     }
     const double w_pos = o.w_pos >= 0 ? o.w_pos : 0.5 * o.w_pos_factor * a_max * run.dt * run.dt;
@@ -137,8 +141,39 @@ dd::DetectOptions detectOptions(const IntentOptions& o) {
   d.threads = o.threads;
   d.horizon.formulation = o.formulation;
   d.horizon.time_limit = o.milp_time_limit;
-  d.horizon.export_mps_dir = o.export_mps_dir;
   return d;
+}
+
+/// --export-mps: the detection MILPs at T and T - 1 of every pair and N (T infeasible, T - 1
+/// feasible when T is minimal), in the big-M form (which every MPS reader takes) and, when the
+/// searches use it, the SOS-1 form, and answers.csv with discern's answers, for outside solvers.
+void exportDetection(IntentRun& run, const std::vector<std::pair<int, int>>& pairs) {
+  const IntentOptions& o = run.options;
+  std::vector<ExportedAnswer> rows;
+  std::vector<dd::Formulation> forms{dd::Formulation::BigM};
+  if (o.formulation != dd::Formulation::BigM) forms.push_back(o.formulation);
+  for (std::size_t n = 0; n < o.regions.size(); ++n)
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      const dd::PairResult& d = run.pairs[p].detect[n];
+      if (!d.detected) continue;
+      dd::HorizonOptions h = detectOptions(o).horizon;
+      h.export_mps_dir = o.export_mps_dir;
+      h.export_tag = fmt::format("N{}", o.regions[n]);
+      const auto& m = run.models[n];
+      for (const dd::Formulation form : forms)
+        for (int T : {d.T - 1, d.T}) {
+          if (T < 1) continue;
+          h.formulation = form;
+          dd::SolveRecord rec = dd::exportDetectionMilp(m[pairs[p].first], m[pairs[p].second], T, h);
+          rec.answer = dd::Feasibility::Unknown;  // discern's answer at T from the search, if tried
+          for (const dd::SolveRecord& tried : d.tries)
+            if (tried.T == T && tried.answer != dd::Feasibility::Unknown) rec.answer = tried.answer;
+          if (T == d.T - 1 && d.minimal) rec.answer = dd::Feasibility::Feasible;
+          run.exported.push_back(rec.mps_file);
+          rows.push_back({rec, m[pairs[p].first].name + "/" + m[pairs[p].second].name, h.export_tag});
+        }
+    }
+  writeExportedAnswers(o.export_mps_dir, rows);
 }
 
 void detection(IntentRun& run, const Progress& progress) {
@@ -160,6 +195,7 @@ void detection(IntentRun& run, const Progress& progress) {
                                             res[p].minimal ? "minimal" : "not proven minimal", res[p].seconds));
     }
   }
+  if (!o.export_mps_dir.empty()) exportDetection(run, pairs);
   dd::DetectOptions dt = d;
   dt.threads = 1;
   for (std::size_t n = 0; n < o.regions.size(); ++n)
@@ -188,58 +224,100 @@ void invalidation(IntentRun& run, const Progress& progress) {
       on.T = static_cast<int>(w->x.size());
       on.threads = o.threads;
       on.horizon = detectOptions(o).horizon;
-      const auto t0 = Clock::now();
+      const core::Stopwatch watch;
       dd::OnlineResult r = dd::runOnline(std::vector<dd::InclusionModel>(m.begin(), m.end()), y, on);
-      tr.seconds.push_back(since(t0));
+      tr.seconds.push_back(watch.seconds());
       int at = 0;
       for (int l = 0; l < kIntents; ++l)
         if (l != i) at = r.t_max[l] < 0 || at < 0 ? -1 : std::max(at, r.t_max[l]);
       tr.identified_at.push_back(at);
       progress("invalidation", fmt::format("N={} test trajectory of model {}: t_max = {}, own model {}, {:.2f} s",
                                            o.regions[n], intentModel(tr.intent), at,
-                                           r.t_max[i] < 0 ? "consistent" : "INVALIDATED", tr.seconds.back()));
+                                           r.t_max[i] < 0 ? "consistent"
+                                                          : fmt::format("invalidated ({})", dd::toString(r.reason[i])),
+                                           tr.seconds.back()));
       tr.result.push_back(std::move(r));
     }
     run.online.push_back(std::move(tr));
   }
 }
 
-int stepsOutside(const dd::InclusionModel& m, const IntentWindow& w) {
-  int out = 0;
-  for (const State& x : w.x) {
-    dd::Vector v(4);
-    v << x[0], x[1], x[2], x[3];
-    bool in = false;
-    for (const dd::StateRegion& r : m.regions)
-      if (((r.S * v).array() <= r.beta.array() + 1e-9).all()) in = true;
-    out += in ? 0 : 1;
+/// The verdict of a held-out trajectory of intent `own` (Identification).
+std::string verdictOf(const std::vector<dd::Judgement>& judged, int own) {
+  switch (judged[static_cast<std::size_t>(own)].verdict) {
+    case dd::Verdict::Consistent: break;
+    case dd::Verdict::OutsideDomain: return "outside";
+    case dd::Verdict::InconsistentDynamics: return "wrong";
   }
-  return out;
+  int left = 0;
+  for (const dd::Judgement& j : judged) left += j.verdict == dd::Verdict::Consistent ? 1 : 0;
+  return left == 1 ? "correct" : "ambiguous";
+}
+
+Identification identify(const IntentRun& run, const IntentWindow& w, int i) {
+  const IntentOptions& o = run.options;
+  Identification id;
+  id.window = static_cast<std::size_t>(&w - run.windows.data());
+  id.intent = static_cast<Intent>(i);
+  const dd::Matrix y = windowOutputs(w);
+  const dd::HorizonOptions h = detectOptions(o).horizon;
+  for (std::size_t n = 0; n < o.regions.size(); ++n) {
+    const auto& m = run.models[n];
+    const std::vector<dd::Judgement> judged =
+        dd::judgeModels(std::vector<dd::InclusionModel>(m.begin(), m.end()), y, h, dd::DomainCheckOptions{});
+    std::vector<int> valid;
+    std::array<dd::Verdict, kIntents> reasons{};
+    std::array<int, kIntents> inside{}, edge{}, outside{};
+    int covering = 0;
+    for (int l = 0; l < kIntents; ++l) {
+      const dd::Judgement& j = judged[static_cast<std::size_t>(l)];
+      if (j.verdict == dd::Verdict::Consistent) valid.push_back(l);
+      reasons[l] = j.verdict;
+      inside[l] = j.inside, edge[l] = j.edge, outside[l] = j.outside;
+      covering += j.inside == static_cast<int>(y.rows()) ? 1 : 0;
+    }
+    id.verdict.push_back(verdictOf(judged, i));
+    id.failure_step.push_back(id.verdict.back() == "wrong" ? dd::firstInvalidatingStep(m[i], y, h) : -1);
+    id.valid.push_back(std::move(valid));
+    id.reasons.push_back(reasons);
+    id.inside.push_back(inside);
+    id.edge.push_back(edge);
+    id.outside.push_back(outside);
+    id.covering.push_back(covering);
+  }
+  return id;
+}
+
+/// Per N and model: the held-out steps inside its domain (its own intent's, and all).
+void coverage(IntentRun& run) {
+  const std::size_t N = run.options.regions.size();
+  run.coverage.assign(N, {});
+  for (const Identification& id : run.identification) {
+    const long steps = static_cast<long>(run.windows[id.window].x.size());
+    for (std::size_t n = 0; n < N; ++n)
+      for (int l = 0; l < kIntents; ++l) {
+        Coverage& c = run.coverage[n][l];
+        c.all_steps += steps;
+        c.all_inside += id.inside[n][l];
+        if (static_cast<int>(id.intent) != l) continue;
+        c.own_steps += steps;
+        c.own_inside += id.inside[n][l];
+        c.own_edge += id.edge[n][l];
+        c.own_outside += id.outside[n][l];
+      }
+  }
 }
 
 void identification(IntentRun& run, const Progress& progress) {
-  const IntentOptions& o = run.options;
   std::size_t done = 0, total = 0;
   for (int i = 0; i < kIntents; ++i) total += run.split.test[i].size();
   for (int i = 0; i < kIntents; ++i)
     for (const IntentWindow* w : run.split.test[i]) {
-      Identification id;
-      id.window = static_cast<std::size_t>(w - run.windows.data());
-      id.intent = static_cast<Intent>(i);
-      const dd::Matrix y = windowOutputs(*w);
-      for (std::size_t n = 0; n < o.regions.size(); ++n) {
-        const auto& m = run.models[n];
-        const std::vector<int> valid =
-            dd::findModels(std::vector<dd::InclusionModel>(m.begin(), m.end()), y, detectOptions(o).horizon);
-        const bool own = std::find(valid.begin(), valid.end(), i) != valid.end();
-        id.valid.push_back(valid);
-        id.verdict.push_back(!own ? "wrong" : valid.size() == 1 ? "correct" : "ambiguous");
-        id.steps_outside.push_back(stepsOutside(m[i], *w));
-      }
-      run.identification.push_back(std::move(id));
+      run.identification.push_back(identify(run, *w, i));
       ++done;
       if (done % 5 == 0 || done == total) progress("identification", fmt::format("{} / {} test trajectories", done, total));
     }
+  coverage(run);
 }
 
 }  // namespace
@@ -255,9 +333,9 @@ dd::InclusionModel buildIntentModel(const IntentRun& run, int i, std::size_t n) 
   dd::VehicleModelSpec spec;
   spec.name = intentName(static_cast<Intent>(i));
   spec.dt = run.dt;
-  spec.fx = &run.functions[i][0].pwa[n];
-  spec.fy = &run.functions[i][1].pwa[n];
-  spec.fc = &run.functions[i][2].pwa[n];
+  spec.fx = &run.functions[i].a_x.pwa[n];
+  spec.fy = &run.functions[i].a_y.pwa[n];
+  spec.fc = &run.functions[i].p_y.pwa[n];
   spec.fx_inputs = kFxInputs;
   spec.fy_inputs = kFxInputs;
   spec.fc_inputs = kFcInputs;

@@ -32,6 +32,7 @@
 #include "benchmarks/netlib/peer_solvers.hpp"
 #include "benchmarks/netlib/process_runner.hpp"
 #include "benchmarks/netlib/reference_optima.hpp"
+#include "benchmarks/support/shifted_geomean.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/model.hpp"
@@ -276,13 +277,6 @@ OurRun solveAsProgram(const Problem& problem, double time_limit, const std::stri
   return run;
 }
 
-double shiftedGeometricMean(const std::vector<double>& seconds) {
-  if (seconds.empty()) return 0.0;
-  double sum = 0.0;
-  for (double t : seconds) sum += std::log(std::max(0.0, t) + kShift);
-  return std::exp(sum / static_cast<double>(seconds.size())) - kShift;
-}
-
 std::string formatError(const std::optional<double>& err) {
   return err ? fmt::format("{:.1e}", *err) : std::string("-");
 }
@@ -439,7 +433,7 @@ bool runProblem(const Problem& problem, const Settings& s, const bench::Referenc
 void printSummary(int solved, std::size_t problems, const std::vector<double>& our_seconds,
                   const std::vector<PeerColumn>& peers, const std::vector<std::string>& notes,
                   bool relax) {
-  const double our_sgm = shiftedGeometricMean(our_seconds);
+  const double our_sgm = bench::shiftedGeometricMean(our_seconds, kShift);
   double total = 0.0;
   for (double t : our_seconds) total += t;
   const std::string criterion = relax ? std::string("within the reference's precision")
@@ -448,7 +442,7 @@ void printSummary(int solved, std::size_t problems, const std::vector<double>& o
   fmt::print("shifted geometric mean of seconds (shift {} s): discern {:.4f}  (total {:.2f} s)\n",
              kShift, our_sgm, total);
   for (const auto& pc : peers) {
-    const double sgm = shiftedGeometricMean(pc.seconds);
+    const double sgm = bench::shiftedGeometricMean(pc.seconds, kShift);
     double peer_total = 0.0;
     for (double t : pc.seconds) peer_total += t;
     fmt::print("  {:<5} sgm {:.4f}  (total {:.2f} s, {} / {} optimal {});  ratio discern/{} = "

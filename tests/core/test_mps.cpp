@@ -15,8 +15,10 @@
 
 #include "core/error.hpp"
 #include "core/mps.hpp"
+#include "same_model.hpp"
 
 using namespace discern::core;
+using discern::test::requireSameModel;
 namespace fs = std::filesystem;
 
 namespace {
@@ -59,43 +61,6 @@ int row(const Model& m, const std::string& name) {
   auto i = m.findRow(name);
   REQUIRE(i.has_value());
   return *i;
-}
-
-std::string sanitized(std::string s) {
-  for (char& c : s)
-    if (c == ' ') c = '_';
-  return s;
-}
-
-/// Everything of two models must agree; b's names are a's with blanks replaced by '_'.
-void requireSameModel(const Model& a, const Model& b) {
-  REQUIRE(a.numRows() == b.numRows());
-  REQUIRE(a.numColumns() == b.numColumns());
-  CHECK(a.sense() == b.sense());
-  CHECK(a.objectiveConstant() == b.objectiveConstant());
-  CHECK(sanitized(a.objectiveName()) == b.objectiveName());
-  CHECK(a.colLower() == b.colLower());
-  CHECK(a.colUpper() == b.colUpper());
-  CHECK(a.cost() == b.cost());
-  CHECK(a.types() == b.types());
-  CHECK(a.rowLower() == b.rowLower());
-  CHECK(a.rowUpper() == b.rowUpper());
-  std::vector<std::string> columns = a.columnNames(), rows = a.rowNames();
-  for (auto& n : columns) n = sanitized(n);
-  for (auto& n : rows) n = sanitized(n);
-  CHECK(columns == b.columnNames());
-  CHECK(rows == b.rowNames());
-  CHECK(a.matrix().start == b.matrix().start);
-  CHECK(a.matrix().index == b.matrix().index);
-  CHECK(a.matrix().value == b.matrix().value);
-  REQUIRE(a.sosSets().size() == b.sosSets().size());
-  for (std::size_t k = 0; k < a.sosSets().size(); ++k) {
-    CHECK(a.sosSets()[k].type == b.sosSets()[k].type);
-    CHECK(a.sosSets()[k].name == b.sosSets()[k].name);
-    CHECK(a.sosSets()[k].columns == b.sosSets()[k].columns);
-    CHECK(a.sosSets()[k].weights == b.sosSets()[k].weights);
-    CHECK(a.sosSets()[k].priority == b.sosSets()[k].priority);
-  }
 }
 
 std::vector<std::string> filesIn(const std::string& dir, const std::string& suffix) {
@@ -423,9 +388,97 @@ TEST_CASE("fixed-column MPS: blanks inside names and blank set names (fixture fi
   CHECK(m.matrix().nonzeros() == 4);
 }
 
+TEST_CASE("fixed-column MPS reads to the same model as its free-format twin", "[mps]") {
+  // The twin spells each name with '_' for the blank and names every set: requireSameModel
+  // compares names with blanks read as '_'.
+  requireSameModel(readMps(kFixtures + "/fixed_spaces.mps"),
+                   readMps(kFixtures + "/fixed_spaces_free.mps"));
+}
+
+namespace {
+/// fixed_spaces.mps with line `line` (1-based) replaced by `text`.
+std::string fixedSpacesWith(int line, const std::string& text) {
+  std::ifstream in(kFixtures + "/fixed_spaces.mps");
+  std::string out, l;
+  for (int k = 1; std::getline(in, l); ++k) out += (k == line ? text : l) + "\n";
+  return out;
+}
+
+/// requireError, and the error also names the column.
+void requireErrorAt(const std::string& text, long line, long column, const std::string& field,
+                    const std::string& words) {
+  requireError(text, line, field, words);
+  try {
+    readMpsString(text, "case.mps");
+  } catch (const InputError& e) {
+    CHECK(e.column() == column);
+    CHECK(std::string(e.what()).find("case.mps:" + std::to_string(line) + ":" +
+                                     std::to_string(column) + ":") != std::string::npos);
+  }
+}
+}  // namespace
+
+// A number field is a number from its first character to its last, in both readings of a line:
+// what the free split rejects is never read as a shorter number by the fixed columns.
+TEST_CASE("MPS numbers: the whole field, within the range of double", "[mps][errors]") {
+  const std::string head = "NAME e\nROWS\n N obj\n L c\nCOLUMNS\n x obj 1 c 1\n";  // lines 1-6
+  SECTION("free lines (not of fixed layout) report the free reading") {
+    // 1e400 ends at column 37, past field 4 (25-36): cut there it would read as 1e40.
+    requireError(head + "RHS\n    RHS       c                   1e400\nENDATA\n", 8, "value",
+                 "bad number '1e400' (out of the range of double)");
+    requireError(head + "RHS\n    RHS       c                 3.0.1\nENDATA\n", 8, "value",
+                 "bad number '3.0.1'");
+    requireError(head + " y c 1e-400\nENDATA\n", 7, "value", "out of the range of double");
+    requireError(head + " y c -1e309\nENDATA\n", 7, "value", "out of the range of double");
+    requireError(head + "BOUNDS\n UP BND x 2.5e\nENDATA\n", 8, "value", "bad number '2.5e'");
+    requireError(head + "RANGES\n RNG c 0x10\nENDATA\n", 8, "value", "bad number '0x10'");
+  }
+  SECTION("fixed lines: a value running past its field is an error naming the column") {
+    // Line 15 of fixed_spaces.mps is "              LIM 1               4.   LIM 2 ...".
+    requireErrorAt(fixedSpacesWith(15, "              LIM 1               4.00000000001"), 15,
+                   37, "fixed columns",
+                   "'4.00000000001' (columns 35-47) runs past field 4 (columns 25-36)");
+    requireErrorAt(fixedSpacesWith(13, "    Y TWO     BAL              -1e400"), 13, 37,
+                   "fixed columns", "'-1e400' (columns 32-37) runs past field 4");
+    requireErrorAt(fixedSpacesWith(13, "    Y TWO     BAL                -1.0.1"), 13, 37,
+                   "fixed columns", "'-1.0.1' (columns 34-39) runs past field 4");
+    // Text after the last field of a section, or in a field the section does not use.
+    requireErrorAt(fixedSpacesWith(6, " L  LIM 1    x"), 6, 14, "fixed columns",
+                   "'x' at column 14 lies outside the fixed MPS fields (columns 2-3, 5-12)");
+    requireErrorAt(fixedSpacesWith(21, " MI           Y TWO                 7"), 21, 37,
+                   "fixed columns",
+                   "'7' at column 37 lies outside the fixed MPS fields (columns 2-3, 5-12, "
+                   "15-22, 25-36)");
+    requireErrorAt(
+        fixedSpacesWith(16, "              COST               -3.                          junk"),
+        16, 63, "fixed columns", "'junk' at column 63 lies outside the fixed MPS fields");
+  }
+  SECTION("fixed lines: a value inside its field must parse as a whole") {
+    requireError(fixedSpacesWith(13, "    Y TWO     BAL            -1e400"), 13, "value",
+                 "bad number '-1e400' (out of the range of double)");
+    requireError(fixedSpacesWith(13, "    Y TWO     BAL            -1.0.1"), 13, "value",
+                 "bad number '-1.0.1'");
+    requireError(fixedSpacesWith(13, "    Y TWO     BAL            -1 0"), 13, "value",
+                 "bad number '-1 0'");
+  }
+  SECTION("values that fill their field exactly still read") {
+    const Model m = readMpsString(fixedSpacesWith(13, "    Y TWO     BAL       -1.000000000"));
+    CHECK(coefficient(m, row(m, "BAL"), col(m, "Y TWO")) == -1.0);
+  }
+}
+
+TEST_CASE("MPS quadratic sections are rejected", "[mps][errors]") {
+  const std::string head = "NAME e\nROWS\n N obj\n L c\nCOLUMNS\n x obj 1 c 1\n";  // lines 1-6
+  for (const char* section : {"QUADOBJ", "QMATRIX", "QSECTION"})
+    requireError(head + section + "\n x x 1\nENDATA\n", 7, "section",
+                 "quadratic objectives are not supported (" + std::string(section) + " section)");
+  requireError(head + "QCMATRIX c\n x x 1\nENDATA\n", 7, "section",
+               "quadratic constraints are not supported");
+}
+
 // Sizes from the Netlib index (netlib.org/lp/data/readme): rows including the objective,
 // columns, nonzeros including the objective row.
-TEST_CASE("the five fixed-format Netlib files", "[mps][netlib]") {
+TEST_CASE("the five fixed-format Netlib files", "[mps][netlib][netlib-data]") {
   struct Size {
     const char* name;
     int rows, cols, nonzeros;
@@ -540,7 +593,8 @@ TEST_CASE("errors name the file, the line and the field", "[mps][errors]") {
   SECTION("file ends before ENDATA") { requireError(head, 6, "ENDATA", "before ENDATA"); }
 }
 
-TEST_CASE("a missing file and a truncated gzip file give InputError", "[mps][errors]") {
+TEST_CASE("a missing file and a truncated gzip file give InputError",
+          "[mps][errors][netlib-data]") {
   const std::string missing = kFixtures + "/no_such_file.mps";
   try {
     readMps(missing);
@@ -564,7 +618,8 @@ TEST_CASE("a missing file and a truncated gzip file give InputError", "[mps][err
 
 // ---- whole test sets ----------------------------------------------------------------------------
 
-TEST_CASE("every Netlib file reads and survives read -> write -> read unchanged", "[mps][netlib]") {
+TEST_CASE("every Netlib file reads and survives read -> write -> read unchanged",
+          "[mps][netlib][netlib-data]") {
   const auto files = filesIn(kData + "/netlib", ".mps.gz");
   REQUIRE(files.size() >= 70);
   int renamed = 0;
@@ -583,7 +638,7 @@ TEST_CASE("every Netlib file reads and survives read -> write -> read unchanged"
 }
 
 TEST_CASE("every MIPLIB 3 file matches the row/column/integer counts of OPTIMA.txt",
-          "[mps][miplib]") {
+          "[mps][miplib][miplib3-data]") {
   std::ifstream optima(kData + "/miplib3/OPTIMA.txt");
   REQUIRE(optima.good());
   std::map<std::string, std::array<int, 3>> counts;  // name -> rows, cols, int
@@ -612,7 +667,7 @@ TEST_CASE("every MIPLIB 3 file matches the row/column/integer counts of OPTIMA.t
   }
 }
 
-TEST_CASE("the SOS files sos1a.mps and sos2a.mps", "[mps][sos]") {
+TEST_CASE("the SOS files sos1a.mps and sos2a.mps", "[mps][sos][sos-data]") {
   const Model a = readMps(kData + "/sos/sos1a.mps");
   CHECK(a.name() == "SOS1A");
   CHECK(a.sense() == ObjectiveSense::Maximize);
@@ -721,7 +776,7 @@ TEST_CASE("writer: blanks in names become '_', collisions get a suffix", "[mps][
 }
 
 TEST_CASE("writeMps: gzip by suffix, temporary file renamed, nothing left on failure",
-          "[mps][writer]") {
+          "[mps][writer][netlib-data]") {
   const fs::path dir = fs::temp_directory_path() / ("discern_test_mps_write_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -845,9 +900,9 @@ TEST_CASE("LP format: errors name the file, the line and the field", "[lp][error
   requireLpError("Minimize\n x\n", 2, "End", "before End");
 }
 
-// Sizes from the comments of /work/shared/data/sos/OPTIMA.txt; tpesc's "6695 rows" count the
+// Sizes from the comments of sos/OPTIMA.txt; tpesc's "6695 rows" count the
 // 6630 SOS1 sets as constraints (65 linear rows + 6630).
-TEST_CASE("LP format: the SOS test files", "[lp][sos]") {
+TEST_CASE("LP format: the SOS test files", "[lp][sos][sos-data]") {
   struct Expect {
     const char* file;
     ObjectiveSense sense;
@@ -935,7 +990,8 @@ void requireOnlyInputErrors(const std::string& text, int count, unsigned seed, P
 }
 }  // namespace
 
-TEST_CASE("randomly damaged files give InputError, never a crash", "[mps][lp][errors]") {
+TEST_CASE("randomly damaged files give InputError, never a crash",
+          "[mps][lp][errors][netlib-data][sos-data]") {
   std::string afiro = writeMpsString(readMps(kData + "/netlib/afiro.mps.gz"));
   requireOnlyInputErrors(afiro, 1500, 1, [](const std::string& t) { readMpsString(t); });
   std::ifstream fixed(kFixtures + "/fixed_spaces.mps");

@@ -11,6 +11,8 @@
 #include "lp/dual_simplex.hpp"
 #include "lp/lp_problem.hpp"
 #include "lp/simplex_state.hpp"
+#include "slack_basis_start.hpp"
+#include "tests/support/test_data.hpp"
 
 using namespace discern;
 using core::kInf;
@@ -18,24 +20,18 @@ using core::kInf;
 namespace {
 
 lp::LpProblem netlib(const std::string& name) {
-  return lp::LpProblem::fromModel(
-      core::readMps(std::string(DISCERN_DATA_DIR) + "/netlib/" + name + ".mps.gz"));
+  return lp::LpProblem::fromModel(core::readMps(test::netlibFile(name)));
 }
 
 /// Loads `problem` into `state` and runs `iterations` dual simplex iterations (phase 1 first if
 /// the slack basis is dual infeasible) without cost perturbation and without refactorization,
 /// so that the DSE weights and the factors carry their updates.
 void runDualIterations(const lp::LpProblem& problem, lp::SimplexState& state, int iterations) {
-  state.load(problem);
+  test::loadAtSlackBasis(state, problem);
   lp::Options options;
   options.perturb_costs = false;
   options.refactor_interval = 1000;
-  lp::SolveBudget budget;
-  budget.time_limit = 60;
-  budget.iteration_limit = iterations;
-  state.refactorize();
-  state.placeNonbasicAtBounds();
-  state.computeDuals();
+  lp::SolveBudget budget = test::iterationBudget(iterations);
   lp::DualSimplex dual(state, options, budget);
   if (state.maxDualInfeasibility(true) <= options.dual_feasibility_tol) dual.runPhase2();
   else dual.runPhase1();
@@ -61,7 +57,7 @@ double worstWeightError(const lp::SimplexState& state) {
 
 }  // namespace
 
-TEST_CASE("DSE weights follow the exact row norms of B^{-1}", "[pricing]") {
+TEST_CASE("DSE weights follow the exact row norms of B^{-1}", "[pricing][netlib-data]") {
   const auto name = GENERATE(as<std::string>{}, "afiro", "sc50a", "adlittle", "share2b", "scagr7");
   const lp::LpProblem p = netlib(name);
   for (int iterations : {5, 20, 40}) {
@@ -76,7 +72,8 @@ TEST_CASE("DSE weights follow the exact row norms of B^{-1}", "[pricing]") {
 // set into a fresh state must give every basic variable the weight of its own row of B^{-1}:
 // the positions are renumbered by setBasis, so a weight that followed its position rather
 // than its variable would miss the exact norms of the new factorization.
-TEST_CASE("Exported DSE weights follow their basic variables into a warm start", "[pricing]") {
+TEST_CASE("Exported DSE weights follow their basic variables into a warm start",
+          "[pricing][netlib-data]") {
   const auto name = GENERATE(as<std::string>{}, "afiro", "sc50a", "adlittle", "share2b", "scagr7");
   INFO(name);
   const lp::LpProblem p = netlib(name);
@@ -113,7 +110,8 @@ TEST_CASE("Exported DSE weights follow their basic variables into a warm start",
 // The factor test behind the optimality confirmation without refactorization (HiGHS' "no
 // unnecessary rebuild refactor"): small on the updated factors of a real solve, large once B
 // no longer is what was factored.
-TEST_CASE("factorSolveError tells accurate updated factors from stale ones", "[pricing]") {
+TEST_CASE("factorSolveError tells accurate updated factors from stale ones",
+          "[pricing][netlib-data]") {
   const auto name = GENERATE(as<std::string>{}, "afiro", "sc50a", "adlittle", "share2b", "scagr7");
   lp::SimplexState state;
   runDualIterations(netlib(name), state, 30);
@@ -148,16 +146,11 @@ TEST_CASE("a pivot tiny in its column is refused and its row taken later", "[pri
   for (const double tol : {1e-5, 0.0}) {
     INFO("relative_pivot_tol " << tol);
     lp::SimplexState state;
-    state.load(lp::LpProblem::fromModel(m));
+    test::loadAtSlackBasis(state, lp::LpProblem::fromModel(m));
     lp::Options options;
     options.perturb_costs = false;
     options.relative_pivot_tol = tol;
-    lp::SolveBudget budget;
-    budget.time_limit = 60;
-    budget.iteration_limit = 100;
-    state.refactorize();
-    state.placeNonbasicAtBounds();
-    state.computeDuals();
+    lp::SolveBudget budget = test::iterationBudget(100);
     lp::DualSimplex dual(state, options, budget);
     REQUIRE(dual.runPhase2() == lp::SimplexOutcome::Optimal);
     CHECK(dual.refusedPivots() == (tol > 0 ? 1 : 0));
