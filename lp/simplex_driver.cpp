@@ -13,9 +13,6 @@ namespace discern::lp {
 namespace {
 /// Relative size of the cost perturbation (HiGHS uses 5e-7 as its base).
 constexpr double kPerturbationBase = 5e-7;
-/// Costs beyond this scale the perturbation by the fourth root of the largest cost instead of
-/// the largest cost itself (HiGHS, HEkk::initialiseCost).
-constexpr double kLargeCost = 100.0;
 /// Rounds of (dual phase 2, primal clean-up) before giving up.
 constexpr int kMaxRounds = 4;
 
@@ -65,13 +62,14 @@ void perturbCosts(SimplexState& s, const Options& opt) {
   std::uniform_real_distribution<double> unit(1.0, 2.0);
   double max_cost = 0.0;
   for (int j = 0; j < s.n; ++j) max_cost = std::max(max_cost, std::abs(s.cost[j]));
-  // The base scales with the largest cost, as in HiGHS (HEkk::initialiseCost): a feasibility
-  // LP (all costs zero) is left alone. There every basis is dual feasible and the ratio test
-  // breaks its ties by the size of the pivot, an order that a perturbation would replace by
-  // its random one.
+  // The base scales with the largest cost up to 1 (each amount carries the factor 1 + |c_j|
+  // already); growing past 1 with the largest cost, as HEkk::initialiseCost does, perturbs the
+  // cheap columns of LPs whose costs span many orders of magnitude by more than their costs
+  // and leaves more of those badly scaled LPs in numerical trouble. A feasibility LP (all costs
+  // zero) is left alone: there every basis is dual feasible and the ratio test breaks its ties
+  // by the size of the pivot, an order that a perturbation would replace by its random one.
   if (max_cost == 0.0) return;
-  const double base =
-      kPerturbationBase * (max_cost > kLargeCost ? std::sqrt(std::sqrt(max_cost)) : max_cost);
+  const double base = kPerturbationBase * std::min(1.0, std::max(max_cost, 1e-3));
   for (int j = 0; j < s.n; ++j) {
     if (s.isFixed(j) || s.isFree(j) || s.isSuperbasic(j)) continue;  // d_j must stay 0
     const double amount = base * (1.0 + std::abs(s.cost[j])) * unit(rng);

@@ -10,15 +10,15 @@
 
 #include "core/mps.hpp"
 #include "lp/solver.hpp"
-#include "netlib_optima.hpp"
-#include "random_lp.hpp"
+#include "tests/support/random_lp.hpp"
+#include "tests/support/test_data.hpp"
 
 using namespace discern;
 using core::Status;
 
 TEST_CASE("a time limit already past stops presolve and the first factorization",
-          "[lp][limits]") {
-  const core::Model model = core::readMps(test::kNetlibDir + "sc205.mps.gz");
+          "[lp][limits][netlib-data]") {
+  const core::Model model = core::readMps(test::netlibFile("sc205"));
   for (const bool presolve : {true, false}) {
     INFO("presolve " << presolve);
     lp::Options options;
@@ -31,8 +31,8 @@ TEST_CASE("a time limit already past stops presolve and the first factorization"
   }
 }
 
-TEST_CASE("an interrupt flag set before the solve stops it", "[lp][limits]") {
-  const core::Model model = core::readMps(test::kNetlibDir + "sc205.mps.gz");
+TEST_CASE("an interrupt flag set before the solve stops it", "[lp][limits][netlib-data]") {
+  const core::Model model = core::readMps(test::netlibFile("sc205"));
   std::atomic<bool> flag{true};
   for (const bool presolve : {true, false}) {
     lp::Options options;
