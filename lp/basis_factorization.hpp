@@ -23,8 +23,17 @@
 #include "core/sparse_matrix.hpp"
 #include "lp/lp_options.hpp"
 #include "lp/scattered_vector.hpp"
+#include "lp/solve_budget.hpp"
 
 namespace discern::lp {
+
+/// The fresh LU behind the Forrest-Tomlin updates:
+///   Markowitz: Markowitz pivoting with a threshold after the triangular parts (lp/markowitz_lu.hpp),
+///              one triangular pair P B Q = L U;
+///   Klu:       KLU (BTF + AMD, partial pivoting), its off-diagonal blocks folded into U; a fold
+///              that fills in takes the product form for that factorization.
+/// The product form (BasisUpdate::ProductForm) always factors with KLU.
+enum class FreshLu { Markowitz, Klu };
 
 /// Tolerances of the factorization (all relative, see basis_factorization.cpp for their use).
 struct BasisFactorizationOptions {
@@ -42,6 +51,11 @@ struct BasisFactorizationOptions {
   /// |u_kk| >= klu_pivot_tol * max |column|. KLU's default 1e-3 lost 1e-10 of accuracy on
   /// well-conditioned random bases; 0.1 is the usual choice for simplex bases (Suhl & Suhl 1990).
   double klu_pivot_tol = 0.1;
+  /// Markowitz LU (lp/markowitz_lu.hpp): the pivot threshold |a_pq| >= this * max_i |a_iq|
+  /// (HiGHS and Suhl & Suhl 1990: 0.1) and the lines searched once a pivot is found.
+  double markowitz_threshold = 0.1;
+  int markowitz_search_limit = 8;
+  FreshLu fresh_lu = FreshLu::Markowitz;
   /// How the factors follow basis changes between refactorizations (lp/lp_options.hpp): U
   /// changed in place plus a row eta (lp/forrest_tomlin_lu.hpp), or an eta column B^{-1} a_q per
   /// update. Read by factorize().
@@ -78,7 +92,11 @@ class BasisFactorization {
   /// factors and their updates, and the result lists its entries (Hall & McKinnon 2005).
   void ftran(ScatteredVector& rhs) const;
   void ftranForUpdate(ScatteredVector& column);
-  void ftranForUpdateWith(ScatteredVector& column, ScatteredVector& other);
+  /// ... and a third vector, if given (the dual simplex's B^{-1} of its bound flips): with
+  /// Forrest-Tomlin factors and every result expected dense, one plain pass over the factors
+  /// serves all of them.
+  void ftranForUpdateWith(ScatteredVector& column, ScatteredVector& other,
+                          ScatteredVector* third = nullptr);
   void btran(ScatteredVector& rhs) const;
 
   /// Replaces the column at basis position `pos` by the column last passed to ftranForUpdate().
@@ -89,6 +107,12 @@ class BasisFactorization {
   bool update(int pos);
 
   int updatesSinceFactorization() const;
+  /// Whether the updates have cost the solves more work than a fresh factorization costs: the
+  /// entries the solves visited since the first update, beyond what the iteration after it
+  /// visited (with one update) times the updates since, exceed the entries the last
+  /// factorization visited (Forrest-Tomlin only; HiGHS refactorizes on the same balance of
+  /// its "synthetic clock").
+  bool refactorizationPays() const;
   /// The update the current factorization uses: options().update, except that a
   /// Forrest-Tomlin factorization whose fold of the BTF's off-diagonal blocks into U fills in
   /// takes the product form (lp/forrest_tomlin_lu.hpp).
@@ -96,6 +120,9 @@ class BasisFactorization {
   int size() const;
 
   void setOptions(const BasisFactorizationOptions& options);
+  /// The budget a fresh factorization checks (or null): when it says stop, factorize() throws
+  /// SolveStopped (lp/solve_budget.hpp) and the factors are not valid.
+  void setBudget(const SolveBudget* budget);
   const BasisFactorizationOptions& options() const;
   /// Nonzeros of the fresh factors L + U (KLU, incl. off-diagonal BTF blocks), and those the
   /// updates added since (the eta file; or the row etas and new columns of U).

@@ -12,9 +12,9 @@
 ///   update the duals, the primal values, the edge weights and the factorization.
 ///
 /// The ratio test picks alpha_rq by its size in row r; in its column it can still be tiny, and
-/// then the primal step delta / alpha_rq moves x_B by delta * alpha_iq / alpha_rq: on the hull
-/// detection LPs of discrimination/ (zero costs, every ratio tied at 0) a run of such pivots drove
-/// |x_B| past 1e7 and never finished. A pivot below Options::relative_pivot_tol times the
+/// then the primal step delta / alpha_rq moves x_B by delta * alpha_iq / alpha_rq: on degenerate
+/// LPs (zero costs, every ratio tied at 0, as the hull detection LPs of discrimination/) a run
+/// of such pivots drives |x_B| up without end. A pivot below Options::relative_pivot_tol times the
 /// column's largest entry is refused and its row set aside until the next factorization, as
 /// HiGHS sets aside the rows of bad basis changes (its "taboo" rows); at most 10 per
 /// factorization, and when every infeasible row has been set aside the pivots are taken as they
@@ -25,48 +25,15 @@
 /// [0,1]; upper only: [-1,0]; free: [-1000,1000]). In it every basis is dual feasible after bound
 /// flips; its optimum is 0 exactly when the original problem is dual feasible, and then the final
 /// basis is dual feasible for the original bounds.
-#include <chrono>
-#include <cstdint>
 #include <vector>
 
 #include "lp/basis_cycle_detector.hpp"
 #include "lp/bound_flipping_ratio.hpp"
 #include "lp/lp_options.hpp"
 #include "lp/simplex_state.hpp"
+#include "lp/solve_budget.hpp"
 
 namespace discern::lp {
-
-/// Cycling: the run came back to a basis it had visited several times (in floating point,
-/// lp/basis_cycle_detector.hpp); the callers treat it as numerical trouble unless they have a
-/// better answer to fall back on.
-enum class SimplexOutcome { Optimal, Infeasible, Unbounded, IterationLimit, TimeLimit, Interrupted,
-                            NumericalTrouble, Cycling };
-
-/// The outcomes that stop a solve at a limit (not a verdict).
-inline bool isLimit(SimplexOutcome o) {
-  return o == SimplexOutcome::IterationLimit || o == SimplexOutcome::TimeLimit ||
-         o == SimplexOutcome::Interrupted;
-}
-
-/// Clock and iteration budget shared by all phases of one solve.
-struct SolveBudget {
-  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-  double time_limit = 0.0;
-  std::int64_t iteration_limit = 0;
-  std::int64_t iterations = 0;
-  const std::atomic<bool>* interrupt = nullptr;
-  bool interrupted() const { return interrupt && interrupt->load(std::memory_order_relaxed); }
-  /// The limit outcome due now, if any (checked every 32 iterations: the clock is not free).
-  bool limitReached(SimplexOutcome& why) const {
-    if ((iterations & 31) != 0) return false;
-    if (interrupted()) { why = SimplexOutcome::Interrupted; return true; }
-    if (elapsed() > time_limit) { why = SimplexOutcome::TimeLimit; return true; }
-    return false;
-  }
-  double elapsed() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
-};
 
 class DualSimplex {
  public:
@@ -110,7 +77,16 @@ class DualSimplex {
   }
   void computeInfeasibilities();
   int chooseColumn(int r, double delta);       // CHUZC (bound flipping ratio test)
-  void applyFlips();                           // primal update of flipped bounds
+  void collectFlips();  ///< work_ = sum_j a_j dx_j over the flips of the ratio test
+  void applyFlips();    ///< primal update of flipped bounds (work_ FTRAN'd)
+  /// How one iteration ended: a basis change, a new attempt (after a refactorization or a
+  /// refused pivot), or a verdict.
+  enum class IterationEnd { Pivoted, Retry, Infeasible, Trouble };
+  void startPhase2();
+  IterationEnd iterate(int r, bool& fresh);
+  void ftranIteration(int q);
+  void updateDuals(int q, int leaving, double alpha_row);
+  void changeBasis(int r, int q, bool to_upper, double bound);
   void updateWeights(int r, double alpha_rq);  // dual steepest edge (Forrest & Goldfarb 1992)
   /// Devex: the reference framework becomes the current basic variables, every weight 1.
   void startDevexFramework();
@@ -119,6 +95,7 @@ class DualSimplex {
   /// replaces w_r, and a framework more than kDevexWeightRatio off asks for a new framework.
   void checkDevexWeight(int r);
   void refactorAndRecompute();
+  bool refactorIfDue();  ///< refactorAndRecompute() if SimplexState::refactorDue; whether it ran
   void recompute();  ///< duals, bound flips, cost shifts, primal values on the current factors
   void shiftCostsToDualFeasible();
 
@@ -142,7 +119,7 @@ class DualSimplex {
   SimplexState::PivotRow alpha_row_;  ///< pivot row over the n + m variables
   ScatteredVector column_;       ///< B^{-1} a_q
   ScatteredVector tau_;          ///< B^{-1} rho_r (dual steepest edge), FTRAN'd with column_
-  ScatteredVector work_;         ///< scratch of size m
+  ScatteredVector work_;         ///< B^{-1} of the flips' column sum (size m)
   std::vector<RatioCandidate> candidates_;
   RatioTestResult ratio_;
   std::vector<double> farkas_;

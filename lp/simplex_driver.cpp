@@ -62,10 +62,12 @@ void perturbCosts(SimplexState& s, const Options& opt) {
   std::uniform_real_distribution<double> unit(1.0, 2.0);
   double max_cost = 0.0;
   for (int j = 0; j < s.n; ++j) max_cost = std::max(max_cost, std::abs(s.cost[j]));
-  // The base scales with the largest cost, as in HiGHS (HEkk::initialiseCost): a feasibility
-  // LP (all costs zero) is left alone. There every basis is dual feasible and the ratio test
-  // breaks its ties by the size of the pivot, which took half the iterations of the
-  // perturbed order on the detection LP relaxations (4 regions, T = 400: 2,991 instead of 6,774).
+  // The base scales with the largest cost up to 1 (each amount carries the factor 1 + |c_j|
+  // already); growing past 1 with the largest cost, as HEkk::initialiseCost does, perturbs the
+  // cheap columns of LPs whose costs span many orders of magnitude by more than their costs
+  // and leaves more of those badly scaled LPs in numerical trouble. A feasibility LP (all costs
+  // zero) is left alone: there every basis is dual feasible and the ratio test breaks its ties
+  // by the size of the pivot, an order that a perturbation would replace by its random one.
   if (max_cost == 0.0) return;
   const double base = kPerturbationBase * std::min(1.0, std::max(max_cost, 1e-3));
   for (int j = 0; j < s.n; ++j) {
@@ -123,7 +125,19 @@ bool runPrimalPhases(SimplexState& s, const Options& opt, SolveBudget& budget, S
 }
 }  // namespace
 
+namespace {
+/// The budget the state's fresh factorizations check while a run lasts (lp/solve_budget.hpp).
+struct FactorBudget {
+  SimplexState& s;
+  FactorBudget(SimplexState& state, const SolveBudget& budget) : s(state) { s.factor.setBudget(&budget); }
+  ~FactorBudget() { s.factor.setBudget(nullptr); }
+  FactorBudget(const FactorBudget&) = delete;
+  FactorBudget& operator=(const FactorBudget&) = delete;
+};
+}  // namespace
+
 SimplexRun runSimplex(SimplexState& s, const Options& opt, SolveBudget& budget) {
+  const FactorBudget factor_budget(s, budget);
   SimplexRun run;
   BasisFactorizationOptions factor_options = s.factor.options();
   if (factor_options.update != opt.basis_update) {  // takes effect at the next factorization
@@ -188,9 +202,14 @@ SimplexRun runSimplex(SimplexState& s, const Options& opt, SolveBudget& budget) 
     }
     if (superbasic) {
       s.computeDuals();  // of the true costs: the push goes downhill where d_j != 0
-      const int pivots = pushSuperbasics(s, opt);
+      int pivots = 0;
+      const SimplexOutcome push = pushSuperbasics(s, opt, budget, pivots);
       core::logf(core::LogLevel::Debug, "superbasic push: %d pivots after %lld iterations", pivots,
                  static_cast<long long>(budget.iterations));
+      if (isLimit(push)) {
+        run.outcome = push;
+        return run;
+      }
     }
     // Clean-up: the primal simplex from this primal feasible basis.
     run = runPrimal(s, opt, budget);

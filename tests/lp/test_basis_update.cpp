@@ -36,7 +36,9 @@ TEST_CASE("basis updates: Netlib LPs with thousands of pivots reach the referenc
   const auto name =
       GENERATE(as<std::string>{}, "bnl1", "degen2", "grow15", "maros", "stocfor2", "nesm");
   const auto update = GENERATE(lp::BasisUpdate::ForrestTomlin, lp::BasisUpdate::ProductForm);
+  lp::Options options = withUpdate(update, lp::Algorithm::Dual);
+  options.presolve = false;  // the pivots of the LP as it is, not of its reduced form
   INFO(name << (update == lp::BasisUpdate::ForrestTomlin ? " Forrest-Tomlin" : " product form"));
-  const lp::Result r = test::checkNetlibSolve(name, withUpdate(update, lp::Algorithm::Dual));
+  const lp::Result r = test::checkNetlibSolve(name, options);
   CHECK(r.iterations > 500);  // several refactorizations, each followed by up to 100 updates
 }

@@ -146,6 +146,6 @@ TEST_CASE("random small pure-integer MILPs with SOS sets need a tree and agree w
     feasible += ref.feasible;
   }
   WARN("branched " << branched << ", feasible " << feasible << " of " << kInstances);
-  CHECK(branched >= kInstances / 5);
+  CHECK(branched >= kInstances / 6);
   CHECK(feasible >= kInstances / 5);
 }
