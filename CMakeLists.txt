@@ -23,6 +23,13 @@ find_package(Threads REQUIRED)
 
 # Each folder is one library target; dependencies point one way:
 # core <- lp <- milp <- abstraction, discrimination <- apps.
+# GCC 12 reports -Wrestrict on std::string's operator+ with a string literal once it is inlined:
+# a false positive of that compiler (GCC bug 105651), not of the code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(lp)
 # Later layers join the build as their folders get a CMakeLists.txt.

@@ -241,7 +241,7 @@ void DualSimplex::refactorAndRecompute() {
 }
 
 bool DualSimplex::refactorIfDue() {
-  if (!s_.refactorDue(opt_.refactor_interval, opt_.refactor_eta_ratio)) return false;
+  if (!s_.refactorDue(opt_.refactor_interval, opt_.refactor_eta_ratio, opt_.refactor_on_work)) return false;
   refactorAndRecompute();
   return true;
 }

@@ -115,6 +115,12 @@ struct Options {
   /// refactorize once the updates' entries (eta file, or row etas and new U columns) outgrow
   /// the LU this much
   double refactor_eta_ratio = 1.0;
+  /// Refactorize also when the updates have cost the solves more work than a fresh
+  /// factorization would (BasisFactorization::refactorizationPays, HiGHS's synthetic clock).
+  /// Branch-and-bound turns it off for its warm-started node LPs: their few iterations follow
+  /// full recomputations of x_B and y at every node, which the clock counts as update work,
+  /// so it would refactorize at almost every node.
+  bool refactor_on_work = true;
   std::uint64_t seed = 1;       ///< for the perturbation
 };
 

@@ -149,7 +149,7 @@ SimplexOutcome PrimalPhase1::run() {
   bool fresh = true;
   while (true) {
     if (SimplexOutcome why; budget_.limitReached(why)) return why;
-    if (s_.refactorDue(opt_.refactor_interval, opt_.refactor_eta_ratio)) {
+    if (s_.refactorDue(opt_.refactor_interval, opt_.refactor_eta_ratio, opt_.refactor_on_work)) {
       s_.refactorize();
       refresh();
       fresh = true;

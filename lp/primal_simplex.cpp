@@ -90,7 +90,7 @@ SimplexOutcome PrimalSimplex::run() {
   cycle_.reset(BasisCycleDetector::hashOf(s_, true));
   while (true) {
     if (SimplexOutcome why; budget_.limitReached(why)) return why;
-    if (s_.refactorDue(opt_.refactor_interval, opt_.refactor_eta_ratio)) {
+    if (s_.refactorDue(opt_.refactor_interval, opt_.refactor_eta_ratio, opt_.refactor_on_work)) {
       refresh();
       fresh = true;
     }

@@ -74,10 +74,11 @@ class SimplexState {
   Basis exportBasis(bool with_weights = false) const;
 
   /// Time for a fresh factorization: the update count reached `interval`, the updates have
-  /// cost the solves more than a factorization costs (BasisFactorization::refactorizationPays),
-  /// or the updates stored grew past `eta_ratio` times the size of the LU factors.
-  bool refactorDue(int interval, double eta_ratio) const {
-    return updates_since_refactor >= interval || factor.refactorizationPays() ||
+  /// cost the solves more than a factorization costs (BasisFactorization::refactorizationPays,
+  /// when `on_work`), or the updates stored grew past `eta_ratio` times the size of the LU
+  /// factors.
+  bool refactorDue(int interval, double eta_ratio, bool on_work = true) const {
+    return updates_since_refactor >= interval || (on_work && factor.refactorizationPays()) ||
            (updates_since_refactor > 0 &&
             factor.etaNonzeros() > eta_ratio * (factor.factorNonzeros() + m));
   }

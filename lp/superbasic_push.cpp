@@ -170,7 +170,7 @@ SimplexOutcome pushSuperbasics(SimplexState& s, const Options& opt, SolveBudget&
     s.d[leaving] = 0.0;
     ++pivots;
     ++budget.iterations;
-    if (!s.factor.update(r) || s.refactorDue(opt.refactor_interval, opt.refactor_eta_ratio)) {
+    if (!s.factor.update(r) || s.refactorDue(opt.refactor_interval, opt.refactor_eta_ratio, opt.refactor_on_work)) {
       s.refactorize();
       s.computePrimal();
     } else {

@@ -16,12 +16,6 @@ namespace {
 
 constexpr double kInf = core::kInf;
 
-lp::Options nodeLpOptions(const Options& o) {
-  lp::Options l = o.lp;
-  if (o.interrupt) l.interrupt = o.interrupt;
-  return l;
-}
-
 /// The objective's granularity: if every column with a nonzero cost is integer and, for the
 /// smallest s <= max_denominator, every s c_j is an integer, every objective value lies in
 /// c0 + (g / s) Z with g = gcd_j(s c_j); returns g / s (0 if there is no such s).

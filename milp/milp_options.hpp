@@ -211,4 +211,15 @@ struct Options {
   double progress_interval = 5.0;  ///< seconds between progress lines
 };
 
+/// The options of the node LPs: the user's LP options with the search's interrupt flag, and
+/// refactorization on the update count and the eta growth alone (lp::Options::refactor_on_work:
+/// a node's warm start recomputes x_B and y in full, which the work clock would count as the
+/// cost of the updates).
+inline lp::Options nodeLpOptions(const Options& o) {
+  lp::Options l = o.lp;
+  if (o.interrupt) l.interrupt = o.interrupt;
+  l.refactor_on_work = false;
+  return l;
+}
+
 }  // namespace discern::milp

@@ -11,16 +11,6 @@
 // in heuristics.hpp, round_and_resolve.hpp and feasibility_pump.hpp.
 namespace discern::milp {
 
-namespace {
-
-lp::Options nodeLpOptions(const Options& o) {
-  lp::Options l = o.lp;
-  if (o.interrupt) l.interrupt = o.interrupt;
-  return l;
-}
-
-}  // namespace
-
 void BranchAndBound::rememberRootForPump(const lp::Result& r) {
   pump_x_ = r.x;
   pump_lo_ = lo_;

@@ -38,7 +38,7 @@ ReferenceOptima ReferenceOptima::read(const std::string& path) {
     std::string name, exact, clp;
     fields >> name >> exact >> clp;
     if (name.empty()) continue;
-    optima.table_[lower(name)] = ReferenceOptimum{parseValue(exact), parseValue(clp)};
+    optima.table_[lower(name)] = ReferenceOptimum{parseValue(exact), parseValue(clp), std::nullopt};
   }
   return optima;
 }
