@@ -1,11 +1,13 @@
 #include "abstraction/abstraction_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
 #include "abstraction/lipschitz_estimate.hpp"
 #include "abstraction/partition.hpp"
 #include "abstraction/preprocessing.hpp"
+#include "abstraction/refinement.hpp"
 #include "core/error.hpp"
 #include "core/stopwatch.hpp"
 
@@ -48,7 +50,10 @@ Abstraction buildBounds(const SampleSet& raw, const BuildOptions& o) {
   PreprocessOptions po;
   po.delta_q = o.delta_q;
   po.norm = o.norm;
-  SampleSet merged = preprocess(scaledSamples(raw, a.scaling, o, a.eps_q_scaled), po).merged;
+  const SampleSet scaled = scaledSamples(raw, a.scaling, o, a.eps_q_scaled);
+  for (std::size_t j = 0; j < scaled.size(); ++j) a.eps_q_max = std::max(a.eps_q_max, scaled.epsQ(j));
+  a.delta_q = o.delta_q;
+  SampleSet merged = preprocess(scaled, po).merged;
   merged.input_names = raw.input_names;
   merged.output_name = raw.output_name;
   a.merged_points = merged.size();
@@ -80,24 +85,108 @@ Abstraction buildBounds(const SampleSet& raw, const BuildOptions& o) {
   return a;
 }
 
+namespace {
+
+/// Alg. 2's options of every region.
+AbstractionOptions regionOptions(const BuildOptions& o) {
+  AbstractionOptions ao;
+  ao.resolution = o.resolution;
+  ao.min_intervals = o.min_intervals;
+  ao.mode = o.mode;
+  ao.error = o.error;
+  ao.sigma_rule = o.sigma_rule;
+  ao.shift = o.shift;
+  ao.shift_options = o.shift_options;
+  ao.local_lipschitz = o.local_lipschitz;
+  ao.local.factor = o.lipschitz ? 1.0 : o.lipschitz_factor;
+  return ao;
+}
+
+/// The refinement's options; the margin from the data of `abstractions` unless given.
+RefinementOptions refinementOptions(const BuildOptions& o, const std::vector<Abstraction*>& abstractions) {
+  RefinementOptions ro;
+  ro.pieces = o.pieces;
+  ro.max_regions = o.max_regions;
+  ro.band_ratio = o.band_ratio;
+  ro.margin = o.data_margin;
+  if (ro.margin < 0.0) {
+    ro.margin = 0.0;
+    for (const Abstraction* a : abstractions) ro.margin = std::max(ro.margin, a->delta_q + a->eps_q_max);
+  }
+  ro.min_points = o.min_split_points;
+  ro.threads = o.threads;
+  ro.abstraction = regionOptions(o);
+  return ro;
+}
+
+/// The box of every abstraction's merged samples, widened by `margin`.
+Box refinementBound(const std::vector<Abstraction*>& abstractions, double margin) {
+  Box bound = dataBox(abstractions.front()->bounds->samples());
+  for (const Abstraction* a : abstractions) {
+    const Box b = dataBox(a->bounds->samples());
+    for (int k = 0; k < bound.dim(); ++k) {
+      bound.lo[k] = std::min(bound.lo[k], b.lo[k]);
+      bound.hi[k] = std::max(bound.hi[k], b.hi[k]);
+    }
+  }
+  for (int k = 0; k < bound.dim(); ++k) {
+    bound.lo[k] -= margin;
+    bound.hi[k] += margin;
+  }
+  return bound;
+}
+
+}  // namespace
+
+void buildPwaJoint(const std::vector<Abstraction*>& abstractions, const BuildOptions& o) {
+  if (abstractions.empty() || o.max_regions < 1)
+    throw core::InputError(o.source, 0, "max regions", "a joint partition needs abstractions and a budget >= 1");
+  const core::Stopwatch watch;
+  std::vector<const DataDrivenBounds*> bounds;
+  std::vector<InputScaling> scaling;
+  for (const Abstraction* a : abstractions) {
+    if (a->bounds->dim() != abstractions.front()->bounds->dim() ||
+        a->scaling.offset != abstractions.front()->scaling.offset ||
+        a->scaling.scale != abstractions.front()->scaling.scale)
+      throw core::InputError(o.source, 0, "inputs", "a joint partition needs the same inputs and scaling");
+    bounds.push_back(a->bounds.get());
+    scaling.push_back(a->scaling);
+  }
+  const RefinementOptions ro = refinementOptions(o, abstractions);
+  std::vector<PwaAbstraction> pwa =
+      refinePartitionJoint(bounds, refinementBound(abstractions, ro.margin), ro, scaling, o.delta_q);
+  const double seconds = watch.seconds() / static_cast<double>(abstractions.size());
+  for (std::size_t f = 0; f < abstractions.size(); ++f) {
+    Abstraction& a = *abstractions[f];
+    a.pwa = std::move(pwa[f]);
+    a.seconds.partition = seconds;
+    const core::Stopwatch check;
+    a.soundness = checkSoundness(a.pwa, *a.bounds, o.soundness);
+    a.seconds.soundness = check.seconds();
+  }
+}
+
 void buildPwa(Abstraction& a, const BuildOptions& o) {
   core::Stopwatch watch;
-  PartitionOptions po;
-  po.pieces = o.pieces;
-  po.min_points = o.min_points;
-  po.shrink_to_data = o.shrink_to_data;
-  po.margin = o.margin;
-  po.threads = o.threads;
-  po.abstraction.resolution = o.resolution;
-  po.abstraction.mode = o.mode;
-  po.abstraction.error = o.error;
-  po.abstraction.sigma_rule = o.sigma_rule;
-  Box bound = dataBox(a.bounds->samples());
-  for (int k = 0; k < bound.dim(); ++k) {
-    bound.lo[k] -= o.bound_margin;
-    bound.hi[k] += o.bound_margin;
+  const Box data = dataBox(a.bounds->samples());
+  if (o.max_regions > 0) {
+    const RefinementOptions ro = refinementOptions(o, {&a});
+    a.pwa = refinePartition(*a.bounds, refinementBound({&a}, ro.margin), ro, a.scaling, o.delta_q);
+  } else {
+    PartitionOptions po;
+    po.pieces = o.pieces;
+    po.min_points = o.min_points;
+    po.shrink_to_data = o.shrink_to_data;
+    po.margin = o.margin;
+    po.threads = o.threads;
+    po.abstraction = regionOptions(o);
+    Box bound = data;
+    for (int k = 0; k < bound.dim(); ++k) {
+      bound.lo[k] -= o.bound_margin;
+      bound.hi[k] += o.bound_margin;
+    }
+    a.pwa = abstractPartition(*a.bounds, bound, po, a.scaling, o.delta_q);
   }
-  a.pwa = abstractPartition(*a.bounds, bound, po, a.scaling, o.delta_q);
   a.seconds.partition = watch.seconds();
 
   watch.restart();

@@ -7,6 +7,8 @@
 ///   3. the Lipschitz constant: given, or a factor times the estimate (3) (lipschitz_estimate.hpp),
 ///   4. the data-driven bounds f_lo_D, f_up_D of Proposition 1 and their index (data_driven_bounds.hpp),
 ///   5. Algorithm 3, the partition, with Algorithm 2 or the one-shot LP per region (partition.hpp),
+///      or its adaptive refinement (refinement.hpp) when `max_regions` > 0; step 5 of Algorithm 2
+///      shifts the planes by Prop. 2's sigma or by certified shifts (certified_shift.hpp),
 ///   6. the soundness check (15): f_lo_pwa <= f_lo_D <= f_up_D <= f_up_pwa on dense samples
 ///      (soundness_check.hpp).
 /// Steps 1-4 depend on the data alone and 5-6 on the partition, so `buildBounds` and `buildPwa`
@@ -32,9 +34,13 @@
 ///   a.pwa.evaluateRaw(q_raw, lo, up);
 /// \endcode
 ///
-/// New stages or variants (another shift than Proposition 2's sigma, an adaptive refinement of
-/// the partition) join as BuildOptions fields whose defaults keep the steps above, so callers
-/// that do not set them are unchanged.
+/// Variants join as BuildOptions fields whose defaults keep the paper's steps (Prop. 2's sigma,
+/// the fixed partition of `pieces`), so callers that do not set them are unchanged; the command
+/// line chooses the certified shift and, where asked, the refinement.
+///
+/// Refinement margin: the outer faces of a refined region lie at its samples plus `data_margin`;
+/// by default (data_margin < 0) delta_q plus the largest scaled input noise of a sample, the
+/// distance within which Algorithm 1 and the noise put the true inputs of the data.
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -75,7 +81,18 @@ struct BuildOptions {
   double resolution = 0.1;          ///< r of Alg. 2's grid (scaled inputs)
   AbstractionMode mode = AbstractionMode::Incremental;  ///< Alg. 2, or one LP over the grid
   ErrorNorm error = ErrorNorm::Inf;                     ///< Lemma 1 objective
-  SigmaRule sigma_rule = SigmaRule::Proposition2;       ///< the shift sigma of the planes
+  SigmaRule sigma_rule = SigmaRule::Proposition2;       ///< which sigma of Prop. 2
+  ShiftRule shift = ShiftRule::Proposition2;            ///< step 5: sigma, or the certified shifts
+  ShiftOptions shift_options;                           ///< of ShiftRule::Certified
+  int min_intervals = 1;            ///< the least grid intervals per input of a region
+  /// > 0: adaptive refinement (refinement.hpp) from the cells of `pieces` up to this many
+  /// regions; `margin`, `bound_margin` and `shrink_to_data` are then not used.
+  int max_regions = 0;
+  double band_ratio = 2.0;          ///< refinement target: band <= ratio x f_D band (at the samples)
+  double data_margin = -1.0;        ///< refinement: outer-face margin (scaled); < 0: see the file comment
+  int min_split_points = 0;         ///< refinement: a child keeps at least this many samples; 0: 2n + 1
+  /// Each region's own estimate (3) (local_lipschitz.hpp), times lipschitz_factor (1 when L is given).
+  bool local_lipschitz = false;
 
   // ---- 6. check, and the whole run -----------------------------------------------------
   SoundnessOptions soundness;
@@ -98,6 +115,8 @@ struct Abstraction {
   std::size_t raw_points = 0;
   std::size_t merged_points = 0;   ///< after Alg. 1
   double eps_q_scaled = 0.0;       ///< the scaled box noise (BuildOptions::input_noise), else 0
+  double eps_q_max = 0.0;          ///< the largest scaled input noise of a sample (before Alg. 1)
+  double delta_q = 0.0;            ///< Alg. 1's radius used
   bool lipschitz_estimated = false;
   double lipschitz_estimate = 0.0; ///< eq. (3) on the merged samples, when estimated
   double lipschitz = 0.0;          ///< the L of the bounds
@@ -118,6 +137,11 @@ Abstraction buildBounds(const SampleSet& raw, const BuildOptions& options);
 
 /// Steps 5-6 over the bounds of `a`: sets a.pwa, a.soundness and their seconds.
 void buildPwa(Abstraction& a, const BuildOptions& options);
+
+/// Steps 5-6 for several abstractions of the same inputs (and the same scaling) with one
+/// refined partition (refinement.hpp, refinePartitionJoint): options.max_regions must be > 0.
+/// Throws core::InputError if the inputs differ in dimension or scaling.
+void buildPwaJoint(const std::vector<Abstraction*>& abstractions, const BuildOptions& options);
 
 /// Steps 1-6.
 Abstraction build(const SampleSet& raw, const BuildOptions& options);

@@ -1,5 +1,6 @@
 #include "abstraction/data_driven_bounds.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -94,6 +95,56 @@ double DataDrivenBounds::lower(const double* q) const {
     stack[top++] = left_first ? nd.left : nd.right;
   }
   return best;
+}
+
+// The k best cones: the same depth-first search, pruned against the k-th best value so far; the
+// k best are kept sorted in small arrays (insertion), stored as tree positions.
+void DataDrivenBounds::bestCones(const double* q, bool upper_side, int k, std::vector<std::size_t>& out) const {
+  const int n = dim();
+  const double sign = upper_side ? 1.0 : -1.0;  // lower side: minimise -(p - eps - L d)
+  constexpr int kMaxCones = 64;
+  k = std::max(1, std::min({k, kMaxCones, static_cast<int>(std::min<std::size_t>(samples_.size(), kMaxCones))}));
+  out.assign(static_cast<std::size_t>(k), 0);
+  double value[kMaxCones];
+  int have = 0;
+  auto kth = [&] { return have < k ? std::numeric_limits<double>::infinity() : value[k - 1]; };
+  auto term = [&](std::size_t pos) { return upper_side ? up_term_[pos] : -lo_term_[pos]; };
+  const std::vector<double>& node_best = upper_side ? node_min_up_ : node_max_lo_;
+  int stack[160];
+  double bound[160];
+  int top = 0;
+  bound[top] = -std::numeric_limits<double>::infinity();
+  stack[top++] = 0;
+  while (top > 0) {
+    --top;
+    const int id = stack[top];
+    if (bound[top] >= kth()) continue;
+    const KdTree::Node& nd = tree_.node(id);
+    if (nd.leaf()) {
+      for (std::size_t i = nd.begin; i < nd.end; ++i) {
+        const double v = term(i) + L_ * distance(norm_, q, tree_.point(i), n);
+        if (v >= kth()) continue;
+        int at = have < k ? have++ : k - 1;
+        while (at > 0 && value[at - 1] > v) {
+          value[at] = value[at - 1];
+          out[static_cast<std::size_t>(at)] = out[static_cast<std::size_t>(at - 1)];
+          --at;
+        }
+        value[at] = v;
+        out[static_cast<std::size_t>(at)] = i;
+      }
+      continue;
+    }
+    const double bl = sign * node_best[nd.left] + L_ * boxDistance(norm_, q, tree_.lo(nd.left), tree_.hi(nd.left), n);
+    const double br = sign * node_best[nd.right] + L_ * boxDistance(norm_, q, tree_.lo(nd.right), tree_.hi(nd.right), n);
+    const bool left_first = bl < br;
+    bound[top] = left_first ? br : bl;
+    stack[top++] = left_first ? nd.right : nd.left;
+    bound[top] = left_first ? bl : br;
+    stack[top++] = left_first ? nd.left : nd.right;
+  }
+  out.resize(static_cast<std::size_t>(have));
+  for (std::size_t& pos : out) pos = tree_.original(pos);
 }
 
 void DataDrivenBounds::upper(const double* qs, std::size_t m, double* out) const {

@@ -36,6 +36,11 @@ class DataDrivenBounds {
   void upper(const double* qs, std::size_t m, double* out) const;
   void lower(const double* qs, std::size_t m, double* out) const;
 
+  /// The k cones lowest at q (upper side: the k smallest p_j + eps_t,j + L ||q - q_j||; lower side:
+  /// the k largest p_j - eps_t,j - L ||q - q_j||), best first, as sample indices into samples().
+  /// Fewer than k when there are fewer samples; k is at most 64. `out` is resized; it allocates only then.
+  void bestCones(const double* q, bool upper_side, int k, std::vector<std::size_t>& out) const;
+
   /// The same by a full scan (for tests and benchmarks).
   double upperBruteForce(const double* q) const;
   double lowerBruteForce(const double* q) const;

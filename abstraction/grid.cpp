@@ -26,13 +26,13 @@ std::vector<double> Box::corners() const {
   return out;
 }
 
-Grid::Grid(Box box, double resolution) : box_(std::move(box)) {
+Grid::Grid(Box box, double resolution, int min_intervals) : box_(std::move(box)) {
   if (!(resolution > 0.0) || !std::isfinite(resolution))
     throw core::InputError({}, 0, "resolution", "grid resolution must be finite and > 0");
   intervals_.resize(dim());
   for (int k = 0; k < dim(); ++k) {
     const double w = box_.hi[k] - box_.lo[k];
-    intervals_[k] = std::max(1, static_cast<int>(std::ceil(w / resolution - 1e-9)));
+    intervals_[k] = w > 0.0 ? std::max({1, min_intervals, static_cast<int>(std::ceil(w / resolution - 1e-9))}) : 1;
   }
   num_points_ = 1;
   for (int k = 0; k < dim(); ++k) num_points_ *= static_cast<std::size_t>(intervals_[k] + 1);

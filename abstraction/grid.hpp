@@ -20,8 +20,8 @@ struct Box {
 class Grid {
  public:
   Grid() = default;
-  /// resolution r > 0: the largest cell side.
-  Grid(Box box, double resolution);
+  /// resolution r > 0: the largest cell side; at least `min_intervals` intervals per dimension.
+  Grid(Box box, double resolution, int min_intervals = 1);
   /// Explicit interval counts per dimension.
   Grid(Box box, std::vector<int> intervals);
 

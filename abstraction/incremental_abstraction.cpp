@@ -27,12 +27,25 @@ void requireOptimal(const LemmaOneSolution& s) {
 
 }  // namespace
 
-BoxAbstraction abstractBox(const DataDrivenBounds& bounds, const Box& box, const AbstractionOptions& opt) {
-  const int n = bounds.dim();
+BoxAbstraction abstractBox(const DataDrivenBounds& global, const Box& box, const AbstractionOptions& opt) {
+  const int n = global.dim();
   if (box.dim() != n) throw core::InputError("abstractBox: box dimension does not match the data");
-  const Grid grid(box, opt.resolution);
+  const Grid grid(box, opt.resolution, opt.min_intervals);
   BoxAbstraction out;
   out.box = box;
+  out.lipschitz = global.lipschitz();
+  LocalBounds local;
+  if (opt.local_lipschitz) {
+    std::vector<double> cell(n);
+    for (int k = 0; k < n; ++k) cell[k] = (box.hi[k] - box.lo[k]) / grid.intervals()[k];
+    local = localBounds(global, box, cell, opt.local);
+    out.local_lipschitz = local.local;
+    if (local.local) {
+      out.lipschitz = local.lipschitz;
+      out.lipschitz_box = local.box;
+    }
+  }
+  const DataDrivenBounds& bounds = local.local ? *local.bounds : global;
   out.intervals = grid.intervals();
   out.grid_points = grid.numPoints();
 
@@ -104,15 +117,23 @@ BoxAbstraction abstractBox(const DataDrivenBounds& bounds, const Box& box, const
     planes = *previous;
   }
 
-  // Exact validity at every grid point, then step 5 of Alg. 2: +- sigma.
+  // Exact validity at every grid point, then step 5 of Alg. 2: sigma, or the certified shifts
+  // (the smaller of the two on each side; both are valid once the planes hold at the grid points).
   out.repair_shift = repairPlanes(planes, pts, fu, fl);
+  for (std::size_t i = 0; i < G; ++i) out.fd_band_max = std::max(out.fd_band_max, fu[i] - fl[i]);
   const std::vector<double> corners = box.corners();
   for (std::size_t i = 0; i < corners.size() / n; ++i)
     out.theta_lp = std::max(out.theta_lp, planes.gap(corners.data() + i * n));
   const double L2 = bounds.lipschitz() * toTwoNormFactor(bounds.norm(), n);
   out.sigma = sigmaBound(opt.sigma_rule, n, L2, grid.cellDiameter());
-  planes.F_up += out.sigma;
-  planes.F_lo -= out.sigma;
+  out.shift_up = out.shift_lo = out.sigma;
+  if (opt.shift == ShiftRule::Certified) {
+    out.certified = certifiedShift(bounds, planes, grid, opt.shift_options, out.theta_lp);
+    out.shift_up = std::min(out.sigma, out.certified.upper);
+    out.shift_lo = std::min(out.sigma, out.certified.lower);
+  }
+  planes.F_up += out.shift_up;
+  planes.F_lo -= out.shift_lo;
   out.planes = planes;
   for (std::size_t i = 0; i < corners.size() / n; ++i)
     out.theta = std::max(out.theta, planes.gap(corners.data() + i * n));

@@ -36,6 +36,40 @@ Box dataBox(const SampleSet& samples) {
   return b;
 }
 
+void setRegionAbstraction(PwaRegion& reg, const BoxAbstraction& a) {
+  reg.intervals = a.intervals;
+  reg.planes = a.planes;
+  reg.theta = a.theta;
+  reg.theta_lp = a.theta_lp;
+  reg.sigma = a.sigma;
+  reg.shift_up = a.shift_up;
+  reg.shift_lo = a.shift_lo;
+  reg.fd_band_max = a.fd_band_max;
+  reg.lipschitz = a.lipschitz;
+  reg.local_lipschitz = a.local_lipschitz;
+  reg.lipschitz_box = a.lipschitz_box;
+  reg.lp_solves = a.lp_solves;
+  reg.lp_iterations = a.lp_iterations;
+}
+
+RegionStats regionStats(const PwaRegion& reg, const SampleSet& s, const std::vector<std::size_t>& members,
+                        double output_range) {
+  RegionStats st;
+  st.data_points = members.size();
+  double sum = 0.0;
+  for (std::size_t j : members) {
+    const double band = reg.planes.gap(s.q(j));
+    sum += band;
+    st.band_max = std::max(st.band_max, band);
+  }
+  st.band_mean = st.data_points ? sum / static_cast<double>(st.data_points) : 0.0;
+  if (output_range > 0.0) {
+    st.band_mean_relative = st.band_mean / output_range;
+    st.band_max_relative = st.band_max / output_range;
+  }
+  return st;
+}
+
 PwaAbstraction abstractPartition(const DataDrivenBounds& bounds, const Box& bound, const PartitionOptions& opt,
                                  const InputScaling& scaling, double delta_q) {
   const int n = bounds.dim();
@@ -54,6 +88,8 @@ PwaAbstraction abstractPartition(const DataDrivenBounds& bounds, const Box& boun
   out.mode = opt.abstraction.mode;
   out.error = opt.abstraction.error;
   out.sigma_rule = opt.abstraction.sigma_rule;
+  out.shift = opt.abstraction.shift;
+  out.local_lipschitz = opt.abstraction.local_lipschitz;
   out.min_points = opt.min_points;
   out.shrink_to_data = opt.shrink_to_data;
   out.margin = opt.margin;
@@ -112,28 +148,8 @@ PwaAbstraction abstractPartition(const DataDrivenBounds& bounds, const Box& boun
   core::parallelFor(kept.size(), opt.threads, 1, [&](std::size_t b, std::size_t e, int) {
     for (std::size_t r = b; r < e; ++r) {
       PwaRegion& reg = out.regions[r];
-      const BoxAbstraction a = abstractBox(bounds, reg.box, opt.abstraction);
-      reg.intervals = a.intervals;
-      reg.planes = a.planes;
-      reg.theta = a.theta;
-      reg.theta_lp = a.theta_lp;
-      reg.sigma = a.sigma;
-      reg.lp_solves = a.lp_solves;
-      reg.lp_iterations = a.lp_iterations;
-      // Statistics at the region's samples.
-      RegionStats& st = reg.stats;
-      st.data_points = members[kept[r]].size();
-      double sum = 0.0;
-      for (std::size_t j : members[kept[r]]) {
-        const double band = reg.planes.gap(s.q(j));
-        sum += band;
-        st.band_max = std::max(st.band_max, band);
-      }
-      st.band_mean = st.data_points ? sum / static_cast<double>(st.data_points) : 0.0;
-      if (out.output_range > 0.0) {
-        st.band_mean_relative = st.band_mean / out.output_range;
-        st.band_max_relative = st.band_max / out.output_range;
-      }
+      setRegionAbstraction(reg, abstractBox(bounds, reg.box, opt.abstraction));
+      reg.stats = regionStats(reg, s, members[kept[r]], out.output_range);
     }
   });
   return out;

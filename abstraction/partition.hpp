@@ -30,6 +30,14 @@ std::vector<Box> divideBox(const Box& box, const std::vector<int>& pieces);
 /// The bounding box of the samples.
 Box dataBox(const SampleSet& samples);
 
+/// Copies one box's abstraction (planes, shifts, theta, LP counts) into a region.
+void setRegionAbstraction(PwaRegion& region, const BoxAbstraction& a);
+
+/// Band statistics of a region at the samples `members` (output_range: max p - min p, for the
+/// relative ones).
+RegionStats regionStats(const PwaRegion& region, const SampleSet& samples, const std::vector<std::size_t>& members,
+                        double output_range);
+
 /// Algorithm 3 over `bound` for the data-driven bounds (whose samples decide which cells are kept).
 /// `scaling` and `delta_q` are recorded in the result.
 PwaAbstraction abstractPartition(const DataDrivenBounds& bounds, const Box& bound, const PartitionOptions& options,

@@ -2,7 +2,8 @@
 /// \file pwa_abstraction.hpp
 /// `PwaAbstraction`: the value the abstraction module hands on (DESIGN.md): regions
 /// {q : S_i q <= beta_i} in scaled inputs, each with affine bounds (E_lo, F_lo, E_up, F_up),
-/// sigma, theta and statistics, plus every parameter that produced it. The union of the regions
+/// its shifts (sigma or the certified ones), theta and statistics, plus every parameter that
+/// produced it. The union of the regions
 /// is the domain. Plain fields: apps/ serializes them (JSON), nothing here depends on a format.
 ///
 /// Scaled inputs: s = (q - offset) / scale (input_scaling.hpp). `rawRegion` converts a region to
@@ -32,12 +33,20 @@ struct PwaRegion {
   Box box;                     ///< the region (scaled inputs)
   std::vector<double> S;       ///< row-major 2n x n: [I; -I]
   std::vector<double> beta;    ///< [hi; -lo]
-  std::vector<int> cell;       ///< index of the partition cell per dimension
+  std::vector<int> cell;       ///< index of the partition cell per dimension (refinement: empty)
   std::vector<int> intervals;  ///< grid intervals per dimension (resolution r)
-  AffinePair planes;           ///< E_lo, F_lo, E_up, F_up (sigma included)
-  double theta = 0.0;          ///< largest gap at the corners (sigma included)
-  double theta_lp = 0.0;       ///< gap without sigma
-  double sigma = 0.0;
+  AffinePair planes;           ///< E_lo, F_lo, E_up, F_up (shifts included)
+  double theta = 0.0;          ///< largest gap at the corners (shifts included)
+  double theta_lp = 0.0;       ///< gap without the shifts
+  double sigma = 0.0;          ///< Prop. 2's sigma of the region's grid
+  double shift_up = 0.0;       ///< applied to F_up: sigma, or the certified s_up (<= sigma)
+  double shift_lo = 0.0;       ///< applied to F_lo
+  double fd_band_max = 0.0;    ///< largest f_up_D - f_lo_D at the region's grid points
+  /// The L of the bounds this region sandwiches: the global L, or the region's own estimate
+  /// (local_lipschitz.hpp) over the samples in `lipschitz_box`.
+  double lipschitz = 0.0;
+  bool local_lipschitz = false;
+  Box lipschitz_box;           ///< local_lipschitz: the samples' box of the estimate (the region plus one grid cell)
   int lp_solves = 0;
   long lp_iterations = 0;
   RegionStats stats;
@@ -54,9 +63,14 @@ struct PwaAbstraction {
   AbstractionMode mode = AbstractionMode::Incremental;
   ErrorNorm error = ErrorNorm::Inf;
   SigmaRule sigma_rule = SigmaRule::Proposition2;
+  ShiftRule shift = ShiftRule::Proposition2;
   int min_points = 1;
   bool shrink_to_data = true;
   double margin = 0.0;
+  /// Adaptive refinement (refinement.hpp): 0 = the fixed partition of `pieces`.
+  int max_regions = 0;
+  double band_ratio = 0.0;     ///< its target (largest band <= ratio x largest f_D band)
+  bool local_lipschitz = false;
   Box bound;                   ///< the box that was partitioned (scaled inputs)
   double output_range = 0.0;   ///< max p - min p of the data
 

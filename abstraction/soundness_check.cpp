@@ -1,6 +1,9 @@
 #include "abstraction/soundness_check.hpp"
 
+#include "abstraction/local_lipschitz.hpp"
+
 #include <algorithm>
+#include <memory>
 #include <random>
 #include <sstream>
 
@@ -33,6 +36,10 @@ SoundnessReport checkSoundness(const PwaAbstraction& pwa, const DataDrivenBounds
   std::vector<double> pts;
   for (std::size_t r = 0; r < pwa.regions.size(); ++r) {
     const PwaRegion& reg = pwa.regions[r];
+    // A region with its own L sandwiches the bounds of its samples' box with that L.
+    const std::shared_ptr<const DataDrivenBounds> local =
+        reg.local_lipschitz ? rebuildLocalBounds(bounds, reg.lipschitz_box, reg.lipschitz) : nullptr;
+    const DataDrivenBounds& rb = local ? *local : bounds;
     pts = reg.box.corners();
     if (!reg.intervals.empty()) {
       const Grid g(reg.box, reg.intervals);
@@ -55,8 +62,8 @@ SoundnessReport checkSoundness(const PwaAbstraction& pwa, const DataDrivenBounds
       }
     const std::size_t m = pts.size() / n;
     std::vector<double> fu(m), fl(m);
-    bounds.upper(pts.data(), m, fu.data());
-    bounds.lower(pts.data(), m, fl.data());
+    rb.upper(pts.data(), m, fu.data());
+    rb.lower(pts.data(), m, fl.data());
     for (std::size_t i = 0; i < m; ++i) {
       const double* q = pts.data() + i * n;
       const double lo = reg.planes.lower(q), up = reg.planes.upper(q);
@@ -72,10 +79,11 @@ SoundnessReport checkSoundness(const PwaAbstraction& pwa, const DataDrivenBounds
   }
 
   const SampleSet& s = bounds.samples();
-  const double L = bounds.lipschitz();
   for (std::size_t j = 0; j < s.size(); ++j) {
     double lo = 0.0, up = 0.0;
     if (!pwa.evaluate(s.q(j), lo, up)) continue;
+    const PwaRegion& reg = pwa.regions[*pwa.findRegion(s.q(j))];
+    const double L = reg.local_lipschitz ? reg.lipschitz : bounds.lipschitz();
     const double slack = s.epsP(j) + L * s.epsQ(j);
     const double v = std::max((s.p(j) - slack) - up, lo - (s.p(j) + slack));
     rep.data_violation = std::max(rep.data_violation, v);

@@ -6,8 +6,10 @@
 /// of its resolution-r grid, and random points), and that every sample j inside the domain is
 /// consistent with the band given its noise:
 ///     f_up_pwa(q_j) >= p_j - eps_p,j - L eps_q,j   and   f_lo_pwa(q_j) <= p_j + eps_p,j + L eps_q,j
-/// (f(q_j) lies within eps_p,j + L eps_q,j of p_j when f is L-Lipschitz). Reports the largest
-/// violation; the abstraction is sound when it is <= the tolerance (1e-9).
+/// (f(q_j) lies within eps_p,j + L eps_q,j of p_j when f is L-Lipschitz). A region with its own
+/// Lipschitz constant (local_lipschitz.hpp) is checked against the bounds it was built for: the
+/// samples of its recorded box with its L. Reports the largest violation; the abstraction is
+/// sound when it is <= the tolerance (1e-9).
 #include <cstdint>
 #include <string>
 
