@@ -116,6 +116,8 @@ RefinementOptions refinementOptions(const BuildOptions& o, const std::vector<Abs
   ro.min_points = o.min_split_points;
   ro.threads = o.threads;
   ro.abstraction = regionOptions(o);
+  // Refined regions get small: Lemma 1 still sees an interior grid point per input.
+  ro.abstraction.min_intervals = std::max(2, o.min_intervals);
   return ro;
 }
 

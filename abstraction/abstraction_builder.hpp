@@ -84,7 +84,7 @@ struct BuildOptions {
   SigmaRule sigma_rule = SigmaRule::Proposition2;       ///< which sigma of Prop. 2
   ShiftRule shift = ShiftRule::Proposition2;            ///< step 5: sigma, or the certified shifts
   ShiftOptions shift_options;                           ///< of ShiftRule::Certified
-  int min_intervals = 1;            ///< the least grid intervals per input of a region
+  int min_intervals = 1;            ///< the least grid intervals per input of a region (refinement: >= 2)
   /// > 0: adaptive refinement (refinement.hpp) from the cells of `pieces` up to this many
   /// regions; `margin`, `bound_margin` and `shrink_to_data` are then not used.
   int max_regions = 0;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <system_error>
 
@@ -15,6 +16,8 @@
 
 #include "abstraction/abstraction_builder.hpp"
 #include "abstraction/csv.hpp"
+#include "abstraction/informativeness.hpp"
+#include "abstraction/local_lipschitz.hpp"
 #include "apps/abstraction_json.hpp"
 #include "apps/abstraction_plot.hpp"
 #include "apps/cli_options.hpp"
@@ -95,18 +98,41 @@ BuildOptions buildOptions(const AbstractSettings& s) {
   if (s.lipschitz >= 0) o.lipschitz = s.lipschitz;
   o.shrink_to_data = !s.no_shrink;
   o.mode = s.one_shot ? AbstractionMode::OneShot : AbstractionMode::Incremental;
+  o.shift = s.shift == "prop2" ? ShiftRule::Proposition2 : ShiftRule::Certified;
   o.source = s.samples;
   return o;
 }
 
+/// The informativeness lines (informativeness.hpp) at the raw samples and in their box.
+void printInformativeness(const Abstraction& a, const SampleSet& raw) {
+  std::vector<double> pts(raw.size() * static_cast<std::size_t>(raw.dim()));
+  for (std::size_t j = 0; j < raw.size(); ++j) a.scaling.toScaled(raw.q(j), pts.data() + j * raw.dim());
+  const Informativeness info = assessInformativeness(a.pwa, *a.bounds, pts.data(), raw.size());
+  auto line = [](const char* where, const BandComparison& c) {
+    std::printf("%s band mean %.6g, max %.6g; f_D band mean %.6g, max %.6g; ratio %.4g (%zu points inside, "
+                "%zu outside)\n",
+                where, c.band.mean, c.band.max, c.fd_band.mean, c.fd_band.max, c.ratio, c.inside, c.outside);
+  };
+  line("informative   at the samples:", info.at_points);
+  line("              in the data box:", info.in_box);
+  std::printf("              regions %zu, largest shift %.6g (largest sigma %.6g), domain covers %.1f %% of the "
+              "data box\n",
+              info.regions, info.largest_shift, info.largest_sigma, 100.0 * info.coverage);
+  if (a.pwa.local_lipschitz)
+    std::printf("              local L of the regions %.6g to %.6g (global L %.6g)\n", info.lipschitz_min,
+                info.lipschitz_max, a.lipschitz);
+}
+
 /// The summary lines of a built abstraction (before the model is written).
 void printSummary(const AbstractSettings& s, const Abstraction& a) {
-  Range theta, sigma, band;
+  Range theta, sigma, shift, band;
   double band_sum = 0.0;
   std::size_t band_n = 0;
   for (const PwaRegion& r : a.pwa.regions) {
     theta.add(r.theta);
     sigma.add(r.sigma);
+    shift.add(r.shift_up);
+    shift.add(r.shift_lo);
     if (r.stats.data_points > 0) band.add(r.stats.band_max);
     band_sum += r.stats.band_mean * static_cast<double>(r.stats.data_points);
     band_n += r.stats.data_points;
@@ -118,10 +144,17 @@ void printSummary(const AbstractSettings& s, const Abstraction& a) {
   std::printf("lipschitz     %.9g (%s, scaled inputs)\n", a.lipschitz, a.lipschitz_estimated ? "estimated" : "given");
   std::string pieces;
   for (std::size_t k = 0; k < a.pwa.pieces.size(); ++k) pieces += (k ? "x" : "") + std::to_string(a.pwa.pieces[k]);
-  std::printf("regions       %zu (pieces %s, r = %g, %s)\n", a.pwa.regions.size(), pieces.c_str(), s.build.resolution,
-              s.one_shot ? "one-shot" : "incremental");
+  if (a.pwa.max_regions > 0)
+    std::printf("regions       %zu (refined from pieces %s up to %d, band ratio %g, data margin %g, r = %g, %s)\n",
+                a.pwa.regions.size(), pieces.c_str(), a.pwa.max_regions, a.pwa.band_ratio, a.pwa.margin,
+                s.build.resolution, s.one_shot ? "one-shot" : "incremental");
+  else
+    std::printf("regions       %zu (pieces %s, r = %g, %s)\n", a.pwa.regions.size(), pieces.c_str(), s.build.resolution,
+                s.one_shot ? "one-shot" : "incremental");
   std::printf("theta         %s\n", theta.str().c_str());
-  std::printf("sigma         %s\n", sigma.str().c_str());
+  std::printf("sigma         %s (Prop. 2)\n", sigma.str().c_str());
+  std::printf("shift         %s (%s)\n", shift.str().c_str(),
+              a.pwa.shift == ShiftRule::Certified ? "certified" : "sigma of Prop. 2");
   std::printf("band          mean %.6g, max %.6g at the data (output range %.6g)\n", band_mean,
               band.hi < band.lo ? 0.0 : band.hi, a.pwa.output_range);
   const SoundnessReport& rep = a.soundness;
@@ -170,6 +203,25 @@ CLI::App* AbstractCommand::attach(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   sub->add_flag("--no-shrink", s.no_shrink, "keep whole partition cells (do not shrink to the data)");
+  sub->add_option("--shift", s.shift,
+                  "step 5 of Alg. 2: certified (a proven shift per side, default) or prop2 (sigma of Prop. 2, the paper)")
+      ->check(CLI::IsMember({"certified", "prop2"}))
+      ->capture_default_str();
+  sub->add_option("--max-regions", s.build.max_regions,
+                  "adaptive refinement from --pieces up to K regions that follow the data (0: the fixed partition)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  sub->add_option("--band-ratio", s.build.band_ratio,
+                  "refinement target: a region is done when its band is at most R x its f_D band at its samples")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_flag("--local-lipschitz", s.build.local_lipschitz,
+                "each region's own Lipschitz constant: eq. (3) over the samples within one grid cell of it (an "
+                "assumption of the same kind as eq. (3), on less data)");
+  sub->add_option("--data-margin", s.build.data_margin,
+                  "refinement: margin of a region's outer faces around its samples (scaled; default delta_q + input "
+                  "noise)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--threads", s.build.threads, "threads (0 = all cores)")->check(CLI::NonNegativeNumber);
   sub->add_option("--plot", s.plot_dir,
                   "draw Fig. 1-style pictures into DIR: per input, the data, f_lo_D/f_up_D and the piecewise-affine "
@@ -208,6 +260,7 @@ int AbstractCommand::runAbstract() const {
 
   const Abstraction a = build(raw, options);
   printSummary(s, a);
+  printInformativeness(a, raw);
   if (!a.soundness.ok) {
     std::fprintf(stderr, "discern: error: the abstraction violates its guarantee (%s); no model written\n",
                  a.soundness.worst.c_str());
@@ -246,6 +299,13 @@ int AbstractCommand::runEval() const {
   cols.output = model.columns.inputs.at(0);  // points need no output column: read an input twice
   const SampleSet pts = readSamplesCsv(eval_.points, cols);
   const DataDrivenBounds bounds(model.samples, model.pwa.norm, model.pwa.lipschitz);
+  // A region with its own Lipschitz constant sandwiches the bounds it was built for (its L over
+  // the samples of its widened box, local_lipschitz.hpp): f_lo_d, f_up_d are those there.
+  std::vector<std::shared_ptr<const DataDrivenBounds>> local(model.pwa.regions.size());
+  for (std::size_t i = 0; i < local.size(); ++i) {
+    const PwaRegion& r = model.pwa.regions[i];
+    if (r.local_lipschitz) local[i] = rebuildLocalBounds(bounds, r.lipschitz_box, r.lipschitz);
+  }
 
   std::string text;
   for (int k = 0; k < n; ++k) text += model.columns.inputs[k] + ",";
@@ -255,12 +315,14 @@ int AbstractCommand::runEval() const {
   for (std::size_t j = 0; j < pts.size(); ++j) {
     model.pwa.scaling.toScaled(pts.q(j), q.data());
     double lo_pwa = 0.0, up_pwa = 0.0;
+    const std::optional<std::size_t> region = model.pwa.findRegion(q.data());
     if (!model.pwa.evaluate(q.data(), lo_pwa, up_pwa)) {
       lo_pwa = up_pwa = std::numeric_limits<double>::quiet_NaN();
       ++outside;
     }
+    const DataDrivenBounds& b = region && local[*region] ? *local[*region] : bounds;
     for (int k = 0; k < n; ++k) text += fmt::format("{},", pts.q(j)[k]);
-    text += fmt::format("{},{},{},{}\n", lo_pwa, bounds.lower(q.data()), bounds.upper(q.data()), up_pwa);
+    text += fmt::format("{},{},{},{}\n", lo_pwa, b.lower(q.data()), b.upper(q.data()), up_pwa);
   }
   if (outside)
     std::fprintf(stderr, "discern: %zu of %zu points lie outside the abstraction's domain (pwa bounds nan)\n",

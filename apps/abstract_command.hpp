@@ -4,7 +4,13 @@
 /// piecewise-affine abstraction (abstraction/abstraction_builder.hpp: scaling, Alg. 1, eq. (3),
 /// Prop. 1, Alg. 3 with Alg. 2, soundness check), saved as JSON (abstraction_json.hpp) with a
 /// printed summary.
-/// `discern abstract eval MODEL.json POINTS.csv [-o OUT.csv]`: the bounds at given points.
+/// The summary ends with the informativeness lines (abstraction/informativeness.hpp): the band
+/// against the data-driven band at the samples and in their box, the regions, the largest shift,
+/// the share of the data box the domain covers. Step 5 of Alg. 2 uses the certified shift
+/// (abstraction/certified_shift.hpp) unless `--shift prop2` asks for Prop. 2's sigma;
+/// `--max-regions K` refines adaptively (abstraction/refinement.hpp).
+/// `discern abstract eval MODEL.json POINTS.csv [-o OUT.csv]`: the bounds at given points
+/// (f_lo_d, f_up_d: the bounds of the point's region, its own L with --local-lipschitz).
 ///
 /// \code
 ///   discern::apps::AbstractCommand abstract;
@@ -27,13 +33,16 @@ namespace discern::apps {
 struct AbstractSettings {
   std::string samples;
   abstraction::CsvColumns columns;     ///< --inputs, --output, --eps-q/p, --eps-q/p-column
-  abstraction::BuildOptions build;     ///< --delta-q, --pieces, --resolution, --scales, --min-points, --margin, --threads
+  /// --delta-q, --pieces, --resolution, --scales, --min-points, --margin, --threads,
+  /// --max-regions, --band-ratio, --data-margin
+  abstraction::BuildOptions build;
   // The options the command line gives as words or flags (CLI11 checks the words):
   std::string norm = "inf";
   double lipschitz = -1.0;  ///< negative: estimate from the data
   bool incremental = false, one_shot = false;
   std::string scaling = "data-range";
   bool no_shrink = false;
+  std::string shift = "certified";  ///< step 5 of Alg. 2: certified or prop2 (sigma)
   std::string model_path;
   std::string plot_dir;  ///< --plot: Fig. 1-style slices (gnuplot) into this folder
   std::string slice;     ///< --slice name=value,...: where the other inputs are fixed (default: median)

@@ -117,6 +117,7 @@ struct Reader {
 const char* modeName(AbstractionMode m) { return m == AbstractionMode::OneShot ? "one_shot" : "incremental"; }
 const char* errorName(ErrorNorm e) { return e == ErrorNorm::One ? "1" : "inf"; }
 const char* sigmaName(SigmaRule r) { return r == SigmaRule::BoxCentre ? "box_centre" : "proposition2"; }
+const char* shiftName(ShiftRule r) { return r == ShiftRule::Certified ? "certified" : "proposition2"; }
 const char* scalingName(ScalingMode m) {
   switch (m) {
     case ScalingMode::DataRange: return "data_range";
@@ -160,6 +161,10 @@ json toJson(const AbstractionModel& m) {
       {"mode", modeName(p.mode)},
       {"error", errorName(p.error)},
       {"sigma_rule", sigmaName(p.sigma_rule)},
+      {"shift", shiftName(p.shift)},
+      {"max_regions", p.max_regions},
+      {"band_ratio", jsonNumber(p.band_ratio)},
+      {"local_lipschitz", p.local_lipschitz},
       {"min_points", p.min_points},
       {"shrink_to_data", p.shrink_to_data},
       {"margin", jsonNumber(p.margin)},
@@ -182,6 +187,12 @@ json toJson(const AbstractionModel& m) {
                        {"theta", jsonNumber(r.theta)},
                        {"theta_lp", jsonNumber(r.theta_lp)},
                        {"sigma", jsonNumber(r.sigma)},
+                       {"shift_up", jsonNumber(r.shift_up)},
+                       {"shift_lo", jsonNumber(r.shift_lo)},
+                       {"fd_band_max", jsonNumber(r.fd_band_max)},
+                       {"lipschitz", jsonNumber(r.lipschitz)},
+                       {"local_lipschitz", r.local_lipschitz},
+                       {"lipschitz_box", boxJson(r.lipschitz_box)},
                        {"lp_solves", r.lp_solves},
                        {"lp_iterations", r.lp_iterations},
                        {"stats",
@@ -243,6 +254,17 @@ AbstractionModel fromJson(const json& j, const std::string& source) {
   if (sig == "box_centre") p.sigma_rule = SigmaRule::BoxCentre;
   else if (sig == "proposition2") p.sigma_rule = SigmaRule::Proposition2;
   else r.fail("sigma_rule", "expected proposition2 or box_centre");
+  // Fields of the certified shift and the refinement; a model without them has Prop. 2's sigma
+  // and the fixed partition.
+  if (par.contains("shift")) {
+    const std::string sh = r.s(par, "shift");
+    if (sh == "certified") p.shift = ShiftRule::Certified;
+    else if (sh == "proposition2") p.shift = ShiftRule::Proposition2;
+    else r.fail("shift", "expected proposition2 or certified");
+  }
+  if (par.contains("max_regions")) p.max_regions = r.count(par, "max_regions");
+  if (par.contains("band_ratio")) p.band_ratio = r.d(par, "band_ratio");
+  if (par.contains("local_lipschitz")) p.local_lipschitz = r.b(par, "local_lipschitz");
   p.min_points = r.count(par, "min_points");
   p.shrink_to_data = r.b(par, "shrink_to_data");
   p.margin = r.d(par, "margin");
@@ -280,6 +302,14 @@ AbstractionModel fromJson(const json& j, const std::string& source) {
     g.theta = r.d(rj, "theta");
     g.theta_lp = r.d(rj, "theta_lp");
     g.sigma = r.d(rj, "sigma");
+    g.shift_up = rj.contains("shift_up") ? r.d(rj, "shift_up") : g.sigma;
+    g.shift_lo = rj.contains("shift_lo") ? r.d(rj, "shift_lo") : g.sigma;
+    if (rj.contains("fd_band_max")) g.fd_band_max = r.d(rj, "fd_band_max");
+    g.lipschitz = rj.contains("lipschitz") ? r.d(rj, "lipschitz") : p.lipschitz;
+    if (!(std::isfinite(g.lipschitz) && g.lipschitz >= 0.0))
+      r.fail("regions.lipschitz", "Lipschitz constant must be finite and >= 0");
+    if (rj.contains("local_lipschitz")) g.local_lipschitz = r.b(rj, "local_lipschitz");
+    if (rj.contains("lipschitz_box")) g.lipschitz_box = boxFrom(r, rj.at("lipschitz_box"));
     g.lp_solves = r.count(rj, "lp_solves");
     g.lp_iterations = static_cast<long>(r.i(rj, "lp_iterations"));
     if (g.lp_iterations < 0) r.fail("lp_iterations", "expected an integer >= 0");

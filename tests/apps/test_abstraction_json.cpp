@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "abstraction/abstraction_builder.hpp"
 #include "abstraction/input_scaling.hpp"
 #include "abstraction/lipschitz_estimate.hpp"
 #include "abstraction/partition.hpp"
@@ -83,6 +84,10 @@ void requireIdentical(const AbstractionModel& a, const AbstractionModel& b) {
   CHECK(p.mode == q.mode);
   CHECK(p.error == q.error);
   CHECK(p.sigma_rule == q.sigma_rule);
+  CHECK(p.shift == q.shift);
+  CHECK(p.max_regions == q.max_regions);
+  CHECK(same(p.band_ratio, q.band_ratio));
+  CHECK(p.local_lipschitz == q.local_lipschitz);
   CHECK(p.min_points == q.min_points);
   CHECK(p.shrink_to_data == q.shrink_to_data);
   CHECK(same(p.margin, q.margin));
@@ -105,6 +110,13 @@ void requireIdentical(const AbstractionModel& a, const AbstractionModel& b) {
     CHECK(same(r.theta, s.theta));
     CHECK(same(r.theta_lp, s.theta_lp));
     CHECK(same(r.sigma, s.sigma));
+    CHECK(same(r.shift_up, s.shift_up));
+    CHECK(same(r.shift_lo, s.shift_lo));
+    CHECK(same(r.fd_band_max, s.fd_band_max));
+    CHECK(same(r.lipschitz, s.lipschitz));
+    CHECK(r.local_lipschitz == s.local_lipschitz);
+    CHECK(same(r.lipschitz_box.lo, s.lipschitz_box.lo));
+    CHECK(same(r.lipschitz_box.hi, s.lipschitz_box.hi));
     CHECK(r.lp_solves == s.lp_solves);
     CHECK(r.lp_iterations == s.lp_iterations);
     CHECK(r.stats.data_points == s.stats.data_points);
@@ -159,6 +171,54 @@ TEST_CASE("abstraction JSON: save then load gives an identical abstraction", "[a
   }
   CHECK(apps::toJson(m) == apps::toJson(back));
   std::filesystem::remove(path);
+}
+
+TEST_CASE("abstraction JSON: a refined model with certified shifts and local constants round-trips",
+          "[apps][json]") {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  SampleSet raw(2);
+  for (int j = 0; j < 300; ++j) {
+    const double x = u(rng), y = u(rng);
+    raw.add({x, y}, std::sin(3.0 * x) * y, 0.0, 0.01);
+  }
+  BuildOptions o;
+  o.shift = ShiftRule::Certified;
+  o.max_regions = 6;
+  o.local_lipschitz = true;
+  o.threads = 2;
+  const Abstraction a = build(raw, o);
+  REQUIRE(a.soundness.ok);
+  AbstractionModel m;
+  m.pwa = a.pwa;
+  m.samples = a.bounds->samples();
+  m.columns.inputs = {"x", "y"};
+  m.columns.output = "f";
+  m.source = "refined.csv";
+  bool some_local = false;
+  for (const PwaRegion& r : m.pwa.regions) some_local = some_local || r.local_lipschitz;
+  CHECK(some_local);
+  const AbstractionModel back = apps::fromJson(apps::toJson(m));
+  requireIdentical(m, back);
+  CHECK(back.pwa.shift == ShiftRule::Certified);
+  CHECK(back.pwa.max_regions == 6);
+}
+
+TEST_CASE("abstraction JSON: a model without the shift fields has Prop. 2's sigma", "[apps][json]") {
+  const AbstractionModel m = makeModel(Norm::Inf, AbstractionMode::OneShot);
+  nlohmann::json j = apps::toJson(m);
+  for (const char* key : {"shift", "max_regions", "band_ratio", "local_lipschitz"}) j["parameters"].erase(key);
+  for (nlohmann::json& r : j["regions"])
+    for (const char* key : {"shift_up", "shift_lo", "fd_band_max", "lipschitz", "local_lipschitz", "lipschitz_box"})
+      r.erase(key);
+  const AbstractionModel back = apps::fromJson(j, "old.json");
+  CHECK(back.pwa.shift == ShiftRule::Proposition2);
+  for (const PwaRegion& r : back.pwa.regions) {
+    CHECK(same(r.shift_up, r.sigma));
+    CHECK(same(r.shift_lo, r.sigma));
+    CHECK(same(r.lipschitz, back.pwa.lipschitz));
+    CHECK(!r.local_lipschitz);
+  }
 }
 
 TEST_CASE("abstraction JSON: non-finite values survive the round trip", "[apps][json]") {
