@@ -1,6 +1,7 @@
 #include "apps/detect_command.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,8 +13,10 @@
 #include "apps/cli_options.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/inclusion_model_json.hpp"
+#include "apps/text_file.hpp"
 #include "core/error.hpp"
 #include "discrimination/detectability.hpp"
+#include "discrimination/witness_analysis.hpp"
 
 namespace discern::apps {
 
@@ -85,6 +88,50 @@ void printText(const std::vector<dd::PairResult>& results) {
   }
 }
 
+/// --explain: the witness of T - 1 of every detected pair, its tight families, the CSV file.
+struct Explanation {
+  dd::WitnessAnalysis witness;
+  std::string file;  ///< "" when there is no witness
+};
+
+std::vector<Explanation> explainPairs(const std::vector<dd::InclusionModel>& models,
+                                      const std::vector<dd::PairResult>& results, const DetectSettings& s,
+                                      const dd::HorizonOptions& horizon) {
+  std::vector<Explanation> out(results.size());
+  for (std::size_t p = 0; p < results.size(); ++p) {
+    const dd::PairResult& r = results[p];
+    if (!r.detected) continue;
+    const dd::InclusionModel &a = models[r.a], &b = models[r.b];
+    out[p].witness = dd::explainDetection(a, b, r.T, horizon);
+    if (!out[p].witness.found) continue;
+    out[p].file = (std::filesystem::path(s.witness_dir) / fmt::format("witness_{}_{}.csv", r.a, r.b)).string();
+    std::filesystem::create_directories(s.witness_dir);
+    writeTextFile(out[p].file, dd::witnessCsv(out[p].witness, a, b));
+  }
+  return out;
+}
+
+std::string familyCounts(const dd::WitnessAnalysis& w) {
+  std::string s;
+  for (int f = 0; f < dd::kFamilies; ++f)
+    s += fmt::format("{}{} {}", f ? ", " : "", dd::toString(static_cast<dd::Family>(f)), w.count[f]);
+  return s;
+}
+
+void printExplanations(const std::vector<dd::PairResult>& results, const std::vector<Explanation>& ex) {
+  for (std::size_t p = 0; p < results.size(); ++p) {
+    if (!results[p].detected) continue;
+    const dd::WitnessAnalysis& w = ex[p].witness;
+    if (!w.found) {
+      fmt::print("explain {} / {}: no witness of T - 1 = {} ({})\n", results[p].name_a, results[p].name_b,
+                 results[p].T - 1, results[p].T <= 1 ? "T = 1" : dd::toString(w.record.answer));
+      continue;
+    }
+    fmt::print("explain {} / {}: T = {} set by {}; tight rows at the witness of T - 1 = {}: {}; witness {}\n",
+               results[p].name_a, results[p].name_b, results[p].T, w.set_by, w.horizon, familyCounts(w), ex[p].file);
+  }
+}
+
 }  // namespace
 
 CLI::App* DetectCommand::attach(CLI::App& app) {
@@ -104,6 +151,10 @@ CLI::App* DetectCommand::attach(CLI::App& app) {
   sub->add_flag("--json", s.json, "print one JSON object");
   sub->add_option("--export-mps", s.export_mps, "write every MILP as MPS into DIR");
   sub->add_flag("--quiet", s.quiet, "no progress on stderr");
+  sub->add_flag("--explain", s.explain,
+                "what sets T: the witness of T - 1 (a common behaviour), its tight constraint families "
+                "(dynamics, constraint function, domain, noise), written as CSV");
+  sub->add_option("--witness-dir", s.witness_dir, "with --explain: the folder of witness_A_B.csv")->capture_default_str();
   sub->footer(std::string(kExitCodeHelp));
   return sub;
 }
@@ -127,21 +178,32 @@ int DetectCommand::run() const {
   else
     results = dd::detectAllPairs(models, opt);
   const int rc = exitCodeOf(results);
+  const std::vector<Explanation> ex =
+      s.explain ? explainPairs(models, results, s, opt.horizon) : std::vector<Explanation>(results.size());
   if (s.json) {
     nlohmann::json pairs = nlohmann::json::array();
-    for (const dd::PairResult& p : results) {
+    for (std::size_t k = 0; k < results.size(); ++k) {
+      const dd::PairResult& p = results[k];
       nlohmann::json tries = nlohmann::json::array();
       for (const dd::SolveRecord& r : p.tries) tries.push_back(recordJson(r));
       pairs.push_back({{"a", p.a}, {"b", p.b}, {"name_a", p.name_a}, {"name_b", p.name_b},
                        {"detected", p.detected}, {"T", p.detected ? nlohmann::json(p.T) : nlohmann::json()},
                        {"minimal", p.minimal}, {"t_max", p.t_max}, {"seconds", p.seconds},
                        {"tries", tries}});
+      if (!s.explain) continue;
+      const dd::WitnessAnalysis& w = ex[k].witness;
+      nlohmann::json counts;
+      for (int f = 0; f < dd::kFamilies; ++f) counts[dd::toString(static_cast<dd::Family>(f))] = w.count[f];
+      pairs.back()["explain"] = {{"witness_found", w.found}, {"horizon", w.horizon},
+                                 {"set_by", w.found ? nlohmann::json(w.set_by) : nlohmann::json()},
+                                 {"tight", counts}, {"witness_file", ex[k].file}};
     }
     nlohmann::json out{{"file", s.models}, {"formulation", s.formulation}, {"search", s.search},
                        {"pairs", pairs}, {"exit_code", rc}};
     std::printf("%s\n", out.dump(2).c_str());
   } else {
     printText(results);
+    if (s.explain) printExplanations(results, ex);
   }
   return rc;
 }

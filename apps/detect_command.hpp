@@ -1,9 +1,11 @@
 #pragma once
 /// \file detect_command.hpp
 /// `discern detect MODELS.json [--pair I,J] [--formulation sos1|bigm|hull|auto] [--t-max N]
-///  [--search bisect|linear] [--threads K] [--time-limit S] [--json] [--export-mps DIR] [--quiet]`:
+///  [--search bisect|linear] [--threads K] [--time-limit S] [--json] [--export-mps DIR] [--quiet]
+///  [--explain [--witness-dir DIR]]`:
 /// the smallest T of Theorem 1 for each pair of models (discrimination/detectability.hpp), with
-/// the table of every T tried. Progress (pair, T, answer, nodes, time) goes to stderr.
+/// the table of every T tried; with --explain the witness of T - 1, its tight constraint
+/// families and what sets T (discrimination/witness_analysis.hpp), the witness as CSV. Progress (pair, T, answer, nodes, time) goes to stderr.
 /// Exit code: 0 if every answer is proven, 3 if some MILP stopped at a limit (answer unknown),
 /// 4 on numerical trouble, 2 on bad input.
 #include <string>
@@ -27,6 +29,8 @@ struct DetectSettings {
   bool json = false;
   std::string export_mps;
   bool quiet = false;
+  bool explain = false;            ///< --explain: what sets T (discrimination/witness_analysis.hpp)
+  std::string witness_dir = ".";   ///< where --explain writes witness_A_B.csv
 };
 
 class DetectCommand {

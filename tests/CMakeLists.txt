@@ -311,6 +311,26 @@ if(TARGET discern AND TARGET discern_abstraction)
     EXPECT_RC 2 STDERR_REGEX "no_such\\.csv" ABSENT_FILE ${_cli_out}/no_such.json)
   discern_cli_test(abstract.help "abstract|--help" EXPECT_RC 0
     STDOUT_REGEX "--inputs.*--output.*--norm.*--lipschitz.*--delta-q.*--pieces.*--resolution.*--one-shot")
+  # The same data with the certified shift refined up to 16 regions (with and without each
+  # region's own L), and with Prop. 2's sigma: the sandwich holds at every evaluated point.
+  foreach(_variant IN ITEMS "refined|--max-regions|16" "local|--max-regions|16|--local-lipschitz" "prop2|--shift|prop2")
+    string(FIND "${_variant}" "|" _bar)
+    string(SUBSTRING "${_variant}" 0 ${_bar} _name)
+    math(EXPR _bar "${_bar} + 1")
+    string(SUBSTRING "${_variant}" ${_bar} -1 _extra)
+    add_test(NAME cli.abstract.xcosy_${_name}
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:discern> -DSAMPLES=${_abs}/xcosy_noise.csv
+        -DPOINTS=${_abs}/xcosy_points.csv -DWORK=${_cli_out}/abstract_xcosy_${_name}
+        "-DARGS=--inputs|a,b|--output|f|--eps-p|0.01|--delta-q|0.01|--pieces|3,3|--resolution|0.1|--margin|0.1|${_extra}"
+        -P ${_abs}/abstract_eval.cmake)
+    set_tests_properties(cli.abstract.xcosy_${_name} PROPERTIES TIMEOUT 180 LABELS cli)
+  endforeach()
+  discern_cli_test(abstract.informativeness
+    "abstract|${_abs}/xcosy_noise.csv|--inputs|a,b|--output|f|--eps-p|0.01|--max-regions|8|-o|${_cli_out}/xcosy_info.json"
+    EXPECT_RC 0 STDOUT_REGEX "shift .*certified.*informative +at the samples: band mean.*ratio.*domain covers [0-9.]+ % of the data box")
+  discern_cli_test(abstract.bad_shift
+    "abstract|${_abs}/xcosy_noise.csv|--inputs|a,b|--output|f|--shift|sigma|-o|${_cli_out}/bad_shift.json"
+    EXPECT_RC 2 STDERR_REGEX "--shift" ABSENT_FILE ${_cli_out}/bad_shift.json)
   discern_cli_test(abstract.eval_missing_model "abstract|eval|${_cli_out}/no_model.json|${_abs}/sin_points.csv"
     EXPECT_RC 2 STDERR_REGEX "no_model\\.json")
 endif()
@@ -328,6 +348,14 @@ if(TARGET discern AND TARGET discern_discrimination)
   endforeach()
   discern_cli_test(detect.json "detect|${_dis}/scalar_pair.json|--pair|0,1|--json|--quiet"
     EXPECT_RC 0 JSON_EXPECT "exit_code=0" STDOUT_REGEX "\"T\": 4,.*\"detected\": true")
+  # --explain: the witness of T - 1 = 3 and its tight families; the CSV has both trajectories.
+  discern_cli_test(detect.explain
+    "detect|${_dis}/scalar_pair.json|--explain|--witness-dir|${_cli_out}/detect_explain|--quiet"
+    EXPECT_RC 0 STDOUT_REGEX "explain slow / fast: T = 4 set by [a-z ]+; tight rows at the witness of T - 1 = 3: domain"
+    FILE ${_cli_out}/detect_explain/witness_0_1.csv FILE_REGEX "t,model,x,.*\n2,fast,")
+  discern_cli_test(detect.explain_json
+    "detect|${_dis}/scalar_pair.json|--explain|--witness-dir|${_cli_out}/detect_explain_json|--json|--quiet"
+    EXPECT_RC 0 JSON_EXPECT "exit_code=0" STDOUT_REGEX "\"explain\": {.*\"horizon\": 3,.*\"witness_found\": true")
   discern_cli_test(detect.t_max_too_small "detect|${_dis}/scalar_pair.json|--t-max|3|--quiet"
     EXPECT_RC 0 STDOUT_REGEX "not distinguishable up to T_max = 3")
   discern_cli_test(detect.progress "detect|${_dis}/scalar_pair.json"
