@@ -3,6 +3,8 @@
 //   discern_abstraction_bench                       # one run, N = 1e5 in 4-D, 4 pieces per dim
 //   discern_abstraction_bench -N 1000000 -n 4 -m 4  # 10^6 samples in 4-D, 256 regions
 //   discern_abstraction_bench --sweep               # N = 1e3..1e6, n = 1, 2, 4, 6, m = 1, 2, 4
+//   discern_abstraction_bench --shift-study         # sigma vs certified shift vs refinement, N = 1e5, 1e6, n = 2, 4, 6
+//   discern_abstraction_bench --informativeness     # band vs f_D band of a smooth function, n = 1, 2, 4, 6
 //
 // Data: f(q) = sum_k sin(2 q_k + k) + uniform noise in [-0.01, 0.01] on [0, 1]^n, noise bounds
 // eps_p = 0.01, eps_q = 0.001; pre-processing with delta_q = 0.01 (scaled inputs).
@@ -26,6 +28,7 @@
 #include "abstraction/preprocessing.hpp"
 #include "abstraction/soundness_check.hpp"
 #include "core/stopwatch.hpp"
+#include "shift_study.hpp"
 
 using namespace discern::abstraction;
 
@@ -242,8 +245,23 @@ int main(int argc, char** argv) {
   app.add_option("--sizes", sizes, "Sweep: sample counts")->delimiter(',');
   app.add_option("--dims", dims, "Sweep: input dimensions")->delimiter(',');
   app.add_option("--pieces-list", pieces, "Sweep: pieces per dimension")->delimiter(',');
+  bool shift_study = false, informativeness = false;
+  discern::bench::ShiftStudyConfig sc;
+  discern::bench::InformativenessConfig ic;
+  app.add_flag("--shift-study", shift_study,
+               "Step 5 of Alg. 2 with sigma, with the certified shift, and the refinement: time, memory, band");
+  app.add_option("--shift-sizes", sc.sizes, "Shift study: sample counts")->delimiter(',');
+  app.add_option("--shift-dims", sc.dims, "Shift study: input dimensions")->delimiter(',');
+  app.add_flag("--informativeness", informativeness,
+               "Band against the f_D band of a smooth function refined up to --max-regions, per dimension");
+  app.add_option("--info-dims", ic.dims, "Informativeness: input dimensions")->delimiter(',');
+  app.add_option("--info-sizes", ic.sizes, "Informativeness: sample counts")->delimiter(',');
+  app.add_option("--max-regions", ic.max_regions, "Informativeness: the refinement's budget")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
-  if (do_sweep) sweep(c, sizes, dims, pieces);
+  sc.threads = ic.threads = c.threads;
+  if (shift_study) discern::bench::shiftStudy(sc);
+  else if (informativeness) discern::bench::informativenessStudy(ic);
+  else if (do_sweep) sweep(c, sizes, dims, pieces);
   else singleRun(c);
   return 0;
 }
