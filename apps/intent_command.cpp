@@ -57,6 +57,31 @@ CLI::App* IntentCommand::attach(CLI::App& app) {
   sub->add_option("--resolution", o.abstraction.resolution, "Alg. 2 grid resolution (scaled inputs)")->capture_default_str();
   sub->add_option("--margin", o.abstraction.margin, "region margin around the data (scaled inputs)")->capture_default_str();
   sub->add_option("--lipschitz-factor", o.abstraction.lipschitz_factor, "L = factor x estimate (3)")->capture_default_str();
+  sub->add_option("--shift", shift_, "step 5 of Alg. 2: certified (proven shifts, default) or prop2 (sigma of Prop. 2)")
+      ->check(CLI::IsMember({"certified", "prop2"}))
+      ->capture_default_str();
+  sub->add_flag("--pieces", fixed_pieces_,
+                "the fixed partition: N pieces along --split-states with --margin (no refinement)");
+  sub->add_option("--max-regions", o.abstraction.max_regions,
+                  "refinement: the budget of regions per function, starting from N pieces")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--band-ratio", o.abstraction.band_ratio,
+                  "refinement target: a region's band at most R x its f_D band at its samples")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_flag("--local-lipschitz", o.abstraction.local_lipschitz,
+                "each region's own Lipschitz constant: eq. (3) over the samples within one grid cell of it");
+  sub->add_option("--data-margin", o.abstraction.data_margin,
+                  "refinement: margin of the regions' outer faces (scaled; default delta_q + input noise)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--tradeoff", o.tradeoff,
+                  "region budgets of the trade-off study, e.g. 1,2,4,8,16,32,64: per budget the band ratio, the "
+                  "abstraction's time, T per pair and the detection CPU time (tradeoff.csv, Fig. 3)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
+  sub->add_flag("--no-paper-comparison", no_paper_,
+                "skip the paper's variant (--shift prop2 --pieces) shown beside the abstraction and Table I");
   sub->add_option("--w-pos", o.w_pos, "process noise bound on positions (m); negative: 1/2 a_max dt^2 (automatic)")->capture_default_str();
   sub->add_option("--w-vel", o.w_vel, "process noise bound on velocities (m/s)")->capture_default_str();
   sub->add_option("--t-max", o.t_max, "largest T of the detection searches")->capture_default_str();
@@ -80,6 +105,9 @@ int IntentCommand::run() {
   o.formulation = discrimination::parseFormulation(formulation_);
   o.online_window = window_ == "sliding" ? discrimination::Window::Sliding : discrimination::Window::AllData;
   o.abstraction.threads = o.threads;
+  o.abstraction.shift = shift_ == "prop2" ? abstraction::ShiftRule::Proposition2 : abstraction::ShiftRule::Certified;
+  o.abstraction.refine = !fixed_pieces_;
+  o.compare_paper = !no_paper_;
   o.figures = !no_figures_;
   if (vehicles_ > 0) o.highway.vehicles = vehicles_;
   if (!quiet_) o.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };

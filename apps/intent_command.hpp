@@ -23,6 +23,8 @@ class IntentCommand {
   std::string formulation_ = "sos1";
   std::string window_ = "all";
   std::string norm_ = "inf";
+  std::string shift_ = "certified";
+  bool fixed_pieces_ = false, no_paper_ = false;
   bool quiet_ = false, no_figures_ = false;
   int vehicles_ = 0;
 };

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include <fmt/format.h>
+
 #include "abstraction/abstraction_builder.hpp"
 #include "core/error.hpp"
 #include "core/stopwatch.hpp"
@@ -26,6 +28,13 @@ abstraction::BuildOptions buildOptions(const AbstractionStageOptions& o, const s
   b.margin = o.margin;
   b.bound_margin = o.margin;
   b.resolution = o.resolution;
+  b.shift = o.shift;
+  b.local_lipschitz = o.local_lipschitz;
+  if (o.refine) {
+    b.max_regions = o.max_regions;
+    b.band_ratio = o.band_ratio;
+    b.data_margin = o.data_margin;
+  }
   b.threads = o.threads;
   b.source = "intent: " + name;
   return b;
@@ -54,13 +63,37 @@ FunctionModel buildFunctionData(std::string name, std::vector<int> state_of_inpu
   return f;
 }
 
-void addPwa(FunctionModel& f, int regions, const AbstractionStageOptions& o) {
-  const core::Stopwatch watch;
-  abstraction::BuildOptions b = buildOptions(o, f.name);
-  b.pieces = piecesFor(f.state_of_input, o.split_states, regions);
-  abstraction::Abstraction a = f.data;  // the data side is shared (the bounds by pointer)
-  abstraction::buildPwa(a, b);
-  // Band width at the raw training points (output units).
+void widenBands(FunctionModel& f, double width) {
+  if (width <= 0) return;
+  for (abstraction::Informativeness& info : f.info)
+    for (abstraction::BandComparison* c : {&info.at_points, &info.in_box}) {
+      c->band.mean += 2 * width;
+      c->band.max += 2 * width;
+      if (c->fd_band.mean > 0) c->ratio = c->band.mean / c->fd_band.mean;
+    }
+  for (std::size_t n = 0; n < f.pwa.size(); ++n) {
+    for (abstraction::PwaRegion& r : f.pwa[n].regions) {
+      r.planes.F_lo -= width;
+      r.planes.F_up += width;
+      r.theta += 2 * width;
+    }
+    f.band_mean[n] += 2 * width;
+    f.band_max[n] += 2 * width;
+  }
+}
+
+AbstractionStageOptions paperVariant(const AbstractionStageOptions& options) {
+  AbstractionStageOptions o = options;
+  o.shift = abstraction::ShiftRule::Proposition2;
+  o.refine = false;
+  o.local_lipschitz = false;
+  return o;
+}
+
+namespace {
+
+/// Records a built abstraction in f: the bands at the raw training points, the informativeness.
+void record(FunctionModel& f, abstraction::Abstraction& a, double seconds) {
   double sum = 0.0, mx = 0.0;
   std::size_t inside = 0, outside = 0;
   for (std::size_t j = 0; j < f.raw.size(); ++j) {
@@ -73,12 +106,43 @@ void addPwa(FunctionModel& f, int regions, const AbstractionStageOptions& o) {
     mx = std::max(mx, up - lo);
     ++inside;
   }
+  std::vector<double> pts(f.raw.size() * static_cast<std::size_t>(f.raw.dim()));
+  for (std::size_t j = 0; j < f.raw.size(); ++j) a.scaling.toScaled(f.raw.q(j), pts.data() + j * f.raw.dim());
+  f.info.push_back(abstraction::assessInformativeness(a.pwa, *a.bounds, pts.data(), f.raw.size()));
   f.band_mean.push_back(inside ? sum / static_cast<double>(inside) : 0.0);
   f.band_max.push_back(mx);
   f.outside.push_back(outside);
   f.pwa.push_back(std::move(a.pwa));
   f.soundness.push_back(a.soundness);
-  f.seconds_pwa.push_back(watch.seconds());
+  f.seconds_pwa.push_back(seconds);
+}
+
+}  // namespace
+
+void addPwa(FunctionModel& f, int regions, const AbstractionStageOptions& options, bool paper) {
+  const core::Stopwatch watch;
+  const AbstractionStageOptions o = paper ? paperVariant(options) : options;
+  abstraction::BuildOptions b = buildOptions(o, f.name);
+  b.pieces = piecesFor(f.state_of_input, o.split_states, regions);
+  abstraction::Abstraction a = f.data;  // the data side is shared (the bounds by pointer)
+  abstraction::buildPwa(a, b);
+  record(f, a, watch.seconds());
+}
+
+void addPwaJoint(FunctionModel& fx, FunctionModel& fy, int regions, const AbstractionStageOptions& options) {
+  if (!options.refine) {
+    addPwa(fx, regions, options);
+    addPwa(fy, regions, options);
+    return;
+  }
+  const core::Stopwatch watch;
+  abstraction::BuildOptions b = buildOptions(options, fmt::format("{}/{}", fx.name, fy.name));
+  b.pieces = piecesFor(fx.state_of_input, options.split_states, regions);
+  abstraction::Abstraction ax = fx.data, ay = fy.data;
+  abstraction::buildPwaJoint({&ax, &ay}, b);
+  const double seconds = 0.5 * watch.seconds();
+  record(fx, ax, seconds);
+  record(fy, ay, seconds);
 }
 
 }  // namespace discern::apps::intent

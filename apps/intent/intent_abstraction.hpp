@@ -5,9 +5,13 @@
 /// abstraction/abstraction_builder.hpp: input scaling (each input to [0, 1] over the training
 /// data), Algorithm 1 (delta_q), the Lipschitz constant (eq. (3)), the data-driven bounds
 /// (Prop. 1) once (`buildFunctionData`), then for each number of regions N the piecewise-affine
-/// abstraction (Alg. 3 with Alg. 2) with N pieces along the split state dimensions and its
-/// soundness check (15) (`addPwa`). The split dimensions are an open choice of the paper
-/// (docs/paper-notes.md, Alg. 3); the default is p_x.
+/// abstraction (Alg. 3 with Alg. 2) with N pieces along the split state dimensions, refined
+/// (abstraction/refinement.hpp) up to `max_regions` regions that follow the data unless
+/// `refine` is off, with the certified shift unless `shift` says Prop. 2's sigma, and its
+/// soundness check (15) and informativeness (`addPwa`). The split dimensions are an open choice
+/// of the paper (docs/paper-notes.md, Alg. 3); the default is p_x. `addPwa` with
+/// `paper = true` builds the paper's variant instead (Prop. 2's sigma, N fixed pieces, the
+/// regions' margin `margin`), the comparison the report shows beside the refined one.
 ///
 /// Noise: the raw per-input noise bounds n_k (intent_samples.hpp) are a box for every sample,
 /// so in scaled inputs eps_q = ||(n_k / scale_k)_k|| in the chosen norm (exact for the norm,
@@ -24,6 +28,7 @@
 
 #include "abstraction/abstraction_builder.hpp"
 #include "abstraction/data_driven_bounds.hpp"
+#include "abstraction/informativeness.hpp"
 #include "abstraction/norm.hpp"
 #include "abstraction/pwa_abstraction.hpp"
 #include "abstraction/soundness_check.hpp"
@@ -35,9 +40,15 @@ struct AbstractionStageOptions {
   abstraction::Norm norm = abstraction::Norm::Inf;
   double delta_q = 0.03;       ///< Alg. 1 merge radius (scaled inputs)
   double resolution = 0.25;    ///< Alg. 2 grid resolution r (scaled inputs)
-  double margin = 0.25;        ///< region margin around the data (scaled), also added to the bound box
+  double margin = 0.25;        ///< fixed partition: region margin around the data (scaled), also added to the bound box
   double lipschitz_factor = 1.0;  ///< L used = factor * estimate (3)
   std::vector<int> split_states = {0};  ///< state indices split into N pieces (0 p_x)
+  abstraction::ShiftRule shift = abstraction::ShiftRule::Certified;  ///< step 5 of Alg. 2
+  bool refine = true;          ///< refine the N pieces adaptively (false: the fixed partition)
+  int max_regions = 16;        ///< the refinement's budget of regions per function
+  double band_ratio = 2.0;     ///< the refinement's target (band <= ratio x f_D band at the samples)
+  double data_margin = -1.0;   ///< refinement: outer-face margin (scaled); < 0: delta_q + the input noise
+  bool local_lipschitz = false;  ///< each region's own estimate (3) (abstraction/local_lipschitz.hpp)
   int threads = 0;
 };
 
@@ -53,6 +64,7 @@ struct FunctionModel {
   std::vector<abstraction::SoundnessReport> soundness;    ///< per number of regions
   std::vector<double> band_mean, band_max;                ///< at the raw training points, per N
   std::vector<std::size_t> outside;                       ///< training points outside the domain, per N
+  std::vector<abstraction::Informativeness> info;         ///< at the raw training points and in their box, per N
   double seconds_data = 0.0;                              ///< scaling + Alg. 1 + (3) + index
   std::vector<double> seconds_pwa;                        ///< per N (abstraction + check)
 };
@@ -73,8 +85,22 @@ struct IntentFunctions {
 FunctionModel buildFunctionData(std::string name, std::vector<int> state_of_input, const abstraction::SampleSet& raw,
                                 const std::vector<double>& input_noise, const AbstractionStageOptions& options);
 
-/// Adds the piecewise-affine abstraction with `regions` pieces along the split states.
-void addPwa(FunctionModel& f, int regions, const AbstractionStageOptions& options);
+/// Adds the piecewise-affine abstraction with `regions` pieces along the split states (refined
+/// up to options.max_regions when options.refine), or with `paper` the paper's variant.
+void addPwa(FunctionModel& f, int regions, const AbstractionStageOptions& options, bool paper = false);
+
+/// The f^c band of the model: the abstraction of g^c widened by the relation half-width
+/// (NoiseBounds::py_relation) on both sides, in its planes, theta, bands and informativeness.
+/// Applied after the soundness check of the abstraction of g^c.
+void widenBands(FunctionModel& f, double width);
+
+/// f^x and f^y (the same inputs) with one refined partition, as the paper gives them one
+/// partition (abstraction/refinement.hpp, refinePartitionJoint); without options.refine, addPwa
+/// for each (the fixed partition of N pieces is the same for both anyway).
+void addPwaJoint(FunctionModel& fx, FunctionModel& fy, int regions, const AbstractionStageOptions& options);
+
+/// The options of the paper's variant: Prop. 2's sigma, the fixed partition.
+AbstractionStageOptions paperVariant(const AbstractionStageOptions& options);
 
 /// The pieces per input for N regions (N on the inputs that are split states, 1 elsewhere).
 std::vector<int> piecesFor(const std::vector<int>& state_of_input, const std::vector<int>& split_states, int regions);

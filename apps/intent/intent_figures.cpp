@@ -10,16 +10,28 @@
 namespace discern::apps::intent {
 
 GnuplotFigure figureOne(const IntentRun& run, std::size_t n) {
-  const FunctionModel& fc = run.functions[static_cast<int>(Intent::Left)].p_y;
+  const int left = static_cast<int>(Intent::Left);
+  const FunctionModel& fc = run.functions[left].p_y;
   std::vector<double> lo, hi;
   fc.raw.inputRange(lo, hi);
   const std::vector<double> fixed = medianInputs(fc.raw);
   const SliceCurve c = evaluateSlice(fc.pwa[n], *fc.data.bounds, 0, fixed, lo[0], hi[0], 600);
-  return sliceFigure("fig1",
-                     fmt::format("Fig. 1: f^c of Model I (left lane change), N = {}, slice at v_x = {:.2f} m/s, "
-                                 "v_y = {:.2f} m/s",
-                                 run.options.regions[n], fixed[1], fixed[2]),
-                     "p_x (m)", "p_y (m)", c, fc.raw);
+  GnuplotFigure f = sliceFigure("fig1",
+                                fmt::format("Fig. 1: f^c of Model I (left lane change), N = {}, slice at v_x = {:.2f} "
+                                            "m/s, v_y = {:.2f} m/s",
+                                            run.options.regions[n], fixed[1], fixed[2]),
+                                "p_x (m)", "p_y (m)", c, fc.raw);
+  if (!run.options.compare_paper) return f;
+  // The paper's variant (sigma of Prop. 2, fixed pieces) on the same slice, drawn behind.
+  const FunctionModel& pc = run.paper_functions[left].p_y;
+  const SliceCurve old = evaluateSlice(pc.pwa[n], *pc.data.bounds, 0, fixed, lo[0], hi[0], 600);
+  f.data.push_back({"fig1_paper_slice.dat", sliceDataText(old, "p_x (m)")});
+  const std::string band = "plot " + gnuplotQuote("fig1_slice.dat");
+  f.plot.replace(f.plot.find(band), band.size(),
+                 "plot " + gnuplotQuote("fig1_paper_slice.dat") +
+                     " using 1:4:5 with filledcurves fc rgb '#fdd0a2' fs transparent solid 0.5 title "
+                     "'band, paper (sigma of Prop. 2, fixed pieces)', \\\n     " + gnuplotQuote("fig1_slice.dat"));
+  return f;
 }
 
 GnuplotFigure figureTwo(const IntentRun& run, std::size_t n) {
@@ -67,6 +79,34 @@ GnuplotFigure figureTwo(const IntentRun& run, std::size_t n) {
             " using 1:($4-0.04) with steps lw 2 title 'Flag III'\nset autoscale y\n";
   }
   f.plot = plot + "unset multiplot";
+  return f;
+}
+
+GnuplotFigure figureThree(const IntentRun& run) {
+  GnuplotFigure f;
+  f.stem = "fig3";
+  f.width = 1000;
+  f.height = 900;
+  std::string text = "# budget regions band_ratio_mean band_ratio_max T_I_II T_II_III T_I_III detect_cpu_s abstraction_s\n";
+  for (const TradeoffRow& r : run.tradeoff) {
+    text += fmt::format("{} {} {:.6g} {:.6g}", r.budget, r.regions, r.ratio_mean, r.ratio_max);
+    for (const auto& d : r.detect) text += d.detected ? fmt::format(" {}", d.T) : std::string(" nan");
+    text += fmt::format(" {:.6g} {:.6g}\n", r.detect_seconds, r.abstraction_seconds);
+  }
+  f.data.push_back({"fig3.dat", text});
+  const std::string dat = gnuplotQuote("fig3.dat");
+  f.plot = "set multiplot layout 2,1 title " +
+           gnuplotQuote("Fig. 3: accuracy, computation and detection time over region budgets") +
+           "\nset grid\nset datafile missing 'nan'\nset logscale x 2\nset xlabel 'region budget per function'\n"
+           "set ylabel 'T (steps)'\nset y2label 'CPU time (s)'\nset y2tics\nset ytics nomirror\nset key outside right top\n"
+           "plot " + dat + " using 1:5 with linespoints lw 2 pt 7 title 'T I&II', " + dat +
+           " using 1:6 with linespoints lw 2 pt 5 title 'T II&III', " + dat +
+           " using 1:7 with linespoints lw 2 pt 9 title 'T I&III', " + dat +
+           " using 1:8 axes x1y2 with linespoints lw 2 dt 2 lc rgb '#636363' title 'detection CPU (s)', " + dat +
+           " using 1:9 axes x1y2 with linespoints lw 1 dt 3 lc rgb '#969696' title 'abstraction (s)'\n"
+           "unset y2tics\nunset y2label\nset ylabel 'band / f_D band (training points)'\n"
+           "plot " + dat + " using 1:3 with linespoints lw 2 pt 7 title 'mean over the 9 functions', " + dat +
+           " using 1:4 with linespoints lw 2 pt 5 title 'largest'\nunset multiplot";
   return f;
 }
 

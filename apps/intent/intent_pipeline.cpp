@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "apps/intent/highd_reader.hpp"
+#include "apps/intent/intent_tradeoff.hpp"
 #include "core/error.hpp"
 #include "core/stopwatch.hpp"
 #include "discrimination/vehicle_model.hpp"
@@ -78,21 +79,6 @@ void loadData(IntentRun& run, const Progress& progress) {
   }
 }
 
-/// The f^c band of the model: the abstraction of g^c widened by the relation half-width
-/// (NoiseBounds::py_relation). Applied after the soundness check of the abstraction of g^c.
-void widenBands(FunctionModel& f, double width) {
-  if (width <= 0) return;
-  for (std::size_t n = 0; n < f.pwa.size(); ++n) {
-    for (abstraction::PwaRegion& r : f.pwa[n].regions) {
-      r.planes.F_lo -= width;
-      r.planes.F_up += width;
-      r.theta += 2 * width;
-    }
-    f.band_mean[n] += 2 * width;
-    f.band_max[n] += 2 * width;
-  }
-}
-
 void buildAbstractions(IntentRun& run, const Progress& progress) {
   const IntentOptions& o = run.options;
   for (int i = 0; i < kIntents; ++i) {
@@ -103,9 +89,20 @@ void buildAbstractions(IntentRun& run, const Progress& progress) {
     f.a_x = buildFunctionData("a_x", kFxInputs, s.fx, nx, o.abstraction);
     f.a_y = buildFunctionData("a_y", kFxInputs, s.fy, nx, o.abstraction);
     f.p_y = buildFunctionData("p_y", kFcInputs, s.fc, nc, o.abstraction);
+    if (o.compare_paper) {
+      IntentFunctions& pf = run.paper_functions[i];
+      pf = f;
+      for (FunctionModel* g : pf.all()) {
+        for (int n : o.regions) addPwa(*g, n, o.abstraction, true);
+        if (g == &pf.p_y) widenBands(*g, o.noise.py_relation);
+      }
+    }
+    for (int n : o.regions) {
+      addPwaJoint(f.a_x, f.a_y, n, o.abstraction);
+      addPwa(f.p_y, n, o.abstraction);
+    }
+    widenBands(f.p_y, o.noise.py_relation);
     for (FunctionModel* g : f.all()) {
-      for (int n : o.regions) addPwa(*g, n, o.abstraction);
-      if (g == &f.p_y) widenBands(*g, o.noise.py_relation);
       progress("abstraction", fmt::format("{} {}: {} -> {} points, L = {:.4g}, band at N={} {:.3g}, soundness {:.2g}",
                                           intentName(static_cast<Intent>(i)), g->name, g->raw.size(),
                                           g->data.merged_points, g->data.lipschitz, o.regions.back(), g->band_mean.back(),
@@ -134,6 +131,8 @@ void noiseBoxes(IntentRun& run) {
   }
 }
 
+}  // namespace
+
 dd::DetectOptions detectOptions(const IntentOptions& o) {
   dd::DetectOptions d;
   d.t_max = o.t_max;
@@ -144,18 +143,28 @@ dd::DetectOptions detectOptions(const IntentOptions& o) {
   return d;
 }
 
+namespace {
+
 void detection(IntentRun& run, const Progress& progress) {
   const IntentOptions& o = run.options;
   const std::vector<std::pair<int, int>> pairs = {{0, 1}, {1, 2}, {0, 2}};  // Table I order
   run.pairs.clear();
-  for (auto [a, b] : pairs) run.pairs.push_back({a, b, {}, {}});
+  for (auto [a, b] : pairs) run.pairs.push_back({a, b, {}, {}, {}, {}});
   dd::DetectOptions d = detectOptions(o);
   for (std::size_t n = 0; n < o.regions.size(); ++n) {
     const auto& m = run.models[n];
     const std::vector<dd::InclusionModel> list(m.begin(), m.end());
     const std::vector<dd::PairResult> res = dd::detectPairs(list, pairs, d);
+    if (o.compare_paper) {
+      const auto& pm = run.paper_models[n];
+      const std::vector<dd::PairResult> pres = dd::detectPairs({pm.begin(), pm.end()}, pairs, d);
+      for (std::size_t p = 0; p < pairs.size(); ++p) run.pairs[p].paper_detect.push_back(pres[p]);
+    }
     for (std::size_t p = 0; p < pairs.size(); ++p) {
       run.pairs[p].detect.push_back(res[p]);
+      run.pairs[p].witness.push_back(res[p].detected ? dd::explainDetection(m[pairs[p].first], m[pairs[p].second],
+                                                                            res[p].T, d.horizon)
+                                                     : dd::WitnessAnalysis{});
       progress("detectability", fmt::format("N={} pair {}&{}: T = {} ({}), {:.2f} s", o.regions[n],
                                             intentModel(static_cast<Intent>(pairs[p].first)),
                                             intentModel(static_cast<Intent>(pairs[p].second)),
@@ -253,18 +262,23 @@ dd::Matrix windowOutputs(const IntentWindow& w) {
   return y;
 }
 
-dd::InclusionModel buildIntentModel(const IntentRun& run, int i, std::size_t n) {
+dd::InclusionModel buildIntentModel(const IntentRun& run, int i, std::size_t n, bool paper) {
+  return buildIntentModel(paper ? run.paper_functions[i] : run.functions[i], i, n, run.dt, run.W[i], run.V[i]);
+}
+
+dd::InclusionModel buildIntentModel(const IntentFunctions& f, int i, std::size_t n, double dt, const dd::Box& W,
+                                    const dd::Box& V) {
   dd::VehicleModelSpec spec;
   spec.name = intentName(static_cast<Intent>(i));
-  spec.dt = run.dt;
-  spec.fx = &run.functions[i].a_x.pwa[n];
-  spec.fy = &run.functions[i].a_y.pwa[n];
-  spec.fc = &run.functions[i].p_y.pwa[n];
+  spec.dt = dt;
+  spec.fx = &f.a_x.pwa[n];
+  spec.fy = &f.a_y.pwa[n];
+  spec.fc = &f.p_y.pwa[n];
   spec.fx_inputs = kFxInputs;
   spec.fy_inputs = kFxInputs;
   spec.fc_inputs = kFcInputs;
-  spec.W = run.W[i];
-  spec.V = run.V[i];
+  spec.W = W;
+  spec.V = V;
   return dd::buildVehicleModel(spec);
 }
 
@@ -290,6 +304,9 @@ IntentRun runIntentPipeline(const IntentOptions& options) {
       std::array<dd::InclusionModel, kIntents> m;
       for (int i = 0; i < kIntents; ++i) m[i] = buildIntentModel(run, i, n);
       run.models.push_back(std::move(m));
+      if (!options.compare_paper) continue;
+      for (int i = 0; i < kIntents; ++i) m[i] = buildIntentModel(run, i, n, true);
+      run.paper_models.push_back(std::move(m));
     }
     progress("models", fmt::format("{} x {} inclusion models", options.regions.size(), kIntents));
   }
@@ -304,6 +321,11 @@ IntentRun runIntentPipeline(const IntentOptions& options) {
   {
     StageTimer t{run, "identification of the held-out trajectories"};
     identification(run, progress);
+  }
+  if (!options.tradeoff.empty()) {
+    StageTimer t{run, "trade-off over region budgets"};
+    run.tradeoff = runTradeoff(run, options.tradeoff, [&](const std::string& line) { progress("tradeoff", line); });
+    run.tradeoff_pick = pickBudget(run.tradeoff);
   }
   return run;
 }

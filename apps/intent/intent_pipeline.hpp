@@ -21,6 +21,7 @@
 #include "discrimination/detectability.hpp"
 #include "discrimination/inclusion_model.hpp"
 #include "discrimination/invalidation.hpp"
+#include "discrimination/witness_analysis.hpp"
 
 namespace discern::apps::intent {
 
@@ -45,6 +46,11 @@ struct IntentOptions {
   int threads = 2;
   std::string export_mps_dir;     ///< "" = none; else every MILP is written there (MPS)
   bool figures = true;
+  /// Also the paper's variant of every abstraction (Prop. 2's sigma, N fixed pieces with the
+  /// margin of the fixed partition), its inclusion models and its Table I T, shown beside.
+  bool compare_paper = true;
+  /// Region budgets of the trade-off study (intent_tradeoff.hpp); empty: none.
+  std::vector<int> tradeoff;
   /// Progress lines (stage, how far, elapsed); empty = silent.
   std::function<void(const std::string&)> progress;
 };
@@ -53,6 +59,9 @@ struct PairTable {
   int a = 0, b = 0;
   std::vector<discrimination::PairResult> detect;       ///< per N
   std::vector<discrimination::TransitResult> transit;   ///< per N
+  std::vector<discrimination::PairResult> paper_detect; ///< per N, the paper's variant (compare_paper)
+  /// per N: what sets T, the witness of T - 1 (discrimination/witness_analysis.hpp)
+  std::vector<discrimination::WitnessAnalysis> witness;
 };
 
 struct OnlineTrace {
@@ -71,6 +80,24 @@ struct Identification {
   std::vector<int> steps_outside;       ///< per N: states outside the true model's domain
 };
 
+/// One budget of the trade-off study (intent_tradeoff.hpp).
+struct TradeoffRow {
+  int budget = 0;
+  std::size_t regions = 0;        ///< over the nine functions
+  double ratio_mean = 0.0;        ///< mean over the nine functions of band mean / f_D band mean
+  double ratio_max = 0.0;
+  double band_py = 0.0;           ///< mean f^c band of the lane changes (Models I, II), m
+  double band_ay = 0.0;           ///< mean a_y band of the lane changes, m/s^2
+  double abstraction_seconds = 0.0;
+  std::array<discrimination::PairResult, 3> detect;  ///< I&II, II&III, I&III
+  double detect_seconds = 0.0;    ///< sum of the three searches' CPU times
+};
+
+struct TradeoffPick {
+  int budget = 0;
+  std::string reason;
+};
+
 struct StageTime {
   std::string stage;
   double seconds = 0.0;
@@ -85,21 +112,33 @@ struct IntentRun {
   double dt = 0.0;
   std::array<IntentSamples, kIntents> samples;
   std::array<IntentFunctions, kIntents> functions;  ///< per intent: f^x, f^y, f^c
+  std::array<IntentFunctions, kIntents> paper_functions;  ///< the paper's variant (compare_paper)
   std::array<discrimination::Box, kIntents> W, V;
   std::vector<std::array<discrimination::InclusionModel, kIntents>> models;  ///< per N
+  std::vector<std::array<discrimination::InclusionModel, kIntents>> paper_models;  ///< per N (compare_paper)
   std::vector<PairTable> pairs;            ///< (I,II), (II,III), (I,III) as in Table I
   std::vector<OnlineTrace> online;         ///< one per intent (Table II, Fig. 2)
   std::vector<Identification> identification;
   std::vector<StageTime> stages;
   std::vector<std::string> figures;        ///< files written
   std::string figure_error;                ///< why figures are missing ("" if drawn)
+  std::vector<TradeoffRow> tradeoff;       ///< per budget of options.tradeoff
+  TradeoffPick tradeoff_pick;
 };
 
 /// Runs every stage; throws core::InputError on bad data or options.
 IntentRun runIntentPipeline(const IntentOptions& options);
 
-/// The vehicle inclusion model of intent i with the abstractions of regions index n.
-discrimination::InclusionModel buildIntentModel(const IntentRun& run, int intent, std::size_t n);
+/// The vehicle inclusion model of intent i with the abstractions of regions index n (of the
+/// paper's variant with `paper`).
+discrimination::InclusionModel buildIntentModel(const IntentRun& run, int intent, std::size_t n, bool paper = false);
+
+/// The same from the functions of one intent, the step and the noise boxes.
+discrimination::InclusionModel buildIntentModel(const IntentFunctions& functions, int intent, std::size_t n, double dt,
+                                                const discrimination::Box& W, const discrimination::Box& V);
+
+/// The detection options of the pipeline's searches (Table I).
+discrimination::DetectOptions detectOptions(const IntentOptions& options);
 
 /// The measured output trajectory (N x 4) of a window: its normalized states.
 discrimination::Matrix windowOutputs(const IntentWindow& w);

@@ -8,6 +8,7 @@
 
 #include "apps/gnuplot.hpp"
 #include "apps/intent/intent_figures.hpp"
+#include "apps/intent/intent_tradeoff.hpp"
 #include "core/error.hpp"
 
 namespace discern::apps::intent {
@@ -24,6 +25,30 @@ int paperColumn(int regions) {
   return -1;
 }
 
+/// What N means under the abstraction used, and the regions each function got.
+std::string regionsNote(const IntentRun& run) {
+  const AbstractionStageOptions& a = run.options.abstraction;
+  std::string s = a.refine
+                      ? fmt::format("N: the pieces along the split states the refinement starts from; each function is "
+                                    "refined up to {} regions (band ratio target {:g}), shifts {}.",
+                                    a.max_regions, a.band_ratio,
+                                    a.shift == abstraction::ShiftRule::Certified ? "certified" : "sigma of Prop. 2")
+                      : fmt::format("N: fixed pieces along the split states, shifts {}.",
+                                    a.shift == abstraction::ShiftRule::Certified ? "certified" : "sigma of Prop. 2");
+  if (!run.pairs.empty() && !run.pairs[0].paper_detect.empty())
+    s += " The paper's variant: sigma of Prop. 2 and N fixed pieces (`--shift prop2 --pieces`).";
+  s += " Regions per N (f^x / f^y / f^c of models I, II, III):";
+  for (std::size_t n = 0; n < run.options.regions.size(); ++n) {
+    s += fmt::format(" N = {}:", run.options.regions[n]);
+    for (int i = 0; i < kIntents; ++i) {
+      const IntentFunctions& f = run.functions[i];
+      s += fmt::format(" {}/{}/{}", f.a_x.pwa[n].regions.size(), f.a_y.pwa[n].regions.size(), f.p_y.pwa[n].regions.size());
+    }
+    s += n + 1 < run.options.regions.size() ? ";" : ".";
+  }
+  return s + "\n";
+}
+
 double cpuSum(const IntentRun& run) {
   double s = 0;
   for (const PairTable& p : run.pairs)
@@ -33,6 +58,14 @@ double cpuSum(const IntentRun& run) {
 
 std::string tString(const discrimination::PairResult& d) {
   return d.detected ? std::to_string(d.T) + (d.minimal ? "" : "*") : fmt::format("> {}", d.t_max);
+}
+
+/// "set by" of Table I: the families tight at the witness of T - 1 (witness_analysis.hpp).
+std::string setByText(const PairTable& pt, std::size_t n) {
+  if (n >= pt.witness.size() || !pt.detect[n].detected) return "-";
+  const discrimination::WitnessAnalysis& w = pt.witness[n];
+  if (!w.found) return pt.detect[n].T <= 1 ? "T = 1" : "no witness";
+  return w.set_by;
 }
 
 std::string modelList(const std::vector<int>& valid) {
@@ -54,6 +87,7 @@ std::string tableOneText(const IntentRun& run) {
     const PairTable& pt = run.pairs[p];
     std::string rowT = fmt::format("| {} | T (steps) [paper] | ", kPairNames[p]);
     std::string rowS = "| | T (s) | ", rowX = "| | transit time (steps) | ", rowC = "| | CPU time (s) [paper] | ";
+    std::string rowB = "| | set by (T - 1 witness) | ", rowP = "| | T, paper's variant (steps) | ";
     for (std::size_t n = 0; n < R.size(); ++n) {
       const int c = paperColumn(R[n]);
       const auto& d = pt.detect[n];
@@ -61,11 +95,15 @@ std::string tableOneText(const IntentRun& run) {
       rowS += (d.detected ? fmt::format("{:.2f}", d.T * run.dt) : "-") + " | ";
       rowX += (pt.transit[n].bounded ? std::to_string(pt.transit[n].T) : fmt::format(">= {}", pt.transit[n].T)) + " | ";
       rowC += fmt::format("{:.2f}", d.seconds) + (c >= 0 ? fmt::format(" [{}]", PaperTables::kTCpu[p][c]) : "") + " | ";
+      rowB += setByText(pt, n) + " | ";
+      if (n < pt.paper_detect.size()) rowP += tString(pt.paper_detect[n]) + " | ";
     }
-    s += rowT + "\n" + rowS + "\n" + rowX + "\n" + rowC + "\n";
+    s += rowT + "\n" + rowS + "\n" + rowX + "\n" + rowC + "\n" + rowB + "\n";
+    if (!pt.paper_detect.empty()) s += rowP + "\n";
   }
   s += fmt::format("\nTable I CPU time, all {} searches: {:.2f} s. (* = an unknown answer left T not proven minimal)\n",
                    run.pairs.size() * R.size(), cpuSum(run));
+  s += regionsNote(run);
   return s;
 }
 
@@ -134,6 +172,40 @@ std::string abstractionText(const IntentRun& run) {
   return s;
 }
 
+/// The informativeness table (abstraction/informativeness.hpp): per function and N, the band
+/// against the data-driven band at the training points, the shifts, the domain's share of the
+/// data box, and the paper's variant's band beside.
+std::string informativenessText(const IntentRun& run) {
+  const auto& R = run.options.regions;
+  const bool paper = run.options.compare_paper;
+  std::string s = "| model | function | N | regions | band mean / max | f_D band mean / max | ratio | largest shift "
+                  "(sigma) | data box covered | L (scaled; regions) |";
+  if (paper) s += " band, paper's variant (mean) | ratio, paper's variant |";
+  s += "\n|---|---|---|---|---|---|---|---|---|---|" + std::string(paper ? "---|---|" : "") + "\n";
+  for (int i = 0; i < kIntents; ++i)
+    for (int g = 0; g < 3; ++g) {
+      const FunctionModel& f = *run.functions[i].all()[g];
+      for (std::size_t n = 0; n < R.size(); ++n) {
+        const abstraction::Informativeness& in = f.info[n];
+        const abstraction::BandComparison& c = in.at_points;
+        s += fmt::format("| {} | {} | {} | {} | {:.3g} / {:.3g} | {:.3g} / {:.3g} | {:.3g} | {:.3g} ({:.3g}) | {:.1f} % | "
+                         "{:.4g}{} |",
+                         intentModel(static_cast<Intent>(i)), f.name, R[n], in.regions, c.band.mean, c.band.max,
+                         c.fd_band.mean, c.fd_band.max, c.ratio, in.largest_shift, in.largest_sigma,
+                         100.0 * in.coverage, f.data.lipschitz,
+                         in.lipschitz_min < in.lipschitz_max
+                             ? fmt::format(" ({:.3g}-{:.3g})", in.lipschitz_min, in.lipschitz_max)
+                             : std::string());
+        if (paper) {
+          const abstraction::BandComparison& pc = run.paper_functions[i].all()[g]->info[n].at_points;
+          s += fmt::format(" {:.3g} | {:.3g} |", pc.band.mean, pc.ratio);
+        }
+        s += "\n";
+      }
+    }
+  return s;
+}
+
 nlohmann::json parametersJson(const IntentRun& run) {
   const IntentOptions& o = run.options;
   nlohmann::json j;
@@ -151,7 +223,14 @@ nlohmann::json parametersJson(const IntentRun& run) {
                       {"delta_q", o.abstraction.delta_q},
                       {"resolution", o.abstraction.resolution},
                       {"margin", o.abstraction.margin},
-                      {"lipschitz_factor", o.abstraction.lipschitz_factor}};
+                      {"lipschitz_factor", o.abstraction.lipschitz_factor},
+                      {"shift", o.abstraction.shift == abstraction::ShiftRule::Certified ? "certified" : "prop2"},
+                      {"refine", o.abstraction.refine},
+                      {"max_regions", o.abstraction.max_regions},
+                      {"band_ratio", o.abstraction.band_ratio},
+                      {"data_margin", o.abstraction.data_margin},
+                      {"local_lipschitz", o.abstraction.local_lipschitz},
+                      {"compare_paper", o.compare_paper}};
   j["t_max"] = o.t_max;
   j["formulation"] = discrimination::toString(o.formulation);
   j["milp_time_limit_s"] = o.milp_time_limit;
@@ -188,16 +267,22 @@ nlohmann::json parametersJson(const IntentRun& run) {
 }
 
 std::string table1Csv(const IntentRun& run) {
-  std::string s = "pair,regions,T,T_seconds,detected,minimal,transit_steps,transit_bounded,cpu_seconds,milps,paper_T,paper_cpu_seconds\n";
+  std::string s = "pair,regions,T,T_seconds,detected,minimal,transit_steps,transit_bounded,cpu_seconds,milps,paper_T,"
+                  "paper_cpu_seconds,set_by,paper_variant_T\n";
   for (std::size_t p = 0; p < run.pairs.size(); ++p)
     for (std::size_t n = 0; n < run.options.regions.size(); ++n) {
       const auto& d = run.pairs[p].detect[n];
       const auto& t = run.pairs[p].transit[n];
       const int c = paperColumn(run.options.regions[n]);
-      s += fmt::format("{}&{},{},{},{:.6g},{},{},{},{},{:.4f},{},{},{}\n", intentModel(static_cast<Intent>(run.pairs[p].a)),
-                       intentModel(static_cast<Intent>(run.pairs[p].b)), run.options.regions[n], d.detected ? d.T : -1,
+      const PairTable& pt = run.pairs[p];
+      const std::string paper_t = n < pt.paper_detect.size() && pt.paper_detect[n].detected
+                                      ? std::to_string(pt.paper_detect[n].T)
+                                      : n < pt.paper_detect.size() ? "-1" : "";
+      s += fmt::format("{}&{},{},{},{:.6g},{},{},{},{},{:.4f},{},{},{},{},{}\n", intentModel(static_cast<Intent>(pt.a)),
+                       intentModel(static_cast<Intent>(pt.b)), run.options.regions[n], d.detected ? d.T : -1,
                        d.detected ? d.T * run.dt : -1.0, d.detected, d.minimal, t.T, t.bounded, d.seconds, d.tries.size(),
-                       c >= 0 ? std::to_string(PaperTables::kT[p][c]) : "", c >= 0 ? fmt::format("{}", PaperTables::kTCpu[p][c]) : "");
+                       c >= 0 ? std::to_string(PaperTables::kT[p][c]) : "", c >= 0 ? fmt::format("{}", PaperTables::kTCpu[p][c]) : "",
+                       setByText(pt, n), paper_t);
     }
   return s;
 }
@@ -239,7 +324,9 @@ ReportSummary writeIntentReport(IntentRun& run) {
   if (o.figures) {
     const std::size_t n = o.regions.size() - 1;
     try {
-      for (const GnuplotFigure& f : {figureOne(run, n), figureTwo(run, n)})
+      std::vector<GnuplotFigure> figures = {figureOne(run, n), figureTwo(run, n)};
+      if (!run.tradeoff.empty()) figures.push_back(figureThree(run));
+      for (const GnuplotFigure& f : figures)
         for (const std::string& p : renderFigure(f, o.out)) run.figures.push_back(p);
     } catch (const GnuplotMissing& e) {
       run.figure_error = e.what();
@@ -259,22 +346,42 @@ ReportSummary writeIntentReport(IntentRun& run) {
         fmt::format("\nTotal: {} correct, {} ambiguous, {} wrong.\n", sum.correct, sum.ambiguous, sum.wrong);
   md += "\n## Abstractions\n\nBands are f_up_pwa - f_lo_pwa at the raw training points (output units: m/s^2 for "
         "a_x, a_y; m for p_y).\n\n" + abstractionText(run);
+  md += "\n## Informativeness\n\nAt the raw training points inside the domain: the band f_up_pwa - f_lo_pwa against "
+        "the data-driven band f_up_D - f_lo_D it must contain, their ratio (means), the largest shift of a plane "
+        "(certified, or sigma of Prop. 2) with the largest sigma, and the share of the data box (3000 uniform "
+        "points) the domain covers. A ratio near 1: the models are told apart by what the data say.\n\n" +
+        informativenessText(run);
+  if (!run.tradeoff.empty())
+    md += "\n## Trade-off over region budgets\n\nEach function refined from one region up to the budget, then Table "
+          "I's three searches (`--tradeoff`, `tradeoff.csv`, Fig. 3).\n\n" +
+          tradeoffText(run.tradeoff, run.tradeoff_pick);
   md += "\n## Parameters\n\n```json\n" + parametersJson(run).dump(2) + "\n```\n";
   md += "\n## Stage times\n\n| stage | seconds |\n|---|---|\n";
   for (const StageTime& st : run.stages) md += fmt::format("| {} | {:.2f} |\n", st.stage, st.seconds);
   md += "\n## Figures\n\n";
   if (run.figure_error.empty() && o.figures)
-    md += "![Fig. 1](fig1.png)\n\n![Fig. 2](fig2.png)\n";
+    md += "![Fig. 1](fig1.png)\n\n![Fig. 2](fig2.png)\n" +
+          std::string(run.tradeoff.empty() ? "" : "\n![Fig. 3](fig3.png)\n");
   else
     md += "Not drawn: " + (o.figures ? run.figure_error : std::string("--no-figures")) + "\n";
 
   writeTextFile(path("table1.csv"), table1Csv(run));
+  for (std::size_t p = 0; p < run.pairs.size(); ++p)
+    for (std::size_t n = 0; n < o.regions.size(); ++n) {
+      const PairTable& pt = run.pairs[p];
+      if (n >= pt.witness.size() || !pt.witness[n].found) continue;
+      writeTextFile(path(fmt::format("witness_{}_{}_N{}.csv", intentModel(static_cast<Intent>(pt.a)),
+                                     intentModel(static_cast<Intent>(pt.b)), o.regions[n])),
+                    discrimination::witnessCsv(pt.witness[n], run.models[n][pt.a], run.models[n][pt.b]));
+    }
   writeTextFile(path("table2.csv"), table2Csv(run));
   writeTextFile(path("identification.csv"), identificationCsv(run));
+  if (!run.tradeoff.empty()) writeTextFile(path("tradeoff.csv"), tradeoffCsv(run.tradeoff));
   writeTextFile(path("parameters.json"), parametersJson(run).dump(2) + "\n");
   writeTextFile(path("report.md"), md);
-  sum.text = t1 + "\n" + t2 + "\n" + id +
+  sum.text += t1 + "\n" + t2 + "\n" + id +
              fmt::format("\nidentified: {} correct, {} ambiguous, {} wrong\n", sum.correct, sum.ambiguous, sum.wrong);
+  if (!run.tradeoff.empty()) sum.text += "\nTRADE-OFF over region budgets\n\n" + tradeoffText(run.tradeoff, run.tradeoff_pick) + "\n";
   if (!run.figure_error.empty()) sum.text += "figures: " + run.figure_error + "\n";
   sum.text += "report: " + path("report.md") + "\n";
   return sum;

@@ -32,11 +32,13 @@ std::vector<IntentWindow> vehicleWindows() {
 
 }  // namespace
 
-TEST_CASE("vehicle data: the sandwich holds for f^x, f^y, f^c of every intent (4 pieces along p_x)", "[intent][abstraction]") {
+TEST_CASE("vehicle data: the sandwich holds for f^x, f^y, f^c of every intent (4 pieces along p_x, fixed and refined)",
+          "[intent][abstraction]") {
   const std::vector<IntentWindow> windows = vehicleWindows();
   NoiseBounds noise;
   AbstractionStageOptions o;
   o.threads = 2;
+  o.refine = GENERATE(false, true);
   for (int i = 0; i < kIntents; ++i) {
     std::vector<const IntentWindow*> mine;
     for (const IntentWindow& w : windows)
@@ -48,9 +50,14 @@ TEST_CASE("vehicle data: the sandwich holds for f^x, f^y, f^c of every intent (4
                           buildFunctionData("a_y", kFxInputs, s.fy, nx, o),
                           buildFunctionData("p_y", kFcInputs, s.fc, nc, o)};
     for (FunctionModel& fm : f) {
-      INFO("intent " << intentName(static_cast<Intent>(i)) << " function " << fm.name);
+      INFO("intent " << intentName(static_cast<Intent>(i)) << " function " << fm.name << " refine " << o.refine);
       addPwa(fm, 4, o);
-      CHECK(fm.pwa[0].regions.size() == 4);
+      if (o.refine) {
+        CHECK(fm.pwa[0].regions.size() >= 4);
+        CHECK(static_cast<int>(fm.pwa[0].regions.size()) <= o.max_regions);
+      } else {
+        CHECK(fm.pwa[0].regions.size() == 4);
+      }
       CHECK(fm.soundness[0].max_violation <= 1e-9);
       CHECK(fm.soundness[0].ok);
       // eps_q in scaled inputs (inf-norm): max_k noise_k / scale_k.
