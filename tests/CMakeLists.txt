@@ -347,7 +347,7 @@ if(TARGET discern AND TARGET discern_discrimination)
       EXPECT_RC 0 STDOUT_REGEX "pair slow / fast: T = 4\n")
   endforeach()
   discern_cli_test(detect.json "detect|${_dis}/scalar_pair.json|--pair|0,1|--json|--quiet"
-    EXPECT_RC 0 JSON_EXPECT "exit_code=0" STDOUT_REGEX "\"T\": 4,.*\"detected\": true")
+    EXPECT_RC 0 JSON_EXPECT "exit_code=0" STDOUT_REGEX "\"T\": 4,.*\"detected\": true.*\"vacuous\": false")
   # --explain: the witness of T - 1 = 3 and its tight families; the CSV has both trajectories.
   discern_cli_test(detect.explain
     "detect|${_dis}/scalar_pair.json|--explain|--witness-dir|${_cli_out}/detect_explain|--quiet"
@@ -356,6 +356,16 @@ if(TARGET discern AND TARGET discern_discrimination)
   discern_cli_test(detect.explain_json
     "detect|${_dis}/scalar_pair.json|--explain|--witness-dir|${_cli_out}/detect_explain_json|--json|--quiet"
     EXPECT_RC 0 JSON_EXPECT "exit_code=0" STDOUT_REGEX "\"explain\": {.*\"horizon\": 3,.*\"witness_found\": true")
+  # Beside T, the longest behaviour of each model inside its domain, by hand: slow (T - 1) 0.9
+  # <= 100 gives 112 steps, fast (T - 1) 1.9 <= 100 gives 53; T = 4 is below: not vacuous.
+  discern_cli_test(detect.scalar_transit "detect|${_dis}/scalar_pair.json|--quiet"
+    EXPECT_RC 0 STDOUT_REGEX "pair slow / fast: T = 4\n  domain transit time [^\n]*: slow 112 steps, fast 53 steps\n")
+  # identical_pair.json: x+ = x + 1 on [0, 100] twice: every T <= 112 has a common behaviour,
+  # T = 113 exceeds both transit times (112): vacuous, the domain alone separates them.
+  discern_cli_test(detect.identical_vacuous "detect|${_dis}/identical_pair.json|--quiet"
+    EXPECT_RC 0 STDOUT_REGEX "pair one / other: T = 113 \\(vacuous: domain exhausted\\)\n")
+  discern_cli_test(detect.identical_vacuous_json "detect|${_dis}/identical_pair.json|--json|--quiet"
+    EXPECT_RC 0 JSON_EXPECT "exit_code=0" STDOUT_REGEX "\"T\": 113,.*\"vacuous\": true")
   discern_cli_test(detect.t_max_too_small "detect|${_dis}/scalar_pair.json|--t-max|3|--quiet"
     EXPECT_RC 0 STDOUT_REGEX "not distinguishable up to T_max = 3")
   discern_cli_test(detect.progress "detect|${_dis}/scalar_pair.json"
@@ -363,13 +373,32 @@ if(TARGET discern AND TARGET discern_discrimination)
   # Every MILP written as MPS; `discern solve` on the T = 4 file agrees (infeasible), T = 3 feasible.
   discern_cli_test(detect.export_mps
     "detect|${_dis}/scalar_pair.json|--formulation|sos1|--export-mps|${_cli_out}/detect_mps|--quiet"
-    EXPECT_RC 0 FILE ${_cli_out}/detect_mps/detect_slow_fast_T4_sos1.mps FILE_REGEX "SOS")
+    EXPECT_RC 0 FILE ${_cli_out}/detect_mps/detect_slow_fast_N2-1_T4_sos1.mps FILE_REGEX "SOS")
+  discern_cli_test(detect.export_answers
+    "detect|${_dis}/scalar_pair.json|--formulation|bigm|--export-mps|${_cli_out}/detect_answers|--quiet"
+    EXPECT_RC 0 FILE ${_cli_out}/detect_answers/answers.csv
+    FILE_REGEX "file,pair,tag,T,formulation,answer,by_propagation\ndetect_slow_fast_N2-1_T1_bigm\\.mps,slow/fast,N2-1,1,bigm,feasible,0\n")
+  set_tests_properties(cli.detect.export_answers PROPERTIES FIXTURES_SETUP detect_answers)
+  # The exported big-M MILPs solved by HiGHS and CBC (benchmarks/confirm): T = 4 infeasible,
+  # T = 3 feasible with a point checked on the model. Without HiGHS the entry reports a skip.
+  set(DISCERN_HIGHS "${PROJECT_SOURCE_DIR}/../shared/peers/highs/bin/highs" CACHE FILEPATH
+      "The HiGHS program, a peer for the confirmation of exported MILPs")
+  if(TARGET discern_confirm_exported AND EXISTS ${DISCERN_HIGHS})
+    add_test(NAME bench.confirm_exported
+      COMMAND discern_confirm_exported ${_cli_out}/detect_answers --highs ${DISCERN_HIGHS} --time-limit 60)
+    set_tests_properties(bench.confirm_exported PROPERTIES FIXTURES_REQUIRED detect_answers LABELS bench
+      PASS_REGULAR_EXPRESSION "T =   4: HiGHS infeasible at T, feasible at T - 1  \\(confirmed\\).*answers of discern refuted: 0")
+  else()
+    add_test(NAME bench.confirm_exported
+      COMMAND ${CMAKE_COMMAND} -E echo "SKIP: HiGHS not found at ${DISCERN_HIGHS} (configure with -DDISCERN_HIGHS=<program>)")
+    set_tests_properties(bench.confirm_exported PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: " LABELS bench)
+  endif()
   set_tests_properties(cli.detect.export_mps PROPERTIES FIXTURES_SETUP detect_mps)
   discern_cli_test(detect.solve_exported_T4
-    "solve|${_cli_out}/detect_mps/detect_slow_fast_T4_sos1.mps|--json"
+    "solve|${_cli_out}/detect_mps/detect_slow_fast_N2-1_T4_sos1.mps|--json"
     EXPECT_RC 0 JSON_EXPECT "status=infeasible")
   discern_cli_test(detect.solve_exported_T3
-    "solve|${_cli_out}/detect_mps/detect_slow_fast_T3_sos1.mps|--feasibility|--verify|--json"
+    "solve|${_cli_out}/detect_mps/detect_slow_fast_N2-1_T3_sos1.mps|--feasibility|--verify|--json"
     EXPECT_RC 0 JSON_EXPECT "status=feasible|verified=ON")
   set_tests_properties(cli.detect.solve_exported_T4 cli.detect.solve_exported_T3
     PROPERTIES FIXTURES_REQUIRED detect_mps)
@@ -379,8 +408,18 @@ if(TARGET discern AND TARGET discern_discrimination)
     string(REPLACE "|" "_" _name "${_mode}")
     discern_cli_test(invalidate.scalar${_name}
       "invalidate|${_dis}/scalar_pair.json|${_dis}/fast_trajectory.csv|${_mode}|--quiet"
-      EXPECT_RC 0 STDOUT_REGEX "slow: invalidated at t_max = 2\nfast: never invalidated")
+      EXPECT_RC 0 STDOUT_REGEX "slow: invalidated at t_max = 2: inconsistent dynamics\nfast: never invalidated")
   endforeach()
+  # leaving_trajectory.csv: y_t = 95 + t leaves [0, 100] (|v| <= 0.5): steps 0-4 inside, 5 at the
+  # edge, 6-7 outside. slow follows it and is dropped only as outside its domain (t = 6); fast
+  # contradicts it inside the domain (t = 2, as for slow above).
+  discern_cli_test(invalidate.leaving_domain
+    "invalidate|${_dis}/scalar_pair.json|${_dis}/leaving_trajectory.csv|--all-data|--quiet"
+    EXPECT_RC 0
+    STDOUT_REGEX " 5 +1 +edge +0 dynamics +edge\n +6 +0 domain +outside.*slow: invalidated at t_max = 6: outside its domain\nfast: invalidated at t_max = 2: inconsistent dynamics")
+  discern_cli_test(invalidate.leaving_domain_json
+    "invalidate|${_dis}/scalar_pair.json|${_dis}/leaving_trajectory.csv|--json|--quiet"
+    EXPECT_RC 0 JSON_EXPECT "exit_code=0" STDOUT_REGEX "\"reason\": \"domain\".*\"t_max\": 6")
   discern_cli_test(invalidate.json
     "invalidate|${_dis}/scalar_pair.json|${_dis}/fast_trajectory.csv|--json|--quiet"
     EXPECT_RC 0 JSON_EXPECT "exit_code=0|steps=10" STDOUT_REGEX "\"t_max\": 2")
@@ -450,6 +489,60 @@ elseif(TARGET discern_netlib_bench)
             --time-limit 60)
   set_tests_properties(bench.netlib_subprocess PROPERTIES TIMEOUT 300 LABELS bench
     PASS_REGULAR_EXPRESSION "solved \\(rel.err <= 1e-06 and verified\\): 1 / 1")
+endif()
+
+# ---- the Python module: pytest (tests/python) ---------------------------------------------------
+# One ctest entry per test file, run by the interpreter the module was built for (python/
+# CMakeLists.txt), with the module of this build on PYTHONPATH. A sanitizer build has no module
+# (the top-level CMakeLists.txt: an extension under ASan needs libasan preloaded), so these
+# entries are registered only in the other builds. Files that read a shared test set carry its
+# name as a data tag below; a missing set gives the visible skip of discern_data_skip, and a
+# pytest skip (missing matplotlib, say) is reported by ctest as skipped ("SKIP: " reasons).
+if(DISCERN_PYTHON_FOUND AND TARGET discern)
+  set(_py_env "PYTHONPATH=${DISCERN_PYTHON_PATH}" "PYTHONDONTWRITEBYTECODE=1"
+      "DISCERN_EXE=$<TARGET_FILE:discern>" "DISCERN_DATA_DIR=${DISCERN_DATA_DIR}"
+      "DISCERN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  set(_py_data_tags "lp_netlib|netlib")
+  file(GLOB _py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(_file IN LISTS _py_tests)
+    get_filename_component(_stem ${_file} NAME_WE)
+    string(REGEX REPLACE "^test_" "" _name "${_stem}")
+    set(_set "")
+    foreach(_tag IN LISTS _py_data_tags)
+      discern_unpack("${_tag}" _tag_name _tag_set)
+      if(_tag_name STREQUAL _name)
+        set(_set ${_tag_set})
+      endif()
+    endforeach()
+    if(_set AND _set IN_LIST DISCERN_MISSING_DATA_SETS)
+      discern_data_skip(python.${_name} ${_set})
+      continue()
+    endif()
+    add_test(NAME python.${_name}
+      COMMAND ${DISCERN_PYTHON_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${_file})
+    set_tests_properties(python.${_name} PROPERTIES ENVIRONMENT "${_py_env}" TIMEOUT 300 LABELS python
+      SKIP_REGULAR_EXPRESSION "SKIP: ")
+  endforeach()
+  # The README's first Python line, exactly: the module of the build solves afiro.
+  if(netlib IN_LIST DISCERN_MISSING_DATA_SETS)
+    discern_data_skip(python.import_afiro netlib)
+  else()
+    add_test(NAME python.import_afiro
+      COMMAND ${DISCERN_PYTHON_EXECUTABLE} -c
+        "import discern; print(discern.solve('${DISCERN_DATA_DIR}/netlib/afiro.mps.gz').objective)")
+    set_tests_properties(python.import_afiro PROPERTIES ENVIRONMENT "PYTHONPATH=${DISCERN_PYTHON_PATH}"
+      LABELS python PASS_REGULAR_EXPRESSION "^-464\\.7531428")
+  endif()
+  # `cmake --install` puts the package where the interpreter finds it below the prefix.
+  add_test(NAME python.install
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/python_install
+      -DPYTHON=${DISCERN_PYTHON_EXECUTABLE} -DBUILD_TYPE=$<CONFIG>
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/python/install_check.cmake)
+  set_tests_properties(python.install PROPERTIES TIMEOUT 300 LABELS "python;install")
+elseif(TARGET discern)
+  # One visible skip instead: the module is ${DISCERN_PYTHON_REASON}.
+  add_test(NAME python COMMAND ${CMAKE_COMMAND} -E echo "SKIP: the Python module is ${DISCERN_PYTHON_REASON}")
+  set_tests_properties(python PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: " LABELS python)
 endif()
 
 # ---- install + find_package(discern) from a downstream project --------------------------------
