@@ -107,6 +107,22 @@ TradeoffPick pickBudget(const std::vector<TradeoffRow>& rows) {
       if (T(r.detect[p]) > std::max(best[p] + 1, static_cast<int>(std::floor(1.05 * best[p])))) plateau = false;
     if (plateau && (!chosen || r.detect_seconds < chosen->detect_seconds)) chosen = &r;
   }
+  if (!chosen) {
+    // No budget is on the plateau of every pair at once: the one whose worst T, relative to
+    // that pair's best, is least.
+    auto excess = [&](const TradeoffRow& r) {
+      double e = 0.0;
+      for (int p = 0; p < 3; ++p) e = std::max(e, static_cast<double>(T(r.detect[p])) / std::max(best[p], 1));
+      return e;
+    };
+    for (const TradeoffRow& r : rows)
+      if (!chosen || excess(r) < excess(*chosen)) chosen = &r;
+    pick.budget = chosen->budget;
+    pick.reason = fmt::format("no budget is within 5 % and one step of the best T of every pair ({} / {} / {}); the "
+                              "one whose worst T is least above its pair's best ({:.3g} x)",
+                              best[0], best[1], best[2], excess(*chosen));
+    return pick;
+  }
   pick.budget = chosen->budget;
   pick.reason = fmt::format(
       "the cheapest budget (detection {:.2f} s) whose T of every pair is within 5 % and one step of the best T over "
@@ -136,7 +152,7 @@ std::string tradeoffText(const std::vector<TradeoffRow>& rows, const TradeoffPic
   for (const TradeoffRow& r : rows) {
     s += fmt::format("| {} | {} | {:.3g} / {:.3g} | {:.3g} | {:.3g} | {:.2f} |", r.budget, r.regions, r.ratio_mean,
                      r.ratio_max, r.band_py, r.band_ay, r.abstraction_seconds);
-    for (const dd::PairResult& d : r.detect) s += " " + tText(d) + " |";
+    for (const dd::PairResult& d : r.detect) s += fmt::format(" {} |", tText(d));
     s += fmt::format(" {:.2f} |\n", r.detect_seconds);
   }
   if (!rows.empty()) s += fmt::format("\nPicked budget: {}, {}.\n", pick.budget, pick.reason);

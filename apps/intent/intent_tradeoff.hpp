@@ -5,9 +5,10 @@
 /// of every intent is refined from one region up to K regions (abstraction/refinement.hpp, the
 /// stage's shift and options), then the three pairs of Table I are searched (Theorem 1). A row
 /// holds the informativeness (band / f_D band at the training points), the abstraction's time,
-/// T per pair and the detection CPU time. `pickBudget` applies the paper's rule: past the
-/// plateau of T a larger budget only costs time, so take the cheapest budget whose T is within
-/// 5 % (and one step) of the best T of every pair.
+/// T per pair and the detection CPU time. `pickBudget`: past the plateau of T a larger budget
+/// only costs time, so take the cheapest budget whose T is within 5 % (and one step) of the best
+/// T of every pair (an undetected pair counts as t_max + 1); when no budget is on the plateau of
+/// every pair, the one whose worst T relative to its pair's best is least.
 ///
 /// \code
 ///   const std::vector<TradeoffRow> rows = runTradeoff(run, {1, 2, 4, 8, 16, 32, 64}, progress);
