@@ -25,6 +25,7 @@ TEST_CASE("intent pipeline: sound identification, online flags agree with Thm 2 
   o.t_max = 60;
   o.milp_time_limit = 2;
   o.figures = false;
+  o.compare_paper = false;  // the paper's variant beside is not what this checks
   const IntentRun run = runIntentPipeline(o);
 
   REQUIRE(run.pairs.size() == 3);
