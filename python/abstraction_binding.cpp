@@ -61,6 +61,7 @@ std::vector<std::string> inputNames(const py::handle& given, std::size_t n) {
 ab::BuildOptions buildOptionsOf(const py::kwargs& kwargs, const std::string& norm, std::size_t n) {
   ab::BuildOptions o;
   o.norm = ab::parseNorm(norm);
+  o.shift = ab::ShiftRule::Certified;  // the default of `discern abstract --shift`
   o.source = "discern.abstract";
   for (const auto& item : kwargs) {
     const std::string key = py::str(item.first).cast<std::string>();
@@ -95,6 +96,17 @@ ab::BuildOptions buildOptionsOf(const py::kwargs& kwargs, const std::string& nor
       o.bound_margin = toVector(v, key, 1)[0];
     } else if (key == "shrink") {
       o.shrink_to_data = v.cast<bool>();
+    } else if (key == "shift") {
+      const std::string sh = v.cast<std::string>();
+      if (sh != "certified" && sh != "prop2")
+        throw core::InputError({}, 0, key, "expected certified or prop2, got '" + sh + "'");
+      o.shift = sh == "prop2" ? ab::ShiftRule::Proposition2 : ab::ShiftRule::Certified;
+    } else if (key == "max_regions") {
+      o.max_regions = toIntVector(v, key).at(0);
+    } else if (key == "band_ratio") {
+      o.band_ratio = toVector(v, key, 1)[0];
+    } else if (key == "data_margin") {
+      o.data_margin = toVector(v, key, 1)[0];
     } else if (key == "threads") {
       o.threads = toIntVector(v, key).at(0);
     } else if (key == "input_names" || key == "output_name") {
@@ -114,6 +126,8 @@ ab::BuildOptions buildOptionsOf(const py::kwargs& kwargs, const std::string& nor
   if (!(o.delta_q >= 0)) throw core::InputError({}, 0, "delta_q", "expected a number >= 0");
   if (!(o.resolution > 0)) throw core::InputError({}, 0, "resolution", "expected a number > 0");
   if (!(o.margin >= 0)) throw core::InputError({}, 0, "margin", "expected a number >= 0");
+  if (o.max_regions < 0) throw core::InputError({}, 0, "max_regions", "expected a number >= 0");
+  if (!(o.band_ratio > 0)) throw core::InputError({}, 0, "band_ratio", "expected a number > 0");
   return o;
 }
 
@@ -129,6 +143,8 @@ py::dict regionDict(const ab::PwaRegion& r) {
   d["E_up"] = toArray(r.planes.E_up);
   d["F_up"] = r.planes.F_up;
   d["sigma"] = r.sigma;
+  d["shift_up"] = r.shift_up;
+  d["shift_lo"] = r.shift_lo;
   d["theta"] = r.theta;
   d["theta_lp"] = r.theta_lp;
   d["cell"] = r.cell;
@@ -281,8 +297,8 @@ q: N x n inputs (or N for one input); p: N outputs; eps_q, eps_p: noise bounds, 
 sample or one per sample. norm: "inf", "1" or "2". Options, as in `discern abstract`:
 lipschitz (None: estimated), lipschitz_factor, delta_q, pieces (per input, or one for all),
 resolution, one_shot, scaling ("data-range", "raw", "user"), scales, input_noise (a raw noise
-box for every sample), min_points, margin, shrink, bound_margin, threads, input_names,
-output_name. The GIL is released while building.)doc");
+box for every sample), min_points, margin, shrink, bound_margin, shift ("certified", default,
+or "prop2": Prop. 2's sigma), max_regions (adaptive refinement), band_ratio, data_margin, threads, input_names, output_name. The GIL is released while building.)doc");
 
   m.def("load_abstraction", [](const py::handle& path) {
     const std::string file = pathOf(path);

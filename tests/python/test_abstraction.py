@@ -78,7 +78,7 @@ def test_python_builds_the_model_of_the_command_line(cli, source_dir, tmp_path, 
     for r, s in zip(ours.regions, theirs.regions):
         for key in ("lo", "hi", "E_lo", "E_up", "beta"):
             assert np.allclose(r[key], s[key], rtol=1e-12, atol=1e-12), key
-        for key in ("F_lo", "F_up", "sigma", "theta"):
+        for key in ("F_lo", "F_up", "sigma", "shift_up", "shift_lo", "theta"):
             assert r[key] == pytest.approx(s[key], rel=1e-12, abs=1e-12), key
     table = cli_eval(cli, tmp_path / "cli.json", folder / points_file, tmp_path / "bounds.csv")
     assert_same(ours.eval(points), table)
