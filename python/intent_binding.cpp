@@ -78,6 +78,16 @@ it::IntentOptions intentOptionsOf(const py::dict& options) {
     else if (key == "export_mps") o.export_mps_dir = v.cast<std::string>();
     else if (key == "threads") o.threads = v.cast<int>();
     else if (key == "figures") o.figures = v.cast<bool>();
+    else if (key == "shift") {
+      const std::string sh = v.cast<std::string>();
+      if (sh != "certified" && sh != "prop2") throw core::InputError({}, 0, key, "expected certified or prop2, got '" + sh + "'");
+      o.abstraction.shift = sh == "prop2" ? abstraction::ShiftRule::Proposition2 : abstraction::ShiftRule::Certified;
+    } else if (key == "pieces") o.abstraction.refine = !v.cast<bool>();
+    else if (key == "max_regions") o.abstraction.max_regions = v.cast<int>();
+    else if (key == "band_ratio") o.abstraction.band_ratio = v.cast<double>();
+    else if (key == "data_margin") o.abstraction.data_margin = v.cast<double>();
+    else if (key == "local_lipschitz") o.abstraction.local_lipschitz = v.cast<bool>();
+    else if (key == "paper_comparison") o.compare_paper = v.cast<bool>();
     else throw py::type_error("intent.run() got an unexpected keyword argument '" + key + "'");
   }
   o.abstraction.threads = o.threads;  // as `discern intent`

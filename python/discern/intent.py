@@ -19,7 +19,8 @@ def run(out=None, data=None, regions=(2, 3, 4), *, seed=None, vehicles=None, spl
         a_relation=None, test_fraction=None, max_train=None, max_test=None, norm=None,
         delta_q=None, resolution=None, margin=None, lipschitz_factor=None, w_pos=None, w_vel=None,
         t_max=None, formulation=None, online_window=None, milp_time_limit=None, export_mps=None,
-        threads=None, figures=None, progress=None):
+        threads=None, figures=None, shift=None, pieces=None, max_regions=None, band_ratio=None,
+        data_margin=None, local_lipschitz=None, paper_comparison=None, progress=None):
     """Runs the driver intent pipeline: data, windows, samples, abstractions for each number of
     regions N, inclusion models, T-detectability of every pair with its transit time (Table I),
     invalidation of one held-out trajectory per intent (Table II), identification of every
@@ -29,7 +30,9 @@ def run(out=None, data=None, regions=(2, 3, 4), *, seed=None, vehicles=None, spl
     the gnuplot figures unless figures=False); None writes no report (the built-in data go to a
     temporary folder). data: highD folders or files (None: the built-in synthetic highway).
     Every other option is the `discern intent` option of the same name (--split-states p_x,v_x
-    is split_states=["p_x", "v_x"]); None keeps its default. progress: a callable receiving the
+    is split_states=["p_x", "v_x"]; the flags --pieces, --local-lipschitz are pieces=True,
+    local_lipschitz=True; --no-paper-comparison is paper_comparison=False); None keeps its
+    default. progress: a callable receiving the
     progress lines. The GIL is released; Ctrl-C stops at the next progress line and raises
     KeyboardInterrupt.
 
@@ -48,7 +51,9 @@ def run(out=None, data=None, regions=(2, 3, 4), *, seed=None, vehicles=None, spl
                    w_pos=w_pos, w_vel=w_vel, t_max=t_max, formulation=formulation,
                    online_window=online_window, milp_time_limit=milp_time_limit,
                    export_mps=None if export_mps is None else os.fspath(export_mps),
-                   threads=threads, figures=figures)
+                   threads=threads, figures=figures, shift=shift, pieces=pieces,
+                   max_regions=max_regions, band_ratio=band_ratio, data_margin=data_margin,
+                   local_lipschitz=local_lipschitz, paper_comparison=paper_comparison)
     options["regions"] = list(regions)
     if data is not None:
         options["data"] = [os.fspath(d) for d in ([data] if isinstance(data, (str, os.PathLike)) else data)]

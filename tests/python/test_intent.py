@@ -8,8 +8,11 @@ import pytest
 
 import discern
 
-OPTIONS = dict(regions=(2,), vehicles=30, t_max=40, seed=3)
-CLI_ARGS = ["--regions", "2", "--vehicles", "30", "--t-max", "40", "--seed", "3", "--no-figures", "--quiet"]
+# The fixed partition with Prop. 2's sigma and no comparison beside: the options reach both
+# sides alike, and the run stays short (the domain transit times of refined models are slow).
+OPTIONS = dict(regions=(2,), vehicles=30, t_max=40, seed=3, pieces=True, shift="prop2", paper_comparison=False)
+CLI_ARGS = ["--regions", "2", "--vehicles", "30", "--t-max", "40", "--seed", "3", "--pieces", "--shift", "prop2",
+            "--no-paper-comparison", "--no-figures", "--quiet"]
 TIMES = {"cpu_seconds", "paper_cpu_seconds"}
 
 
