@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <utility>
@@ -16,8 +17,10 @@
 #include "apps/exported_answers.hpp"
 #include "apps/inclusion_model_json.hpp"
 #include "apps/json_output.hpp"
+#include "apps/text_file.hpp"
 #include "core/error.hpp"
 #include "discrimination/detectability.hpp"
+#include "discrimination/witness_analysis.hpp"
 
 namespace discern::apps {
 
@@ -132,6 +135,50 @@ void printText(const std::vector<dd::PairResult>& results, const std::vector<Pai
   }
 }
 
+/// --explain: the witness of T - 1 of every detected pair, its tight families, the CSV file.
+struct Explanation {
+  dd::WitnessAnalysis witness;
+  std::string file;  ///< "" when there is no witness
+};
+
+std::vector<Explanation> explainPairs(const std::vector<dd::InclusionModel>& models,
+                                      const std::vector<dd::PairResult>& results, const DetectSettings& s,
+                                      const dd::HorizonOptions& horizon) {
+  std::vector<Explanation> out(results.size());
+  for (std::size_t p = 0; p < results.size(); ++p) {
+    const dd::PairResult& r = results[p];
+    if (!r.detected) continue;
+    const dd::InclusionModel &a = models[r.a], &b = models[r.b];
+    out[p].witness = dd::explainDetection(a, b, r.T, horizon);
+    if (!out[p].witness.found) continue;
+    out[p].file = (std::filesystem::path(s.witness_dir) / fmt::format("witness_{}_{}.csv", r.a, r.b)).string();
+    std::filesystem::create_directories(s.witness_dir);
+    writeTextFile(out[p].file, dd::witnessCsv(out[p].witness, a, b));
+  }
+  return out;
+}
+
+std::string familyCounts(const dd::WitnessAnalysis& w) {
+  std::string s;
+  for (int f = 0; f < dd::kFamilies; ++f)
+    s += fmt::format("{}{} {}", f ? ", " : "", dd::toString(static_cast<dd::Family>(f)), w.count[f]);
+  return s;
+}
+
+void printExplanations(const std::vector<dd::PairResult>& results, const std::vector<Explanation>& ex) {
+  for (std::size_t p = 0; p < results.size(); ++p) {
+    if (!results[p].detected) continue;
+    const dd::WitnessAnalysis& w = ex[p].witness;
+    if (!w.found) {
+      fmt::print("explain {} / {}: no witness of T - 1 = {} ({})\n", results[p].name_a, results[p].name_b,
+                 results[p].T - 1, results[p].T <= 1 ? "T = 1" : dd::toString(w.record.answer));
+      continue;
+    }
+    fmt::print("explain {} / {}: T = {} set by {}; tight rows at the witness of T - 1 = {}: {}; witness {}\n",
+               results[p].name_a, results[p].name_b, results[p].T, w.set_by, w.horizon, familyCounts(w), ex[p].file);
+  }
+}
+
 }  // namespace
 
 CLI::App* DetectCommand::attach(CLI::App& app) {
@@ -151,6 +198,10 @@ CLI::App* DetectCommand::attach(CLI::App& app) {
   sub->add_option("--export-mps", s.export_mps, "write every MILP as MPS into DIR");
   sub->add_flag("--no-transit", s.no_transit,
                 "skip the domain transit times (the check that T is not vacuous)");
+  sub->add_flag("--explain", s.explain,
+                "what sets T: the witness of T - 1 (a common behaviour), its tight constraint families "
+                "(dynamics, constraint function, domain, noise), written as CSV");
+  sub->add_option("--witness-dir", s.witness_dir, "with --explain: the folder of witness_A_B.csv")->capture_default_str();
   addLogOptions(*sub, s.log);
   sub->footer(exitCodeHelp(
       {{kExitSolved, "every answer proven (T found, or no T up to --t-max)"},
@@ -194,6 +245,8 @@ int DetectCommand::run() const {
         rows.push_back({r, p.name_a + "/" + p.name_b, dd::detectionTag(models[p.a], models[p.b], opt.horizon)});
     writeExportedAnswers(s.export_mps, rows);
   }
+  const std::vector<Explanation> ex =
+      s.explain ? explainPairs(models, results, s, opt.horizon) : std::vector<Explanation>(results.size());
   if (s.json) {
     nlohmann::json pairs = nlohmann::json::array();
     for (std::size_t k = 0; k < results.size(); ++k) {
@@ -210,6 +263,14 @@ int DetectCommand::run() const {
                            {"b", transitJson(domains[k].b)}};
         pair["vacuous"] = domains[k].vacuous;
       }
+      if (s.explain) {
+        const dd::WitnessAnalysis& w = ex[k].witness;
+        nlohmann::json counts;
+        for (int f = 0; f < dd::kFamilies; ++f) counts[dd::toString(static_cast<dd::Family>(f))] = w.count[f];
+        pair["explain"] = {{"witness_found", w.found}, {"horizon", w.horizon},
+                           {"set_by", w.found ? nlohmann::json(w.set_by) : nlohmann::json()},
+                           {"tight", counts}, {"witness_file", ex[k].file}};
+      }
       pairs.push_back(pair);
     }
     nlohmann::json out{{"file", s.models}, {"formulation", s.formulation}, {"search", s.search},
@@ -217,6 +278,7 @@ int DetectCommand::run() const {
     std::printf("%s\n", dumpJson(out).c_str());
   } else {
     printText(results, domains);
+    if (s.explain) printExplanations(results, ex);
   }
   return rc;
 }

@@ -185,11 +185,42 @@ void IntentCommand::addModelOptions(CLI::App& sub) {
   addThreadsOption(sub, o.threads, "worker threads");
 }
 
+void IntentCommand::addAbstractionOptions(CLI::App& sub) {
+  intent::IntentOptions& o = options_;
+  sub.add_option("--shift", shift_, "step 5 of Alg. 2: certified (proven shifts, default) or prop2 (sigma of Prop. 2)")
+      ->check(CLI::IsMember({"certified", "prop2"}))
+      ->capture_default_str();
+  CLI::Option* fixed = sub.add_flag("--pieces", fixed_pieces_,
+                                    "the fixed partition: N pieces along --split-states with --margin (the default)");
+  sub.add_flag("--refine", refine_, "refine the N pieces adaptively up to --max-regions per function (slower: see docs/intent.md)")
+      ->excludes(fixed);
+  sub.add_option("--max-regions", o.abstraction.max_regions, "refinement: the budget of regions per function, starting from N pieces")
+      ->transform(integerAtLeast(1))
+      ->capture_default_str();
+  sub.add_option("--band-ratio", o.abstraction.band_ratio,
+                 "refinement target: a region's band at most R x its f_D band at its samples")
+      ->check(numberAtLeast(0.0, true))
+      ->capture_default_str();
+  sub.add_flag("--local-lipschitz", o.abstraction.local_lipschitz,
+               "each region's own Lipschitz constant: eq. (3) over the samples within one grid cell of it");
+  sub.add_option("--data-margin", o.abstraction.data_margin,
+                 "refinement: margin of the regions' outer faces (scaled; default delta_q + input noise)")
+      ->check(numberAtLeast(0.0));
+  sub.add_option("--tradeoff", o.tradeoff,
+                 "region budgets of the trade-off study, e.g. 1,2,4,8,16,32,64: per budget the band ratio, the "
+                 "abstraction's time, T per pair and the detection CPU time (tradeoff.csv, Fig. 3)")
+      ->delimiter(',')
+      ->transform(integerAtLeast(1));
+  sub.add_flag("--no-paper-comparison", no_paper_,
+               "skip the paper's variant (--shift prop2 --pieces) shown beside the abstraction and Table I");
+}
+
 CLI::App* IntentCommand::attach(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "intent", "Driver intent identification (the paper's case study): Tables I and II, Fig. 1 and 2, report folder");
   addDataOptions(*sub);
   addModelOptions(*sub);
+  addAbstractionOptions(*sub);
   sub->add_option("--save-models", save_models_,
                   "write the learned models with their parameters, DIR/models_N<N>.json per N (input of discern identify)");
   sub->add_flag("--no-figures", no_figures_, "skip the gnuplot figures");
@@ -234,6 +265,9 @@ int IntentCommand::run() {
   o.formulation = discrimination::parseFormulation(formulation_);
   o.online_window = window_ == "sliding" ? discrimination::Window::Sliding : discrimination::Window::AllData;
   o.abstraction.threads = o.threads;
+  o.abstraction.shift = shift_ == "prop2" ? abstraction::ShiftRule::Proposition2 : abstraction::ShiftRule::Certified;
+  o.abstraction.refine = refine_;
+  o.compare_paper = !no_paper_;
   o.figures = !no_figures_;
   o.progress_seconds = log_.progress_seconds;
   checkOptions(o);

@@ -26,6 +26,7 @@ class IntentCommand {
  private:
   void addDataOptions(CLI::App& sub);
   void addModelOptions(CLI::App& sub);
+  void addAbstractionOptions(CLI::App& sub);  ///< --shift, --pieces, refinement, --tradeoff
   void checkOptions(const intent::IntentOptions& o) const;
   intent::IntentOptions options_;
   std::string split_states_ = "p_x";
@@ -37,6 +38,8 @@ class IntentCommand {
   LogSettings log_;
   const CLI::Option* vehicles_option_ = nullptr;
   std::string save_models_;  ///< --save-models DIR: the learned models per N (apps/identify/model_set.hpp)
+  std::string shift_ = "certified";
+  bool fixed_pieces_ = false, refine_ = false, no_paper_ = false;
 };
 
 }  // namespace discern::apps

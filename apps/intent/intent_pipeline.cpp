@@ -10,6 +10,7 @@
 
 #include "apps/exported_answers.hpp"
 #include "apps/intent/highd_reader.hpp"
+#include "apps/intent/intent_tradeoff.hpp"
 #include "core/error.hpp"
 #include "core/stopwatch.hpp"
 #include "discrimination/vehicle_model.hpp"
@@ -91,21 +92,6 @@ void loadData(IntentRun& run, const Progress& progress) {
   }
 }
 
-/// The f^c band of the model: the abstraction of g^c widened by the relation half-width
-/// (NoiseBounds::py_relation). Applied after the soundness check of the abstraction of g^c.
-void widenBands(FunctionModel& f, double width) {
-  if (width <= 0) return;
-  for (std::size_t n = 0; n < f.pwa.size(); ++n) {
-    for (abstraction::PwaRegion& r : f.pwa[n].regions) {
-      r.planes.F_lo -= width;
-      r.planes.F_up += width;
-      r.theta += 2 * width;
-    }
-    f.band_mean[n] += 2 * width;
-    f.band_max[n] += 2 * width;
-  }
-}
-
 void buildAbstractions(IntentRun& run, const Progress& progress) {
   const IntentOptions& o = run.options;
   for (int i = 0; i < kIntents; ++i) {
@@ -116,9 +102,20 @@ void buildAbstractions(IntentRun& run, const Progress& progress) {
     f.a_x = buildFunctionData("a_x", kFxInputs, s.fx, nx, o.abstraction);
     f.a_y = buildFunctionData("a_y", kFxInputs, s.fy, nx, o.abstraction);
     f.p_y = buildFunctionData("p_y", kFcInputs, s.fc, nc, o.abstraction);
+    if (o.compare_paper) {
+      IntentFunctions& pf = run.paper_functions[i];
+      pf = f;
+      for (FunctionModel* g : pf.all()) {
+        for (int n : o.regions) addPwa(*g, n, o.abstraction, true);
+        if (g == &pf.p_y) widenBands(*g, o.noise.py_relation);
+      }
+    }
+    for (int n : o.regions) {
+      addPwaJoint(f.a_x, f.a_y, n, o.abstraction);
+      addPwa(f.p_y, n, o.abstraction);
+    }
+    widenBands(f.p_y, o.noise.py_relation);
     for (FunctionModel* g : f.all()) {
-      for (int n : o.regions) addPwa(*g, n, o.abstraction);
-      if (g == &f.p_y) widenBands(*g, o.noise.py_relation);
       progress("abstraction", fmt::format("{} {}: {} -> {} points, L = {:.4g}, band at N={} {:.3g}, soundness {:.2g}",
                                           intentName(static_cast<Intent>(i)), g->name, g->raw.size(),
                                           g->data.merged_points, g->data.lipschitz, o.regions.back(), g->band_mean.back(),
@@ -147,6 +144,8 @@ void noiseBoxes(IntentRun& run) {
   }
 }
 
+}  // namespace
+
 dd::DetectOptions detectOptions(const IntentOptions& o) {
   dd::DetectOptions d;
   d.t_max = o.t_max;
@@ -155,6 +154,8 @@ dd::DetectOptions detectOptions(const IntentOptions& o) {
   d.horizon.time_limit = o.milp_time_limit;
   return d;
 }
+
+namespace {
 
 /// --export-mps: the detection MILPs at T and T - 1 of every pair and N (T infeasible, T - 1
 /// feasible when T is minimal), in the big-M form (which every MPS reader takes) and, when the
@@ -188,18 +189,68 @@ void exportDetection(IntentRun& run, const std::vector<std::pair<int, int>>& pai
   writeExportedAnswers(o.export_mps_dir, rows);
 }
 
+/// The domain transit time of each model (detectability.hpp), once per model and N, and of each
+/// pair the shorter of its two (Table I). Table I needs it to tell whether T is vacuous, that is
+/// T > transit: a search up to the largest T of the model's pairs decides that, so it stops there
+/// (a transit not bounded within it prints as ">= T") instead of searching up to --t-max with
+/// MILPs over ever longer horizons. A model none of whose pairs is detected is searched up to
+/// --t-max.
+void transitTimes(IntentRun& run, const std::vector<std::pair<int, int>>& pairs, const dd::DetectOptions& d,
+                  const Progress& progress) {
+  const IntentOptions& o = run.options;
+  dd::DetectOptions dt = d;
+  dt.threads = 1;
+  for (std::size_t n = 0; n < o.regions.size(); ++n) {
+    const auto& m = run.models[n];
+    std::array<dd::TransitResult, kIntents> own;
+    for (int i = 0; i < kIntents; ++i) {
+      int t_max = 0;
+      for (std::size_t p = 0; p < pairs.size(); ++p) {
+        const dd::PairResult& r = run.pairs[p].detect[n];
+        if ((pairs[p].first == i || pairs[p].second == i) && r.detected) t_max = std::max(t_max, r.T);
+      }
+      dt.t_max = t_max > 0 ? t_max : o.t_max;
+      // Each transit search solves one MILP per T tried: a line every progress_seconds.
+      if (progress.enabled())
+        dt.progress = [&, n](const std::string& line) {
+          progress.throttled(o.progress_seconds, "transit", fmt::format("N={} {}", o.regions[n], line));
+        };
+      own[i] = dd::domainTransitTime(m[i], dt);
+      progress("transit", fmt::format("N={} model {}: {}{} steps", o.regions[n], intentModel(static_cast<Intent>(i)),
+                                      own[i].bounded ? "" : ">= ", own[i].T));
+    }
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      const dd::TransitResult& ta = own[pairs[p].first];
+      const dd::TransitResult& tb = own[pairs[p].second];
+      dd::TransitResult t = dd::shorterTransit(ta, tb);
+      t.tries = ta.tries;
+      t.tries.insert(t.tries.end(), tb.tries.begin(), tb.tries.end());
+      t.seconds = ta.seconds + tb.seconds;
+      run.pairs[p].transit.push_back(std::move(t));
+    }
+  }
+}
+
 void detection(IntentRun& run, const Progress& progress) {
   const IntentOptions& o = run.options;
   const std::vector<std::pair<int, int>> pairs = {{0, 1}, {1, 2}, {0, 2}};  // Table I order
   run.pairs.clear();
-  for (auto [a, b] : pairs) run.pairs.push_back({a, b, {}, {}});
+  for (auto [a, b] : pairs) run.pairs.push_back({a, b, {}, {}, {}, {}});
   dd::DetectOptions d = detectOptions(o);
   for (std::size_t n = 0; n < o.regions.size(); ++n) {
     const auto& m = run.models[n];
     const std::vector<dd::InclusionModel> list(m.begin(), m.end());
     const std::vector<dd::PairResult> res = dd::detectPairs(list, pairs, d);
+    if (o.compare_paper) {
+      const auto& pm = run.paper_models[n];
+      const std::vector<dd::PairResult> pres = dd::detectPairs({pm.begin(), pm.end()}, pairs, d);
+      for (std::size_t p = 0; p < pairs.size(); ++p) run.pairs[p].paper_detect.push_back(pres[p]);
+    }
     for (std::size_t p = 0; p < pairs.size(); ++p) {
       run.pairs[p].detect.push_back(res[p]);
+      run.pairs[p].witness.push_back(res[p].detected ? dd::explainDetection(m[pairs[p].first], m[pairs[p].second],
+                                                                            res[p].T, d.horizon)
+                                                     : dd::WitnessAnalysis{});
       progress("detectability", fmt::format("N={} pair {}&{}: T = {} ({}), {:.2f} s", o.regions[n],
                                             intentModel(static_cast<Intent>(pairs[p].first)),
                                             intentModel(static_cast<Intent>(pairs[p].second)),
@@ -208,23 +259,7 @@ void detection(IntentRun& run, const Progress& progress) {
     }
   }
   if (!o.export_mps_dir.empty()) exportDetection(run, pairs);
-  dd::DetectOptions dt = d;
-  dt.threads = 1;
-  for (std::size_t n = 0; n < o.regions.size(); ++n)
-    for (std::size_t p = 0; p < pairs.size(); ++p) {
-      const auto& m = run.models[n];
-      // Each transit search solves one MILP per T tried, long ones at a fine dt: a line every
-      // progress_seconds.
-      if (progress.enabled())
-        dt.progress = [&, n](const std::string& line) {
-          progress.throttled(o.progress_seconds, "transit", fmt::format("N={} {}", o.regions[n], line));
-        };
-      run.pairs[p].transit.push_back(dd::pairTransitTime(m[pairs[p].first], m[pairs[p].second], dt));
-      progress("transit", fmt::format("N={} pair {}&{}: {} steps{}", o.regions[n],
-                                      intentModel(static_cast<Intent>(pairs[p].first)),
-                                      intentModel(static_cast<Intent>(pairs[p].second)), run.pairs[p].transit.back().T,
-                                      run.pairs[p].transit.back().bounded ? "" : " (not bounded within t_max)"));
-    }
+  transitTimes(run, pairs, d, progress);
 }
 
 void invalidation(IntentRun& run, const Progress& progress) {
@@ -347,18 +382,23 @@ dd::Matrix windowOutputs(const IntentWindow& w) {
   return y;
 }
 
-dd::InclusionModel buildIntentModel(const IntentRun& run, int i, std::size_t n) {
+dd::InclusionModel buildIntentModel(const IntentRun& run, int i, std::size_t n, bool paper) {
+  return buildIntentModel(paper ? run.paper_functions[i] : run.functions[i], i, n, run.dt, run.W[i], run.V[i]);
+}
+
+dd::InclusionModel buildIntentModel(const IntentFunctions& f, int i, std::size_t n, double dt, const dd::Box& W,
+                                    const dd::Box& V) {
   dd::VehicleModelSpec spec;
   spec.name = intentName(static_cast<Intent>(i));
-  spec.dt = run.dt;
-  spec.fx = &run.functions[i].a_x.pwa[n];
-  spec.fy = &run.functions[i].a_y.pwa[n];
-  spec.fc = &run.functions[i].p_y.pwa[n];
+  spec.dt = dt;
+  spec.fx = &f.a_x.pwa[n];
+  spec.fy = &f.a_y.pwa[n];
+  spec.fc = &f.p_y.pwa[n];
   spec.fx_inputs = kFxInputs;
   spec.fy_inputs = kFxInputs;
   spec.fc_inputs = kFcInputs;
-  spec.W = run.W[i];
-  spec.V = run.V[i];
+  spec.W = W;
+  spec.V = V;
   return dd::buildVehicleModel(spec);
 }
 
@@ -384,6 +424,9 @@ IntentRun runIntentPipeline(const IntentOptions& options) {
       std::array<dd::InclusionModel, kIntents> m;
       for (int i = 0; i < kIntents; ++i) m[i] = buildIntentModel(run, i, n);
       run.models.push_back(std::move(m));
+      if (!options.compare_paper) continue;
+      for (int i = 0; i < kIntents; ++i) m[i] = buildIntentModel(run, i, n, true);
+      run.paper_models.push_back(std::move(m));
     }
     progress("models", fmt::format("{} x {} inclusion models", options.regions.size(), kIntents));
   }
@@ -398,6 +441,11 @@ IntentRun runIntentPipeline(const IntentOptions& options) {
   {
     StageTimer t{run, "identification of the held-out trajectories"};
     identification(run, progress);
+  }
+  if (!options.tradeoff.empty()) {
+    StageTimer t{run, "trade-off over region budgets"};
+    run.tradeoff = runTradeoff(run, options.tradeoff, [&](const std::string& line) { progress("tradeoff", line); });
+    run.tradeoff_pick = pickBudget(run.tradeoff);
   }
   return run;
 }
