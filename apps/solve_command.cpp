@@ -368,6 +368,9 @@ CLI::App* SolveCommand::attach(CLI::App& app) {
   addOutOption(*sub, s.solution_path,
                "Write the column values to this file (atomically: no partial file on error)");
   addLogOptions(*sub, s.log);
+  sub->add_flag("--relax", s.relax,
+                "Solve the LP relaxation: integrality, SOS sets and indicator constraints dropped "
+                "(core::Model::relaxation); --verify checks its LP certificate");
   milp_options_.push_back(sub->add_flag(
       "--feasibility", s.feasibility,
       "MILP: stop at the first verified feasible point (status feasible, exit 0); "
@@ -430,7 +433,7 @@ int SolveCommand::run() const {
     const core::Stopwatch whole;
     checkInputPath(s.file);
     checkOutputPath(s.solution_path, {s.file});
-    const core::Model model = readModel(s.file);
+    const core::Model model = s.relax ? readModel(s.file).relaxation() : readModel(s.file);
     warnUnusedOptions(model);
     return solveAndReport(s, model, whole, whole.seconds());
   } catch (const core::InputError& e) {

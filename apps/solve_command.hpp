@@ -43,6 +43,7 @@ struct SolveSettings {
   std::string pricing = "steepest-edge";
   // ---- MILP only ----
   bool feasibility = false;     ///< stop at the first verified feasible point
+  bool relax = false;           ///< solve the LP relaxation (core::Model::relaxation)
   std::int64_t node_limit = -1; ///< negative: none
   double gap = -1.0;            ///< relative gap; negative: milp's default
 };

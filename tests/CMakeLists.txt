@@ -211,6 +211,10 @@ if(TARGET discern)
   endif()
   # MILP through `discern solve` (integer columns or SOS sets in the file select milp::solve).
   set(_knap ${CMAKE_CURRENT_SOURCE_DIR}/cli/knapsack.mps)
+  # --relax: the LP relaxation of the knapsack, 31.25 by Dantzig's greedy bound (items by value
+  # per weight, the last one fractional), certified; the MILP options warn as on any LP.
+  discern_cli_test(solve_relax "solve|${_knap}|--relax|--verify" EXPECT_RC 0
+    STDOUT_REGEX "objective +31\\.25\n.*verified +yes")
   discern_cli_test(milp_knapsack "solve|${_knap}|--verify|--json|-o|${_cli_out}/knapsack.sol"
     EXPECT_RC 0 JSON_EXPECT "status=optimal|verified=ON|problem_type=milp|integers=8|exit_code=0"
     JSON_NEAR "objective=31|bound=31|gap=0" STDOUT_REGEX "\"nodes\": [1-9]"
