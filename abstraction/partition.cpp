@@ -70,6 +70,29 @@ RegionStats regionStats(const PwaRegion& reg, const SampleSet& s, const std::vec
   return st;
 }
 
+PwaAbstraction emptyAbstraction(const DataDrivenBounds& bounds, const AbstractionOptions& abstraction,
+                                const InputScaling& scaling, double delta_q, const std::vector<int>& pieces,
+                                const Box& bound, double margin, int min_points, bool shrink_to_data) {
+  PwaAbstraction out;
+  out.scaling = scaling;
+  out.norm = bounds.norm();
+  out.lipschitz = bounds.lipschitz();
+  out.delta_q = delta_q;
+  out.resolution = abstraction.resolution;
+  out.pieces = pieces;
+  out.mode = abstraction.mode;
+  out.error = abstraction.error;
+  out.sigma_rule = abstraction.sigma_rule;
+  out.shift = abstraction.shift;
+  out.local_lipschitz = abstraction.local_lipschitz;
+  out.min_points = min_points;
+  out.shrink_to_data = shrink_to_data;
+  out.margin = margin;
+  out.bound = bound;
+  out.output_range = bounds.samples().maxOutput() - bounds.samples().minOutput();
+  return out;
+}
+
 PwaAbstraction abstractPartition(const DataDrivenBounds& bounds, const Box& bound, const PartitionOptions& opt,
                                  const InputScaling& scaling, double delta_q) {
   const int n = bounds.dim();
@@ -77,24 +100,8 @@ PwaAbstraction abstractPartition(const DataDrivenBounds& bounds, const Box& boun
   std::vector<int> pieces = opt.pieces.empty() ? std::vector<int>(n, 1) : opt.pieces;
   const std::vector<Box> cells = divideBox(bound, pieces);
   const SampleSet& s = bounds.samples();
-
-  PwaAbstraction out;
-  out.scaling = scaling;
-  out.norm = bounds.norm();
-  out.lipschitz = bounds.lipschitz();
-  out.delta_q = delta_q;
-  out.resolution = opt.abstraction.resolution;
-  out.pieces = pieces;
-  out.mode = opt.abstraction.mode;
-  out.error = opt.abstraction.error;
-  out.sigma_rule = opt.abstraction.sigma_rule;
-  out.shift = opt.abstraction.shift;
-  out.local_lipschitz = opt.abstraction.local_lipschitz;
-  out.min_points = opt.min_points;
-  out.shrink_to_data = opt.shrink_to_data;
-  out.margin = opt.margin;
-  out.bound = bound;
-  out.output_range = s.maxOutput() - s.minOutput();
+  PwaAbstraction out = emptyAbstraction(bounds, opt.abstraction, scaling, delta_q, pieces, bound, opt.margin,
+                                        opt.min_points, opt.shrink_to_data);
 
   // Samples per cell.
   std::vector<std::vector<std::size_t>> members(cells.size());

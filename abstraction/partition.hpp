@@ -27,6 +27,13 @@ struct PartitionOptions {
 /// divBounds: the cells of `box` with pieces[k] equal intervals along k (dimension 0 fastest).
 std::vector<Box> divideBox(const Box& box, const std::vector<int>& pieces);
 
+/// A PwaAbstraction without regions that records how its regions are built: the scaling, the
+/// data side (norm, L, delta_q, output range), the options of Alg. 2 and the partition's
+/// pieces, bound, margin and cell rules. Both the fixed partition and the refinement start here.
+PwaAbstraction emptyAbstraction(const DataDrivenBounds& bounds, const AbstractionOptions& abstraction,
+                                const InputScaling& scaling, double delta_q, const std::vector<int>& pieces,
+                                const Box& bound, double margin, int min_points, bool shrink_to_data);
+
 /// The bounding box of the samples.
 Box dataBox(const SampleSet& samples);
 

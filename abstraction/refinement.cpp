@@ -207,25 +207,10 @@ PwaAbstraction collect(const std::vector<Node>& nodes, std::size_t f, const Data
                        const std::vector<int>& pieces, const RefinementOptions& opt, const InputScaling& scaling,
                        double delta_q) {
   const SampleSet& s = bounds.samples();
-  PwaAbstraction out;
-  out.scaling = scaling;
-  out.norm = bounds.norm();
-  out.lipschitz = bounds.lipschitz();
-  out.delta_q = delta_q;
-  out.resolution = opt.abstraction.resolution;
-  out.pieces = pieces;
-  out.mode = opt.abstraction.mode;
-  out.error = opt.abstraction.error;
-  out.sigma_rule = opt.abstraction.sigma_rule;
-  out.shift = opt.abstraction.shift;
-  out.local_lipschitz = opt.abstraction.local_lipschitz;
-  out.min_points = opt.min_points;
-  out.shrink_to_data = true;
-  out.margin = opt.margin;
+  PwaAbstraction out = emptyAbstraction(bounds, opt.abstraction, scaling, delta_q, pieces, bound, opt.margin,
+                                        opt.min_points, true);
   out.max_regions = opt.max_regions;
   out.band_ratio = opt.band_ratio;
-  out.bound = bound;
-  out.output_range = s.maxOutput() - s.minOutput();
   for (const Node& node : nodes) {
     PwaRegion reg;
     reg.box = node.box;

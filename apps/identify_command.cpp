@@ -65,7 +65,7 @@ identify::IdentifyOptions identifyOptions(int window, double milp_time_limit) {
 }  // namespace
 
 int IdentifyCommand::runBatch(const identify::IntentModelSet& set) {
-  const identify::MpiSession mpi;  // MPI when launched by mpirun (track_queue.hpp)
+  const identify::MpiRanks mpi;  // MPI when launched by mpirun (track_queue.hpp)
   identify::IdentifyRunOptions o;
   o.mpi = &mpi;
   o.data = data_;

@@ -223,6 +223,23 @@ void DomainPropagator::clearQueues() {
   conflict_queue_.clear();
 }
 
+namespace {
+
+/// One round over a queue: its entries move to `work` (a buffer of the same capacity, so nothing
+/// is allocated per round), their dirty marks are cleared, and each is propagated until one
+/// proves the node infeasible (returns false).
+template <class Propagate>
+bool drain(std::vector<int>& work, std::vector<int>& queue, std::vector<char>& dirty, Propagate&& propagate) {
+  work.clear();
+  work.swap(queue);
+  for (int k : work) dirty[k] = 0;
+  for (int k : work)
+    if (!propagate(k)) return false;
+  return true;
+}
+
+}  // namespace
+
 DomainPropagator::Outcome DomainPropagator::propagate(std::vector<double>& lo,
                                                       std::vector<double>& up,
                                                       std::span<const int> seeds, bool all,
@@ -241,34 +258,16 @@ DomainPropagator::Outcome DomainPropagator::propagate(std::vector<double>& lo,
   Outcome outcome = Outcome::Feasible;
   for (int round = 0; round < options_.propagation_rounds && outcome == Outcome::Feasible; ++round) {
     if (row_queue_.empty() && sos_queue_.empty() && conflict_queue_.empty()) break;
-    // SOS sets first: their fixings are exact and cheap. The queues are swapped with work
-    // buffers of the same capacity, so nothing is allocated per round.
-    sos_work_.clear();
-    sos_work_.swap(sos_queue_);
-    for (int s : sos_work_) sos_dirty_[s] = 0;
-    for (int s : sos_work_)
-      if (propagateSos(s, lo, up, changed) != Outcome::Feasible) {
-        outcome = Outcome::InfeasibleSos;
-        break;
-      }
-    if (outcome != Outcome::Feasible) break;
-    row_work_.clear();
-    row_work_.swap(row_queue_);
-    for (int i : row_work_) row_dirty_[i] = 0;
-    for (int i : row_work_)
-      if (!propagateRow(i, lo, up, changed)) {
-        outcome = Outcome::Infeasible;
-        break;
-      }
-    if (outcome != Outcome::Feasible) break;
-    conflict_work_.clear();
-    conflict_work_.swap(conflict_queue_);
-    for (int c : conflict_work_) conflict_dirty_[c] = 0;
-    for (int c : conflict_work_)
-      if (!propagateConflict(c, lo, up, changed)) {
-        outcome = Outcome::Infeasible;
-        break;
-      }
+    // SOS sets first: their fixings are exact and cheap; then the rows, then the conflicts.
+    if (!drain(sos_work_, sos_queue_, sos_dirty_,
+               [&](int s) { return propagateSos(s, lo, up, changed) == Outcome::Feasible; })) {
+      outcome = Outcome::InfeasibleSos;
+      break;
+    }
+    if (!drain(row_work_, row_queue_, row_dirty_, [&](int i) { return propagateRow(i, lo, up, changed); }) ||
+        !drain(conflict_work_, conflict_queue_, conflict_dirty_,
+               [&](int c) { return propagateConflict(c, lo, up, changed); }))
+      outcome = Outcome::Infeasible;
   }
   clearQueues();
   return outcome;

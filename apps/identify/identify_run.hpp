@@ -38,7 +38,7 @@ struct IdentifyRunOptions {
   std::function<void(const std::string&)> progress;  ///< a line per recording; empty = silent
   /// Under mpirun: the ranks share the tracks (track_queue.hpp) and rank 0 alone gets the
   /// results; nullptr = this process alone.
-  const MpiSession* mpi = nullptr;
+  const MpiRanks* mpi = nullptr;
 };
 
 struct TrackResult {

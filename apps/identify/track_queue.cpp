@@ -98,7 +98,7 @@ void workFor(int threads, const TrackWork& work) {
 
 }  // namespace
 
-MpiSession::MpiSession() {
+MpiRanks::MpiRanks() {
   if (!launchedByMpirun()) return;
   int provided = 0;
   // Only the main thread calls MPI (the identification threads never do).
@@ -108,13 +108,13 @@ MpiSession::MpiSession() {
   active_ = true;
 }
 
-MpiSession::~MpiSession() {
+MpiRanks::~MpiRanks() {
   if (active_) MPI_Finalize();
 }
 
-bool MpiSession::available() { return true; }
+bool MpiRanks::available() { return true; }
 
-void runTrackQueue(const MpiSession& mpi, std::size_t count, int threads, const TrackWork& work,
+void runTrackQueue(const MpiRanks& mpi, std::size_t count, int threads, const TrackWork& work,
                    std::vector<std::vector<double>>& results) {
   std::atomic<std::size_t> next{0};
   if (mpi.size() <= 1) {
@@ -143,11 +143,11 @@ void runTrackQueue(const MpiSession& mpi, std::size_t count, int threads, const 
 
 #else  // built without MPI: one process
 
-MpiSession::MpiSession() = default;
-MpiSession::~MpiSession() = default;
-bool MpiSession::available() { return false; }
+MpiRanks::MpiRanks() = default;
+MpiRanks::~MpiRanks() = default;
+bool MpiRanks::available() { return false; }
 
-void runTrackQueue(const MpiSession&, std::size_t count, int threads, const TrackWork& work,
+void runTrackQueue(const MpiRanks&, std::size_t count, int threads, const TrackWork& work,
                    std::vector<std::vector<double>>& results) {
   std::atomic<std::size_t> next{0};
   results.assign(count, {});

@@ -14,7 +14,7 @@
 /// packed result comes back: about 6 doubles per model step and 12 per lane change.
 ///
 /// \code
-///   MpiSession mpi;                        // MPI_Init when launched by mpirun
+///   MpiRanks mpi;                        // MPI_Init when launched by mpirun
 ///   std::vector<std::vector<double>> out;  // filled on rank 0 only
 ///   runTrackQueue(mpi, tracks.size(), threads, [&](std::size_t k) { return pack(identify(k)); }, out);
 ///   if (mpi.rank() == 0) write(out);
@@ -27,12 +27,12 @@ namespace discern::apps::identify {
 
 /// MPI for the lifetime of the object when the process runs under mpirun and discern was built
 /// with MPI; otherwise one rank (rank 0 of 1).
-class MpiSession {
+class MpiRanks {
  public:
-  MpiSession();
-  ~MpiSession();
-  MpiSession(const MpiSession&) = delete;
-  MpiSession& operator=(const MpiSession&) = delete;
+  MpiRanks();
+  ~MpiRanks();
+  MpiRanks(const MpiRanks&) = delete;
+  MpiRanks& operator=(const MpiRanks&) = delete;
   int rank() const { return rank_; }
   int size() const { return size_; }
   bool active() const { return active_; }
@@ -48,7 +48,7 @@ using TrackWork = std::function<std::vector<double>(std::size_t)>;
 
 /// Runs `work` for every index; `results` (resized to `count`) holds them on rank 0 (empty on
 /// the other ranks). An exception in a work item is rethrown on its rank.
-void runTrackQueue(const MpiSession& mpi, std::size_t count, int threads, const TrackWork& work,
+void runTrackQueue(const MpiRanks& mpi, std::size_t count, int threads, const TrackWork& work,
                    std::vector<std::vector<double>>& results);
 
 }  // namespace discern::apps::identify

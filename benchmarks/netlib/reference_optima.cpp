@@ -25,26 +25,10 @@ std::optional<double> parseValue(const std::string& token) {
   return v;
 }
 
-}  // namespace
-
-ReferenceOptima ReferenceOptima::read(const std::string& path) {
-  ReferenceOptima optima;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    std::istringstream fields(line);
-    std::string name, exact, clp;
-    fields >> name >> exact >> clp;
-    if (name.empty()) continue;
-    optima.table_[lower(name)] = ReferenceOptimum{parseValue(exact), parseValue(clp), std::nullopt};
-  }
-  return optima;
-}
-
-ReferenceOptima ReferenceOptima::readRelaxations(const std::string& path) {
-  ReferenceOptima optima;
+/// The whitespace-separated fields of each line of `path` that is neither blank nor a comment
+/// (`#`), handed to `row`.
+template <class Row>
+void forEachRow(const std::string& path, Row&& row) {
   std::ifstream in(path);
   std::string line;
   while (std::getline(in, line)) {
@@ -53,13 +37,31 @@ ReferenceOptima ReferenceOptima::readRelaxations(const std::string& path) {
     std::istringstream fields(line);
     std::vector<std::string> f;
     for (std::string token; fields >> token;) f.push_back(token);
-    if (f.size() < 7) continue;
+    if (!f.empty()) row(f);
+  }
+}
+
+}  // namespace
+
+ReferenceOptima ReferenceOptima::read(const std::string& path) {
+  ReferenceOptima optima;
+  forEachRow(path, [&](const std::vector<std::string>& f) {
+    const std::string none;
+    optima.table_[lower(f[0])] = ReferenceOptimum{parseValue(f.size() > 1 ? f[1] : none),
+                                                  parseValue(f.size() > 2 ? f[2] : none), std::nullopt};
+  });
+  return optima;
+}
+
+ReferenceOptima ReferenceOptima::readRelaxations(const std::string& path) {
+  ReferenceOptima optima;
+  forEachRow(path, [&](const std::vector<std::string>& f) {
+    if (f.size() < 7) return;
     const std::string& value = f.back();
     const auto dot = value.find('.');
     const int decimals = dot == std::string::npos ? 0 : static_cast<int>(value.size() - dot - 1);
-    ReferenceOptimum ref{parseValue(value), std::nullopt, std::pow(10.0, -decimals)};
-    optima.table_[lower(f.front())] = ref;
-  }
+    optima.table_[lower(f.front())] = ReferenceOptimum{parseValue(value), std::nullopt, std::pow(10.0, -decimals)};
+  });
   return optima;
 }
 

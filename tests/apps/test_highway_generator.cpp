@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/support/read_file.hpp"
 #include "apps/intent/highd_reader.hpp"
 #include "apps/intent/highway_generator.hpp"
 #include "apps/intent/intent_windows.hpp"
@@ -20,12 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using discern::test::slurp;
 
 HighwayOptions small() {
   HighwayOptions o;

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/apps/small_intent.hpp"
 #include "apps/identify/follow_feed.hpp"
 #include "apps/identify/identify_run.hpp"
 #include "apps/intent/highway_generator.hpp"
@@ -26,14 +27,7 @@ namespace {
 const identify::IntentModelSet& models() {
   static const identify::IntentModelSet set = [] {
     const discern::test::TempDir out("identify_models");
-    intent::IntentOptions o;
-    o.out = out;
-    o.highway.vehicles = 24;
-    o.seed = 3;
-    o.regions = {2};
-    o.t_max = 60;
-    o.milp_time_limit = 2;
-    o.figures = false;
+    const intent::IntentOptions o = discern::test::smallIntentOptions(out, 24, 3);
     const intent::IntentRun run = intent::runIntentPipeline(o);
     return identify::modelSetOf(run, 0);
   }();

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/same_inclusion_model.hpp"
 #include "apps/inclusion_model_json.hpp"
 #include "core/error.hpp"
 #include "discrimination/detectability.hpp"
@@ -77,32 +78,7 @@ TEST_CASE("inclusion model JSON round trip is exact", "[json]") {
   apps::saveInclusionModelsJson(path, models);
   const std::vector<InclusionModel> back = apps::loadInclusionModelsJson(path);
   REQUIRE(back.size() == 2);
-  for (std::size_t l = 0; l < 2; ++l) {
-    const InclusionModel &m = models[l], &r = back[l];
-    CHECK(r.name == m.name);
-    CHECK(r.state_names == m.state_names);
-    CHECK(r.output_names == m.output_names);
-    CHECK(r.C == m.C);
-    CHECK(r.W.lo == m.W.lo);
-    CHECK(r.W.hi == m.W.hi);
-    CHECK(r.V.lo == m.V.lo);
-    CHECK(r.domain.lo == m.domain.lo);
-    CHECK(r.domain.hi == m.domain.hi);
-    REQUIRE(r.regions.size() == m.regions.size());
-    for (std::size_t i = 0; i < m.regions.size(); ++i) {
-      CHECK(r.regions[i].S == m.regions[i].S);
-      CHECK(r.regions[i].beta == m.regions[i].beta);
-      CHECK(r.regions[i].A_lo == m.regions[i].A_lo);
-      CHECK(r.regions[i].A_up == m.regions[i].A_up);
-      CHECK(r.regions[i].h_lo == m.regions[i].h_lo);
-      CHECK(r.regions[i].h_up == m.regions[i].h_up);
-    }
-    REQUIRE(r.constraint_regions.size() == m.constraint_regions.size());
-    for (std::size_t j = 0; j < m.constraint_regions.size(); ++j) {
-      CHECK(r.constraint_regions[j].G == m.constraint_regions[j].G);
-      CHECK(r.constraint_regions[j].b == m.constraint_regions[j].b);
-    }
-  }
+  for (std::size_t l = 0; l < 2; ++l) discern::test::requireSameModel(back[l], models[l]);
   // The same detection answers from the copies.
   HorizonOptions h;
   for (int T : {1, 3, 8})

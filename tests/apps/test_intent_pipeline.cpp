@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "tests/apps/small_intent.hpp"
 #include "apps/intent/intent_pipeline.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -17,14 +18,7 @@ namespace dd = discern::discrimination;
 
 TEST_CASE("intent pipeline: sound identification, online flags agree with Thm 2 on the whole trajectory", "[intent]") {
   const discern::test::TempDir out("intent_pipeline");
-  IntentOptions o;
-  o.out = out;
-  o.highway.vehicles = 36;
-  o.seed = 5;
-  o.regions = {2};
-  o.t_max = 60;
-  o.milp_time_limit = 2;
-  o.figures = false;
+  IntentOptions o = discern::test::smallIntentOptions(out, 36, 5);
   o.compare_paper = false;  // the paper's variant beside is not what this checks
   const IntentRun run = runIntentPipeline(o);
 

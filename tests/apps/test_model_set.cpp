@@ -10,59 +10,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/apps/small_intent.hpp"
 #include "apps/identify/model_set.hpp"
 #include "core/error.hpp"
+#include "tests/support/same_inclusion_model.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace discern::apps;
 namespace dd = discern::discrimination;
 
-namespace {
-
-void requireEqual(const dd::Box& a, const dd::Box& b) {
-  REQUIRE(a.lo.size() == b.lo.size());
-  CHECK(a.lo == b.lo);
-  CHECK(a.hi == b.hi);
-}
-
-void requireEqual(const dd::InclusionModel& a, const dd::InclusionModel& b) {
-  CHECK(a.name == b.name);
-  CHECK(a.state_names == b.state_names);
-  CHECK(a.output_names == b.output_names);
-  CHECK(a.C == b.C);
-  requireEqual(a.W, b.W);
-  requireEqual(a.V, b.V);
-  requireEqual(a.domain, b.domain);
-  REQUIRE(a.regions.size() == b.regions.size());
-  for (std::size_t r = 0; r < a.regions.size(); ++r) {
-    CHECK(a.regions[r].S == b.regions[r].S);
-    CHECK(a.regions[r].beta == b.regions[r].beta);
-    CHECK(a.regions[r].A_lo == b.regions[r].A_lo);
-    CHECK(a.regions[r].A_up == b.regions[r].A_up);
-    CHECK(a.regions[r].h_lo == b.regions[r].h_lo);
-    CHECK(a.regions[r].h_up == b.regions[r].h_up);
-  }
-  REQUIRE(a.constraint_regions.size() == b.constraint_regions.size());
-  for (std::size_t r = 0; r < a.constraint_regions.size(); ++r) {
-    CHECK(a.constraint_regions[r].G == b.constraint_regions[r].G);
-    CHECK(a.constraint_regions[r].g == b.constraint_regions[r].g);
-    CHECK(a.constraint_regions[r].B == b.constraint_regions[r].B);
-    CHECK(a.constraint_regions[r].b == b.constraint_regions[r].b);
-  }
-}
-
-}  // namespace
 
 TEST_CASE("intent model sets: saved models read back equal and decide the same", "[intent][identify]") {
   const discern::test::TempDir out("model_set");
-  intent::IntentOptions o;
-  o.out = out.path() + "/report";
-  o.highway.vehicles = 24;
-  o.seed = 3;
-  o.regions = {2};
-  o.t_max = 60;
-  o.milp_time_limit = 2;
-  o.figures = false;
+  const intent::IntentOptions o = discern::test::smallIntentOptions(out.path() + "/report", 24, 3);
   const intent::IntentRun run = intent::runIntentPipeline(o);
 
   const std::vector<std::string> files = identify::saveIntentModelSets(out.path() + "/models", run);
@@ -85,7 +45,7 @@ TEST_CASE("intent model sets: saved models read back equal and decide the same",
   CHECK(s.intents[0] == "left");
   CHECK(s.intents[2] == "keep");
   REQUIRE(s.models.size() == 3);
-  for (int i = 0; i < 3; ++i) requireEqual(s.models[i], run.models[0][i]);
+  for (int i = 0; i < 3; ++i) discern::test::requireSameModel(s.models[i], run.models[0][i]);
   for (int p = 0; p < 3; ++p) CHECK(s.detection_T[p] == (run.pairs[p].detect[0].detected ? run.pairs[p].detect[0].T : 0));
 
   // Same detection time of the pair I & III (Theorem 1), searched again on both copies.

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/read_file.hpp"
 #include "apps/text_file.hpp"
 #include "core/error.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -20,12 +21,7 @@ using discern::apps::OutputFile;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using discern::test::slurp;
 
 std::set<std::string> listing(const std::string& dir) {
   std::set<std::string> names;

@@ -17,15 +17,11 @@
 using namespace discern;
 using namespace discern::discrimination;
 using discern::test::cartModel;
+using discern::test::column;
 using discern::test::scalarModel;
 
 namespace {
 
-Matrix column(const std::vector<double>& v) {
-  Matrix y(static_cast<long>(v.size()), 1);
-  for (std::size_t t = 0; t < v.size(); ++t) y(static_cast<long>(t), 0) = v[t];
-  return y;
-}
 
 /// The cart's domain is the box [0, length] x [v_lo, v_hi] (its regions tile p): by hand, a
 /// measured (p, v) with noise box [-e_p, e_p] x [-e_v, e_v] is inside iff the whole noise box

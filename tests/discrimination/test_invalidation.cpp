@@ -11,15 +11,9 @@
 using namespace discern;
 using namespace discern::discrimination;
 using discern::test::cartModel;
+using discern::test::column;
 using discern::test::scalarModel;
 
-namespace {
-Matrix column(const std::vector<double>& v) {
-  Matrix y(static_cast<long>(v.size()), 1);
-  for (std::size_t t = 0; t < v.size(); ++t) y(static_cast<long>(t), 0) = v[t];
-  return y;
-}
-}  // namespace
 
 TEST_CASE("invalidation time derived by hand", "[invalidate]") {
   // x+ = x + 1 (no noise), |v| <= 0.4, data y_t = 2t: x_0 in [t - 0.4, t + 0.4] for every t,

@@ -13,6 +13,13 @@
 
 namespace discern::test {
 
+/// The one-output measurement sequence y_t = v[t] as a T x 1 matrix.
+inline discrimination::Matrix column(const std::vector<double>& v) {
+  discrimination::Matrix y(static_cast<long>(v.size()), 1);
+  for (std::size_t t = 0; t < v.size(); ++t) y(static_cast<long>(t), 0) = v[t];
+  return y;
+}
+
 using discrimination::Box;
 using discrimination::InclusionModel;
 using discrimination::Matrix;
