@@ -30,11 +30,11 @@ namespace discern::apps::identify {
 class MpiRanks {
  public:
   MpiRanks();
-  ~MpiRanks();
-  MpiRanks(const MpiRanks&) = delete;
-  MpiRanks& operator=(const MpiRanks&) = delete;
   int rank() const { return rank_; }
   int size() const { return size_; }
+  ~MpiRanks();  // MPI_Finalize when MPI_Init was called
+  MpiRanks(const MpiRanks&) = delete;  // one per process
+  MpiRanks& operator=(const MpiRanks&) = delete;
   bool active() const { return active_; }
   /// True when discern was built with MPI.
   static bool available();
