@@ -10,7 +10,6 @@ Prop. 1 and the piecewise affine band f_lo_pwa, f_up_pwa of Alg. 3.
 The data and the abstraction are those of `discern intent` (docs/intent.md) with the same options.
 """
 
-import argparse
 
 import matplotlib
 
@@ -18,19 +17,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-import discern
+from intent_args import run_from_command_line
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--regions", type=int, default=4, help="N, the number of regions (4)")
-    parser.add_argument("--vehicles", type=int, default=None, help="vehicles of the built-in data (150)")
-    parser.add_argument("--seed", type=int, default=None, help="seed of the built-in data (1)")
-    parser.add_argument("--t-max", type=int, default=None, help="largest T of the detection searches (150)")
-    parser.add_argument("--out", default="fig1.png", help="the picture to write")
-    args = parser.parse_args()
-
-    run = discern.intent.run(regions=(args.regions,), vehicles=args.vehicles, seed=args.seed, t_max=args.t_max)
+    run, args = run_from_command_line(__doc__, "fig1.png")
     f_c = run["abstractions"]["I"]["p_y"]
     a = f_c["abstractions"][0]
     q, p = f_c["q"], f_c["p"]  # raw training samples: q = (p_x, v_x, v_y), p = p_y

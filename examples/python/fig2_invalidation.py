@@ -10,7 +10,6 @@ data so far). The trajectory is identified once every other model's flag is 0 (T
 The data, models and flags are those of `discern intent` (docs/intent.md) with the same options.
 """
 
-import argparse
 
 import matplotlib
 
@@ -18,21 +17,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-import discern
+from intent_args import run_from_command_line
 
 TITLES = {"I": "left lane change", "II": "right lane change", "III": "lane keeping"}
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--regions", type=int, default=4, help="N, the number of regions (4)")
-    parser.add_argument("--vehicles", type=int, default=None, help="vehicles of the built-in data (150)")
-    parser.add_argument("--seed", type=int, default=None, help="seed of the built-in data (1)")
-    parser.add_argument("--t-max", type=int, default=None, help="largest T of the detection searches (150)")
-    parser.add_argument("--out", default="fig2.png", help="the picture to write")
-    args = parser.parse_args()
-
-    run = discern.intent.run(regions=(args.regions,), vehicles=args.vehicles, seed=args.seed, t_max=args.t_max)
+    run, args = run_from_command_line(__doc__, "fig2.png")
     dt = run["dt"]
     fig, axes = plt.subplots(2, 3, figsize=(14, 7), sharex="col")
     for k, trace in enumerate(run["online"]):
