@@ -478,7 +478,8 @@ if(TARGET discern AND TARGET discern_discrimination)
   if(DISCERN_MPI)
     find_package(MPI COMPONENTS C QUIET)
   endif()
-  if(DISCERN_MPI AND MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+  # Not in a sanitizer build: OpenMPI's own allocations at MPI_Init are reported as leaks there.
+  if(DISCERN_MPI AND MPI_C_FOUND AND MPIEXEC_EXECUTABLE AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
     add_test(NAME cli.identify.mpi
       COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:discern> -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DWORK=${_cli_out}/identify_mpi
         -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/identify/identify_mpi.cmake)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "core/model.hpp"
@@ -30,6 +31,8 @@ using discrimination::Vector;
 /// h[i] (one entry: the same step everywhere); |w| <= w, |v| <= v, y = x + v.
 inline InclusionModel scalarModel(const std::string& name, std::vector<double> steps, double w,
                                   double v, double lo, double hi, int pieces) {
+  if (steps.size() != 1 && steps.size() != static_cast<std::size_t>(pieces))
+    throw std::invalid_argument("scalarModel: one step, or one per piece");
   InclusionModel m;
   m.name = name;
   m.state_names = {"x"};

@@ -84,7 +84,7 @@ TEST_CASE("witness analysis: the witness of T - 1 is a common behaviour of both 
   };
   const Pair pairs[] = {
       {scalarModel("slow", {1.0}, 0.1, 0.5, -10.0, 200.0, 1), scalarModel("fast", {2.0}, 0.1, 0.5, -10.0, 200.0, 1)},
-      {scalarModel("a", {1.0, 1.4}, 0.05, 0.3, 0.0, 40.0, 3), scalarModel("b", {1.2}, 0.05, 0.3, 0.0, 40.0, 2)},
+      {scalarModel("a", {1.0, 1.4, 1.2}, 0.05, 0.3, 0.0, 40.0, 3), scalarModel("b", {1.2}, 0.05, 0.3, 0.0, 40.0, 2)},
       {cartModel("slow", {-0.2}, {0.2}, 0.5, 60.0, 0.0, 4.0, 0.01, 0.2, false),
        cartModel("fast", {0.5}, {0.9}, 0.5, 60.0, 0.0, 4.0, 0.01, 0.2, false)}};
   for (const Pair& p : pairs) {
