@@ -53,25 +53,33 @@ py::handle item(const py::dict& d, const char* key, const std::string& field) {
   return d[key];
 }
 
+/// The matrix or vector d[key], named field.key in errors.
+Eigen::MatrixXd matrixField(const py::dict& d, const char* key, const std::string& field) {
+  return toMatrix(item(d, key, field), field + "." + key);
+}
+Eigen::VectorXd vectorField(const py::dict& d, const char* key, const std::string& field) {
+  return vectorOf(item(d, key, field), field + "." + key);
+}
+
 dd::StateRegion stateRegionOf(const py::handle& obj, const std::string& field) {
   const py::dict d = obj.cast<py::dict>();
   dd::StateRegion r;
-  r.S = toMatrix(item(d, "S", field), field + ".S");
-  r.beta = vectorOf(item(d, "beta", field), field + ".beta");
-  r.A_lo = toMatrix(item(d, "A_lo", field), field + ".A_lo");
-  r.A_up = toMatrix(item(d, "A_up", field), field + ".A_up");
-  r.h_lo = vectorOf(item(d, "h_lo", field), field + ".h_lo");
-  r.h_up = vectorOf(item(d, "h_up", field), field + ".h_up");
+  r.S = matrixField(d, "S", field);
+  r.beta = vectorField(d, "beta", field);
+  r.A_lo = matrixField(d, "A_lo", field);
+  r.A_up = matrixField(d, "A_up", field);
+  r.h_lo = vectorField(d, "h_lo", field);
+  r.h_up = vectorField(d, "h_up", field);
   return r;
 }
 
 dd::ConstraintRegion constraintRegionOf(const py::handle& obj, const std::string& field) {
   const py::dict d = obj.cast<py::dict>();
   dd::ConstraintRegion r;
-  r.G = toMatrix(item(d, "G", field), field + ".G");
-  r.g = vectorOf(item(d, "g", field), field + ".g");
-  r.B = toMatrix(item(d, "B", field), field + ".B");
-  r.b = vectorOf(item(d, "b", field), field + ".b");
+  r.G = matrixField(d, "G", field);
+  r.g = vectorField(d, "g", field);
+  r.B = matrixField(d, "B", field);
+  r.b = vectorField(d, "b", field);
   return r;
 }
 
