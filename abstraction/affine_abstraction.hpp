@@ -62,7 +62,7 @@ double repairPlanes(AffinePair& planes, const std::vector<double>& points, const
                     const std::vector<double>& f_lo);
 
 /// Prop. 2: sigma = sqrt(n / (2(n+1))) * L_2 * delta for a mesh element of diameter delta, with a
-/// 2-norm Lipschitz constant L_2 (docs/paper-notes.md, Prop. 2). `BoxCentre` is the bound
+/// 2-norm Lipschitz constant L_2 (docs/paper-reading.md, Prop. 2). `BoxCentre` is the bound
 /// L_2 * delta / 2 that holds for a box cell (q = sum lambda_v v over the corners:
 /// f(q) - sum lambda_v f(v) <= L_2 sum lambda_v ||q - v|| <= L_2 (sum lambda_v ||q - v||^2)^(1/2)
 /// <= L_2 max_v ||v - c|| = L_2 delta/2, c the centre): smaller for n >= 2.

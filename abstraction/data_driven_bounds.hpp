@@ -1,7 +1,7 @@
 #pragma once
 /// \file data_driven_bounds.hpp
 /// The data-driven abstraction of Proposition 1, eq. (2), with a per-point eps_t
-/// (docs/paper-notes.md, Prop. 1):
+/// (docs/paper-reading.md, Prop. 1):
 ///     f_up_D(q) = min_j (p_j + eps_t,j + L ||q - q_j||_i),
 ///     f_lo_D(q) = max_j (p_j - eps_t,j - L ||q - q_j||_i),   eps_t,j = eps_p,j + (L+1) eps_q,j.
 /// Queries go through a k-d tree: a node is skipped when min_node(p + eps_t) + L * boxDistance
@@ -45,7 +45,7 @@ class DataDrivenBounds {
   double upperBruteForce(const double* q) const;
   double lowerBruteForce(const double* q) const;
 
-  /// eps_t,j = eps_p,j + (L + 1) eps_q,j (Prop. 1 with per-point noise, docs/paper-notes.md, (2)).
+  /// eps_t,j = eps_p,j + (L + 1) eps_q,j (Prop. 1 with per-point noise, docs/paper-reading.md, (2)).
   double epsT(std::size_t j) const;
 
   const SampleSet& samples() const { return samples_; }

@@ -12,7 +12,7 @@
 /// ones on the old box, the final planes bound f_D at every grid point.
 ///
 /// Guarantee: the planes are repaired at every grid point (affine_abstraction.hpp), then
-/// shifted by sigma (Prop. 2, with L converted to the 2-norm as in docs/paper-notes.md, Prop. 2,
+/// shifted by sigma (Prop. 2, with L converted to the 2-norm as in docs/paper-reading.md, Prop. 2,
 /// and delta the cell diameter), or by the certified shifts (each side its own, and never more
 /// than sigma, which is valid as well): f_lo_pwa <= f_lo_D and f_up_D <= f_up_pwa everywhere on
 /// the box.

@@ -1,7 +1,7 @@
 #pragma once
 /// \file lipschitz_estimate.hpp
 /// The Lipschitz constant from data, eq. (3), with per-point noise bounds
-/// (docs/paper-notes.md, (3)):
+/// (docs/paper-reading.md, (3)):
 ///     L = max_{j != k} (|p_j - p_k| - eps_p,j - eps_p,k) / (||q_j - q_k||_i + eps_q,j + eps_q,k),
 /// which is (3) when every point has the same eps_p, eps_q. The result is clamped at 0 (no pair
 /// with a positive numerator gives L = 0) and is +inf when two points share q with no input noise

@@ -5,7 +5,7 @@
 /// bounds of Prop. 1 with that constant over those samples.
 ///
 /// The assumption. Prop. 1 holds for an f whose Lipschitz constant is at most L, and eq. (3)
-/// only estimates that constant from the data (docs/paper-notes.md, (3)). A local constant
+/// only estimates that constant from the data (docs/paper-reading.md, (3)). A local constant
 /// assumes the same of f on the enlarged region R+: |f(q) - f(q')| <= L_R ||q - q'|| for q, q'
 /// in R+, with L_R the estimate (3) over the samples in R+ times the same factor as the global
 /// one. Under it, for q in the region R and a sample j in R+ the segment [q, q_j] lies in R+ (a

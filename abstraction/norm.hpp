@@ -93,7 +93,7 @@ inline double boxDistance(Norm norm, const double* x, const double* lo, const do
   return s;
 }
 
-/// Factor c with ||x||_2-Lipschitz constant <= c * (constant in `norm`) (docs/paper-notes.md,
+/// Factor c with ||x||_2-Lipschitz constant <= c * (constant in `norm`) (docs/paper-reading.md,
 /// Prop. 2): |f(x)-f(y)| <= L ||x-y||_i <= L c ||x-y||_2 with c = 1 for i = inf, 2 and
 /// c = sqrt(n) for i = 1.
 inline double toTwoNormFactor(Norm norm, int n) {

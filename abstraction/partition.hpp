@@ -2,7 +2,7 @@
 /// \file partition.hpp
 /// Algorithm 3: split a box into sub-boxes and abstract each with Algorithm 2.
 ///
-/// divBounds (Sec. IV-B.2) with any number of pieces per dimension (docs/paper-notes.md, Alg. 3:
+/// divBounds (Sec. IV-B.2) with any number of pieces per dimension (docs/paper-reading.md, Alg. 3:
 /// the paper's m^n is the same m on every dimension). Regions that hug the data: a cell with fewer
 /// than `min_points` samples is dropped, and a kept cell is shrunk to the bounding box of its
 /// samples plus `margin` (clipped to the cell). The regions' union is the abstraction's domain.

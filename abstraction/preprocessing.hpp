@@ -1,11 +1,11 @@
 #pragma once
 /// \file preprocessing.hpp
-/// Data pre-processing, Algorithm 1 with eq. (16). Reading of Alg. 1 (docs/paper-notes.md, Alg. 1):
+/// Data pre-processing, Algorithm 1 with eq. (16). Reading of Alg. 1 (docs/paper-reading.md, Alg. 1):
 /// the points are scanned in their order; a cluster D_N starts with the first remaining point; each
 /// remaining point i (in order) joins when ||q_i - mu_{D_N}||_i <= delta_q, where mu_{D_N} is the
 /// mean of the members so far; members leave D. Each cluster becomes one point (mu_q, mu_p) with
 ///     eps_q = max_j (||q_j - mu_q||_i + eps_q,j),   eps_p = max_j (|p_j - mu_p| + eps_p,j),
-/// i.e. (16) plus the original noise of each member (docs/paper-notes.md, (16): the spread alone
+/// i.e. (16) plus the original noise of each member (docs/paper-reading.md, (16): the spread alone
 /// can break (1)). Sound: the true input of member j lies within ||q_j - mu_q|| + eps_q,j of mu_q
 /// and its true output within |p_j - mu_p| + eps_p,j of mu_p.
 ///

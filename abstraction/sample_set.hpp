@@ -2,7 +2,7 @@
 /// \file sample_set.hpp
 /// `SampleSet`: the data set D = {(q_j, p_j)} of Section II-B with per-point noise bounds
 /// eps_q,j (on the input, in the norm used) and eps_p,j (on the output). After Algorithm 1 each
-/// merged point carries its own bounds (eq. (16); docs/paper-notes.md, (16)), so they are stored
+/// merged point carries its own bounds (eq. (16); docs/paper-reading.md, (16)), so they are stored
 /// per point.
 ///
 /// \code

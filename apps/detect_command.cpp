@@ -67,7 +67,7 @@ std::vector<PairDomain> pairDomains(const std::vector<dd::InclusionModel>& model
                                     const std::vector<dd::PairResult>& results, dd::DetectOptions opt) {
   opt.horizon.export_mps_dir.clear();
   opt.progress = nullptr;
-  opt.search = dd::Search::Bisect;  // monotone in T (docs/paper-notes.md, Theorem 1); --search is for T
+  opt.search = dd::Search::Bisect;  // monotone in T (docs/paper-reading.md, Theorem 1); --search is for T
   std::vector<std::optional<dd::TransitResult>> transit(models.size());
   std::vector<PairDomain> out;
   for (const dd::PairResult& p : results) {

@@ -1,6 +1,6 @@
 #pragma once
 /// \file detectability.hpp
-/// T-detectability (Theorem 1, eq. (22) with the corrections of docs/paper-notes.md, (22)) of model
+/// T-detectability (Theorem 1, eq. (22) with the corrections of docs/paper-reading.md, (22)) of model
 /// pairs, the smallest detection time T, and the domain transit time.
 ///
 /// A pair (H^a, H^b) is T-distinguishable iff no common behaviour of length T exists: T states
@@ -9,7 +9,7 @@
 ///   Infeasible (whole tree explored, or propagation proved it)  => T-distinguishable;
 ///   Feasible                                                    => a common behaviour exists;
 ///   any limit / numerical trouble                               => unknown (never a proof).
-/// Monotone in T (docs/paper-notes.md, Theorem 1): a common behaviour of length T+1 contains one of
+/// Monotone in T (docs/paper-reading.md, Theorem 1): a common behaviour of length T+1 contains one of
 /// length T, so the smallest T is found by doubling (1, 2, 4, ...) and then bisection;
 /// `Search::Linear` tries T = 1, 2, 3, ... for checking.
 ///

@@ -6,7 +6,7 @@
 /// on its domain
 ///     D = (R_1 u ... u R_q) n (K_1 u ... u K_r) n state_bounds,
 ///     R_i = {x : S_i x <= beta_i},  K_j = {x : G_j x <= g_j}
-/// (no constraint regions: the K part is left out; docs/paper-notes.md, (22i)). Theorem 2 and
+/// (no constraint regions: the K part is left out; docs/paper-reading.md, (22i)). Theorem 2 and
 /// Algorithm 4 decide consistency for a trajectory whose states lie in D: a true model with such
 /// a trajectory is never invalidated. A state outside D has no behaviour of the model, so an
 /// invalidation there says only that the data left the domain, not that the dynamics are wrong.

@@ -125,7 +125,7 @@ void InclusionModel::validate() const {
 // The domain: hull over the state regions of (outer box tightened by S_i x <= beta_i),
 // intersected with the hull over the constraint regions of (outer box tightened by
 // G_j x <= g_j, B_j x <= b_j). Interval propagation only removes points outside a region, so
-// the result contains every state a behaviour can visit (docs/paper-notes.md, Theorem 1: the
+// the result contains every state a behaviour can visit (docs/paper-reading.md, Theorem 1: the
 // regions cover the domain).
 Box computeDomain(const InclusionModel& m) {
   const int n = m.stateDim();

@@ -1,7 +1,7 @@
 #pragma once
 /// \file inclusion_model.hpp
 /// `InclusionModel`: a constrained piecewise affine inclusion model H (paper Sec. IV-C, eqs.
-/// (19)-(21), with the corrections of docs/paper-notes.md, (19)-(21)), for any state dimension n:
+/// (19)-(21), with the corrections of docs/paper-reading.md, (19)-(21)), for any state dimension n:
 ///
 ///   state regions      R_i = {x : S_i x <= beta_i},                                    i = 1..q_s
 ///     (19)  A_lo,i x_t + h_lo,i + w_lo <= x_{t+1} <= A_up,i x_t + h_up,i + w_up   when x_t in R_i
@@ -10,7 +10,7 @@
 ///   outputs            y_t = C x_t + v_t,  v_t in V = [v_lo, v_up]                       (22f)
 ///
 /// Every state of a behaviour lies in one state region and (when constraint regions are given)
-/// in one constraint region (docs/paper-notes.md, Theorem 1: "the domain constraint is part of the
+/// in one constraint region (docs/paper-reading.md, Theorem 1: "the domain constraint is part of the
 /// model"). (19) is used with the noise box folded in (w_lo on the lower, w_up on the upper side);
 /// the paper's (22a)/(22b) with one w_t in both is the same set whenever
 /// A_lo x + h_lo <= A_up x + h_up.

@@ -1,6 +1,6 @@
 #pragma once
 /// \file invalidation.hpp
-/// Model invalidation (Theorem 2, eq. (23) with (23b) corrected as in docs/paper-notes.md, (23b)),
+/// Model invalidation (Theorem 2, eq. (23) with (23b) corrected as in docs/paper-reading.md, (23b)),
 /// Algorithm 4 over a model set, and the online mode over a streaming output trajectory.
 ///
 /// A model is invalidated by a window y_{t_c-T+1..t_c} iff the MILP of (23) is infeasible (no

@@ -8,7 +8,7 @@
 ///       [ A_lo,i -I] z <= -(h_lo,i + w_lo)                    (22b), (23b) corrected
 ///   state region i, last step (no successor), z = x_t: S_i z <= beta_i
 ///   constraint region j, z = x_t: [G_j; B_j] z <= [g_j; b_j]  (22e), (22d)
-/// ((23b) takes the sign of (22b): docs/paper-notes.md, (23b).)
+/// ((23b) takes the sign of (22b): docs/paper-reading.md, (23b).)
 #include <vector>
 
 #include "discrimination/inclusion_model.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 /// \file t_search.hpp
 /// The search for the smallest T whose feasibility problem is infeasible, for problems monotone
-/// in T (docs/paper-notes.md, Theorem 1: a behaviour of length T+1 contains one of length T).
+/// in T (docs/paper-reading.md, Theorem 1: a behaviour of length T+1 contains one of length T).
 /// Internal.
 ///   Bisect: T = 1, 2, 4, ... (capped at t_max) until Infeasible, then bisection between the
 ///           largest T known feasible and the first infeasible one.

@@ -73,7 +73,7 @@ void addPlane(Matrix& A, int row, const std::vector<double>& E, const std::vecto
   for (std::size_t k = 0; k < inputs.size(); ++k) A(row, inputs[k]) += dt * E[k];
 }
 
-// (19) corrected (docs/paper-notes.md, (19)): nominal N plus the data-driven rows of a_x (row v_x)
+// (19) corrected (docs/paper-reading.md, (19)): nominal N plus the data-driven rows of a_x (row v_x)
 // and a_y (row v_y).
 StateRegion stateRegion(const VehicleModelSpec& s, const Box& box, const abstraction::PwaRegion& rx,
                         const abstraction::PwaRegion& ry) {
@@ -97,7 +97,7 @@ StateRegion stateRegion(const VehicleModelSpec& s, const Box& box, const abstrac
   return r;
 }
 
-// (21) corrected (docs/paper-notes.md, (21)): G = S^{fc} T_x^z,
+// (21) corrected (docs/paper-reading.md, (21)): G = S^{fc} T_x^z,
 // B = [e_py^T - E_up T_x^z ; E_lo T_x^z - e_py^T], b = [F_up ; -F_lo].
 ConstraintRegion constraintRegion(const VehicleModelSpec& s, const abstraction::PwaRegion& rc) {
   Box box = Box::unbounded(kVehicleStates);

@@ -1,7 +1,7 @@
 #pragma once
 /// \file vehicle_model.hpp
 /// The vehicle inclusion model of the paper, eqs. (6)-(10) and (18)-(21) with the corrections of
-/// docs/paper-notes.md, (6), (19)-(21): state x = [p_x, v_x, p_y, v_y], step
+/// docs/paper-reading.md, (6), (19)-(21): state x = [p_x, v_x, p_y, v_y], step
 ///     x_{t+1} = x_t + [v_x, a_x, v_y, a_y] dt + w_t,   a_x = f^x(x), a_y = f^y(x),
 /// and the state-dependent constraint p_y = f^c(z), z = T_x^z x = (p_x, v_x, v_y).
 ///

@@ -9,7 +9,7 @@
 /// (abstraction/refinement.hpp) up to `max_regions` regions that follow the data unless
 /// `refine` is off, with the certified shift unless `shift` says Prop. 2's sigma, and its
 /// soundness check (15) and informativeness (`addPwa`). The split dimensions are an open choice
-/// of the paper (docs/paper-notes.md, Alg. 3); the default is p_x. `addPwa` with
+/// of the paper (docs/paper-reading.md, Alg. 3); the default is p_x. `addPwa` with
 /// `paper = true` builds the paper's variant instead (Prop. 2's sigma, N fixed pieces, the
 /// regions' margin `margin`), the comparison the report shows beside the refined one.
 ///
@@ -66,7 +66,7 @@ struct FunctionModel {
   /// the L used (factor * estimate), the scaled input noise, the bounds of Prop. 1.
   abstraction::Abstraction data;
   /// The domain margin grounded in the data (scaled inputs): the largest eps_q of the points
-  /// after Alg. 1, the input noise plus the spread of a merged cluster (docs/paper-notes.md,
+  /// after Alg. 1, the input noise plus the spread of a merged cluster (docs/paper-reading.md,
   /// (16)), so that the true inputs of every training sample lie inside the regions.
   double margin_data = 0.0;
   double margin_used = 0.0;  ///< max(--margin, margin_data): the regions' margin

@@ -1,7 +1,7 @@
 #pragma once
 /// \file intent_samples.hpp
 /// The sample sets of one intent (Sec. II-C, eqs. (6)-(9) with (6) corrected as in
-/// docs/paper-notes.md, (6)) and the train/test split by vehicle.
+/// docs/paper-reading.md, (6)) and the train/test split by vehicle.
 ///
 /// From every step t of a window (state x_t = [p_x, v_x, p_y, v_y]):
 ///   f^x: q = x_t, p = (v_x(t+1) - v_x(t)) / dt     (t < last step)

@@ -1,6 +1,6 @@
 // Prop. 1 against LibLip (liblip-dev), which computes the same cones: with eps = 0,
 // LipIntValue = (H_up + H_lo) / 2 for the 2-norm and LipIntInfValue for the inf-norm
-// (see /work/shared/notes/liblip.md). Active only when the test is built with
+// (LibLip's documentation of its interpolation functions). Active only when the test is built with
 // DISCERN_HAVE_LIBLIP and linked against /usr/lib/lip/liblip.a; otherwise it reports a skip.
 #include <catch2/catch.hpp>
 

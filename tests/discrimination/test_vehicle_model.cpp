@@ -1,4 +1,4 @@
-// The vehicle model builder (eqs. (18)-(21) with the corrections of docs/paper-notes.md) and the
+// The vehicle model builder (eqs. (18)-(21) with the corrections of docs/paper-reading.md) and the
 // inclusion model's validation: matrices checked entry by entry against the formulas, region
 // intersections counted, and a simulated vehicle whose accelerations lie inside the abstraction
 // bounds is never invalidated.
